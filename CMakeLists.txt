@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.20)
+project(windpitch VERSION 0.1.0 DESCRIPTION "Fault-tolerant wind turbine pitch control over DDS" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(WINDPITCH_WERROR "Treat warnings in windpitch's own code as errors" OFF)
+option(WINDPITCH_BUILD_TESTS "Build the test suite" ON)
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_package(CycloneDDS 0.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings for windpitch's own code (generated code gets the vendors' defaults).
+add_library(windpitch_warnings INTERFACE)
+target_compile_options(windpitch_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                                    $<$<BOOL:${WINDPITCH_WERROR}>:-Werror>)
+
+# Where the shipped config/ lives when running from the build tree.
+set(WINDPITCH_SOURCE_CONFIG_DIR "${PROJECT_SOURCE_DIR}/config")
+
+add_subdirectory(idl)   # the topics: one IDL, generated for both vendors
+add_subdirectory(bus)   # the vendor-neutral DDS layer
+add_subdirectory(services)  # the `windpitch` executable and its subcommands
+
+if(WINDPITCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+install(DIRECTORY config/ DESTINATION share/windpitch/config)

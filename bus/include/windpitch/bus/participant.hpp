@@ -1,0 +1,143 @@
+#pragma once
+// The vendor-neutral bus: a DDS participant with typed writers and readers of
+// the IDL topics. Services use only this header; the vendor is a value chosen
+// at run time.
+//
+// Real-time use: creating participants, writers and readers allocates and may
+// block; Writer::write, Reader::take and the status calls do neither (samples
+// are fixed-size and every buffer is made when the endpoint is created).
+// Reader::wait blocks by design, up to its timeout. A writer or a reader is
+// used by one thread at a time.
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "windpitch/bus/qos.hpp"
+#include "windpitch/bus/topic_descriptor.hpp"
+#include "windpitch/bus/vendor.hpp"
+#include "windpitch/msg/windpitch.hpp"
+
+namespace windpitch::bus {
+
+// Any failure of the DDS layer: what failed and, where known, why.
+class BusError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ParticipantConfig {
+  Vendor vendor = Vendor::fastdds;
+  int domain_id = 0;         // 0 to 232
+  std::string name;          // shown to other participants, e.g. "plant"
+};
+
+struct SampleInfo {
+  std::int64_t source_timestamp_ns = 0;  // writer's CLOCK_REALTIME at write [ns]
+};
+
+struct ReaderStatus {
+  std::int32_t matched_writers = 0;
+  std::int32_t alive_writers = 0;             // writers whose liveliness holds
+  std::uint64_t deadline_missed_total = 0;    // instances that went silent past the deadline
+  std::uint64_t samples_lost_total = 0;
+};
+
+struct WriterStatus {
+  std::int32_t matched_readers = 0;
+  std::uint64_t deadline_missed_total = 0;    // instances this writer left silent too long
+};
+
+struct WriterOptions {
+  std::int32_t ownership_strength = 0;        // only with exclusive ownership
+};
+
+class RawWriter {
+ public:
+  virtual ~RawWriter() = default;
+  virtual bool write(const void* sample) = 0;
+  virtual WriterStatus status() = 0;
+};
+
+class RawReader {
+ public:
+  virtual ~RawReader() = default;
+  // Copies the next valid sample into *sample; false when there is none.
+  virtual bool take(void* sample, SampleInfo* info) = 0;
+  // Blocks until a sample may be taken or the timeout passes.
+  virtual bool wait(std::chrono::nanoseconds timeout) = 0;
+  virtual ReaderStatus status() = 0;
+};
+
+template <class T>
+class Writer {
+ public:
+  explicit Writer(std::unique_ptr<RawWriter> raw) : raw_(std::move(raw)) {}
+  bool write(const T& sample) { return raw_->write(&sample); }
+  WriterStatus status() { return raw_->status(); }
+  // Waits (polling, not for per-sample paths) until `count` readers match.
+  bool wait_for_readers(std::int32_t count, std::chrono::nanoseconds timeout);
+
+ private:
+  std::unique_ptr<RawWriter> raw_;
+};
+
+template <class T>
+class Reader {
+ public:
+  explicit Reader(std::unique_ptr<RawReader> raw) : raw_(std::move(raw)) {}
+  bool take(T& sample, SampleInfo* info = nullptr) { return raw_->take(&sample, info); }
+  bool wait(std::chrono::nanoseconds timeout) { return raw_->wait(timeout); }
+  ReaderStatus status() { return raw_->status(); }
+
+ private:
+  std::unique_ptr<RawReader> raw_;
+};
+
+class Participant {
+ public:
+  // Loads the vendor's configuration (see docs/dds-configuration.md) and joins
+  // the domain. Throws BusError with the reason when that fails.
+  static std::unique_ptr<Participant> create(const ParticipantConfig& config);
+  virtual ~Participant() = default;
+
+  Vendor vendor() const { return config_.vendor; }
+  int domain_id() const { return config_.domain_id; }
+  const std::string& name() const { return config_.name; }
+
+  template <class T>
+  Writer<T> create_writer(const WriterOptions& options = {}) {
+    const TopicDescriptor& topic = msg::TopicTraits<T>::descriptor();
+    return Writer<T>(create_raw_writer(topic, topic_qos(topic), options));
+  }
+  template <class T>
+  Reader<T> create_reader() {
+    const TopicDescriptor& topic = msg::TopicTraits<T>::descriptor();
+    return Reader<T>(create_raw_reader(topic, topic_qos(topic)));
+  }
+
+  virtual std::unique_ptr<RawWriter> create_raw_writer(const TopicDescriptor& topic, const TopicQos& qos,
+                                                       const WriterOptions& options) = 0;
+  virtual std::unique_ptr<RawReader> create_raw_reader(const TopicDescriptor& topic, const TopicQos& qos) = 0;
+
+ protected:
+  explicit Participant(ParticipantConfig config) : config_(std::move(config)) {}
+
+ private:
+  ParticipantConfig config_;
+};
+
+template <class T>
+bool Writer<T>::wait_for_readers(std::int32_t count, std::chrono::nanoseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (status().matched_readers < count) {
+    if (std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+}  // namespace windpitch::bus

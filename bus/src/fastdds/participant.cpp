@@ -1,0 +1,255 @@
+// The Fast DDS 2.9 backend of the bus.
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <string>
+
+#include "../backends.hpp"
+#include "../dds_config.hpp"
+#include "type_hooks.hpp"
+
+namespace windpitch::bus::detail {
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::Duration_t;
+
+Duration_t duration(std::chrono::nanoseconds ns) {
+  if (ns.count() <= 0) return eprosima::fastrtps::c_TimeInfinite;
+  return Duration_t(static_cast<int32_t>(ns.count() / 1000000000),
+                    static_cast<uint32_t>(ns.count() % 1000000000));
+}
+
+template <class EndpointQos>
+void apply(const TopicQos& t, EndpointQos& q) {
+  q.reliability().kind =
+      t.reliability == Reliability::reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  q.durability().kind =
+      t.durability == Durability::transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
+  q.history().kind = t.history == History::keep_all ? dds::KEEP_ALL_HISTORY_QOS : dds::KEEP_LAST_HISTORY_QOS;
+  q.history().depth = t.depth;
+  // Fast DDS defaults to 10 instances and 400 samples each: too few for a
+  // wind farm and for a 1000-sample history. Non-positive means unlimited.
+  q.resource_limits().max_instances = 0;
+  q.resource_limits().max_samples = 0;
+  q.resource_limits().max_samples_per_instance = t.history == History::keep_last ? t.depth : 0;
+  q.deadline().period = duration(t.deadline);
+  q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+  q.liveliness().lease_duration = duration(t.liveliness_lease);
+  q.liveliness().announcement_period =
+      t.liveliness_lease.count() > 0 ? duration(t.liveliness_lease / 4) : eprosima::fastrtps::c_TimeInfinite;
+  q.ownership().kind = t.ownership == Ownership::exclusive ? dds::EXCLUSIVE_OWNERSHIP_QOS : dds::SHARED_OWNERSHIP_QOS;
+}
+
+// Fast DDS falls back to its defaults (every interface, multicast) when the
+// profiles file does not parse. Parse it again to find out, and refuse.
+void require_profiles(dds::DomainParticipantFactory* factory) {
+  factory->load_profiles();
+  const char* file = std::getenv(config_variable(Vendor::fastdds));
+  if (file != nullptr && *file != '\0' &&
+      factory->load_XML_profiles_file(file) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    throw BusError(std::string("Fast DDS could not load the profiles in ") + config_variable(Vendor::fastdds) + "=" +
+                   file + " (its errors are printed above); not starting on Fast DDS's defaults");
+  }
+}
+
+// The DDS entities of one participant, shared with its endpoints so that
+// they may be destroyed in any order.
+class Session {
+ public:
+  explicit Session(const ParticipantConfig& config) {
+    auto* factory = dds::DomainParticipantFactory::get_instance();
+    require_profiles(factory);
+    dds::DomainParticipantQos qos = factory->get_default_participant_qos();
+    qos.name(config.name.empty() ? "windpitch" : config.name);
+    participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id), qos);
+    if (participant_ == nullptr) {
+      throw BusError("Fast DDS could not create a participant on domain " + std::to_string(config.domain_id) +
+                     " (check the profile in FASTRTPS_DEFAULT_PROFILES_FILE)");
+    }
+    publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+    subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+    if (publisher_ == nullptr || subscriber_ == nullptr) {
+      destroy();
+      throw BusError("Fast DDS could not create a publisher or subscriber");
+    }
+  }
+  ~Session() { destroy(); }
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  dds::Topic* topic(const TopicDescriptor& d) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (auto it = topics_.find(d.topic_name); it != topics_.end()) return it->second;
+    dds::TypeSupport type = d.fastdds->make_type_support();
+    // Cyclone 0.10 drops endpoints that announce Fast DDS type information.
+    type->auto_fill_type_information(false);
+    type->auto_fill_type_object(false);
+    if (participant_->find_type(d.type_name).empty() && type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+      throw BusError(std::string("Fast DDS could not register type ") + d.type_name);
+    }
+    dds::Topic* t = participant_->create_topic(d.topic_name, d.type_name, dds::TOPIC_QOS_DEFAULT);
+    if (t == nullptr) throw BusError(std::string("Fast DDS could not create topic ") + d.topic_name);
+    topics_.emplace(d.topic_name, t);
+    return t;
+  }
+
+  dds::Publisher* publisher() const { return publisher_; }
+  dds::Subscriber* subscriber() const { return subscriber_; }
+
+ private:
+  using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
+  void destroy() {
+    if (participant_ == nullptr) return;
+    participant_->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    participant_ = nullptr;
+  }
+
+  dds::DomainParticipant* participant_ = nullptr;
+  dds::Publisher* publisher_ = nullptr;
+  dds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+  std::map<std::string, dds::Topic*> topics_;
+};
+
+class FastddsWriter final : public RawWriter {
+ public:
+  FastddsWriter(std::shared_ptr<Session> session, const TopicDescriptor& d, const TopicQos& t,
+                const WriterOptions& options)
+      : session_(std::move(session)), hooks_(*d.fastdds), sample_(hooks_.new_vendor_sample()) {
+    dds::DataWriterQos q = session_->publisher()->get_default_datawriter_qos();
+    apply(t, q);
+    q.ownership_strength().value = static_cast<uint32_t>(options.ownership_strength);
+    writer_ = session_->publisher()->create_datawriter(session_->topic(d), q);
+    if (writer_ == nullptr) {
+      hooks_.delete_vendor_sample(sample_);
+      throw BusError(std::string("Fast DDS could not create a writer of ") + d.topic_name);
+    }
+  }
+  ~FastddsWriter() override {
+    session_->publisher()->delete_datawriter(writer_);
+    hooks_.delete_vendor_sample(sample_);
+  }
+
+  bool write(const void* sample) override {
+    hooks_.to_vendor(sample, sample_);
+    return writer_->write(sample_);
+  }
+
+  WriterStatus status() override {
+    WriterStatus s;
+    dds::PublicationMatchedStatus matched;
+    if (writer_->get_publication_matched_status(matched) == ReturnCode_t::RETCODE_OK) {
+      s.matched_readers = matched.current_count;
+    }
+    dds::OfferedDeadlineMissedStatus missed;
+    if (writer_->get_offered_deadline_missed_status(missed) == ReturnCode_t::RETCODE_OK) {
+      s.deadline_missed_total = static_cast<std::uint64_t>(missed.total_count);
+    }
+    return s;
+  }
+
+ private:
+  using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
+  std::shared_ptr<Session> session_;
+  const FastddsTypeHooks& hooks_;
+  void* sample_;
+  dds::DataWriter* writer_ = nullptr;
+};
+
+class FastddsReader final : public RawReader {
+ public:
+  FastddsReader(std::shared_ptr<Session> session, const TopicDescriptor& d, const TopicQos& t)
+      : session_(std::move(session)), hooks_(*d.fastdds), sample_(hooks_.new_vendor_sample()) {
+    dds::DataReaderQos q = session_->subscriber()->get_default_datareader_qos();
+    apply(t, q);
+    reader_ = session_->subscriber()->create_datareader(session_->topic(d), q);
+    if (reader_ == nullptr) {
+      hooks_.delete_vendor_sample(sample_);
+      throw BusError(std::string("Fast DDS could not create a reader of ") + d.topic_name);
+    }
+  }
+  ~FastddsReader() override {
+    session_->subscriber()->delete_datareader(reader_);
+    hooks_.delete_vendor_sample(sample_);
+  }
+
+  bool take(void* sample, SampleInfo* info) override {
+    dds::SampleInfo vendor_info;
+    while (reader_->take_next_sample(sample_, &vendor_info) == ReturnCode_t::RETCODE_OK) {
+      if (!vendor_info.valid_data) continue;  // an instance was disposed or lost its writers
+      hooks_.from_vendor(sample_, sample);
+      if (info != nullptr) info->source_timestamp_ns = vendor_info.source_timestamp.to_ns();
+      return true;
+    }
+    return false;
+  }
+
+  bool wait(std::chrono::nanoseconds timeout) override { return reader_->wait_for_unread_message(duration(timeout)); }
+
+  ReaderStatus status() override {
+    ReaderStatus s;
+    dds::SubscriptionMatchedStatus matched;
+    if (reader_->get_subscription_matched_status(matched) == ReturnCode_t::RETCODE_OK) {
+      s.matched_writers = matched.current_count;
+    }
+    dds::LivelinessChangedStatus liveliness;
+    if (reader_->get_liveliness_changed_status(liveliness) == ReturnCode_t::RETCODE_OK) {
+      s.alive_writers = liveliness.alive_count;
+    }
+    dds::RequestedDeadlineMissedStatus missed;
+    if (reader_->get_requested_deadline_missed_status(missed) == ReturnCode_t::RETCODE_OK) {
+      s.deadline_missed_total = static_cast<std::uint64_t>(missed.total_count);
+    }
+    dds::SampleLostStatus lost;
+    if (reader_->get_sample_lost_status(lost) == ReturnCode_t::RETCODE_OK) {
+      s.samples_lost_total = static_cast<std::uint64_t>(lost.total_count);
+    }
+    return s;
+  }
+
+ private:
+  using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
+  std::shared_ptr<Session> session_;
+  const FastddsTypeHooks& hooks_;
+  void* sample_;
+  dds::DataReader* reader_ = nullptr;
+};
+
+class FastddsParticipant final : public Participant {
+ public:
+  explicit FastddsParticipant(const ParticipantConfig& config)
+      : Participant(config), session_(std::make_shared<Session>(config)) {}
+
+  std::unique_ptr<RawWriter> create_raw_writer(const TopicDescriptor& topic, const TopicQos& qos,
+                                               const WriterOptions& options) override {
+    return std::make_unique<FastddsWriter>(session_, topic, qos, options);
+  }
+  std::unique_ptr<RawReader> create_raw_reader(const TopicDescriptor& topic, const TopicQos& qos) override {
+    return std::make_unique<FastddsReader>(session_, topic, qos);
+  }
+
+ private:
+  std::shared_ptr<Session> session_;
+};
+
+}  // namespace
+
+std::unique_ptr<Participant> make_fastdds_participant(const ParticipantConfig& config) {
+  return std::make_unique<FastddsParticipant>(config);
+}
+
+}  // namespace windpitch::bus::detail

@@ -1,0 +1,30 @@
+#include "bus_options.hpp"
+
+#include <cstdlib>
+
+namespace windpitch::services {
+
+void BusOptions::add_to(CLI::App& app) {
+  const char* env_vendor = std::getenv("WINDPITCH_DDS");
+  vendor_name = env_vendor && *env_vendor ? env_vendor : "fastdds";
+  app.add_option("--dds", vendor_name, "DDS implementation of this process: fastdds or cyclonedds")
+      ->envname("WINDPITCH_DDS")
+      ->check(CLI::IsMember({"fastdds", "cyclonedds"}))
+      ->capture_default_str();
+  app.add_option("--domain", domain_id, "DDS domain id (0 to 232)")
+      ->envname("WINDPITCH_DOMAIN")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+}
+
+bus::ParticipantConfig BusOptions::participant(const std::string& name) const {
+  bus::ParticipantConfig config;
+  const auto vendor = bus::parse_vendor(vendor_name);
+  if (!vendor) throw CLI::ValidationError("--dds", "unknown DDS vendor '" + vendor_name + "'");
+  config.vendor = *vendor;
+  config.domain_id = domain_id;
+  config.name = name;
+  return config;
+}
+
+}  // namespace windpitch::services

@@ -1,0 +1,22 @@
+#pragma once
+// The options every DDS subcommand shares: --dds and --domain, with the
+// environment (WINDPITCH_DDS, WINDPITCH_DOMAIN) as their defaults.
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "windpitch/bus/participant.hpp"
+
+namespace windpitch::services {
+
+struct BusOptions {
+  std::string vendor_name;
+  int domain_id = 0;
+
+  // Adds --dds and --domain to `app`, defaulting from the environment.
+  void add_to(CLI::App& app);
+  // The participant configuration; throws CLI::ValidationError on a bad vendor.
+  bus::ParticipantConfig participant(const std::string& name) const;
+};
+
+}  // namespace windpitch::services

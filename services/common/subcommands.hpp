@@ -1,0 +1,12 @@
+#pragma once
+// Each subcommand of `windpitch` adds itself to the command line here.
+
+#include <CLI/CLI.hpp>
+
+namespace windpitch::services {
+
+// Each sets `exit_code` when its command ends (0: success).
+void add_echo_command(CLI::App& app, int& exit_code);
+void add_topics_command(CLI::App& app, int& exit_code);
+
+}  // namespace windpitch::services

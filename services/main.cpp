@@ -1,0 +1,36 @@
+// windpitch: fault-tolerant wind turbine pitch control over DDS.
+// One executable, one subcommand per service or tool; every DDS subcommand is
+// its own participant, on the vendor chosen with --dds.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "common/shutdown.hpp"
+#include "common/subcommands.hpp"
+#include "windpitch/bus/participant.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "windpitch: fault-tolerant wind turbine pitch control (MNACC) as DDS services.\n"
+      "Each subcommand runs as its own DDS participant on Fast DDS or Cyclone DDS (--dds).\n"
+      "DDS traffic stays on loopback unless FASTRTPS_DEFAULT_PROFILES_FILE or CYCLONEDDS_URI say otherwise.",
+      "windpitch"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  windpitch::services::add_echo_command(app, exit_code);
+  windpitch::services::add_topics_command(app, exit_code);
+
+  windpitch::services::install_stop_handlers();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Error& e) {
+    return app.exit(e);
+  } catch (const windpitch::bus::BusError& e) {
+    std::cerr << "windpitch: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "windpitch: error: " << e.what() << "\n";
+    return 1;
+  }
+  return exit_code;
+}

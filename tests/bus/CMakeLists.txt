@@ -1,0 +1,8 @@
+add_executable(interop_peer interop_peer.cpp)
+target_link_libraries(interop_peer PRIVATE windpitch_services_common windpitch_test_common windpitch_warnings)
+
+add_executable(interop_test interop_test.cpp)
+target_compile_definitions(interop_test PRIVATE INTEROP_PEER_PATH="$<TARGET_FILE:interop_peer>")
+target_link_libraries(interop_test PRIVATE windpitch_bus windpitch_test_common GTest::gtest_main windpitch_warnings)
+add_dependencies(interop_test interop_peer)
+gtest_discover_tests(interop_test PROPERTIES LABELS "multiprocess;interop" TIMEOUT 60 DISCOVERY_TIMEOUT 30)
