@@ -9,3 +9,12 @@ target_include_directories(windpitch_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(windpitch_test_common PUBLIC windpitch_msg PRIVATE windpitch_warnings)
 
 add_subdirectory(bus)
+
+add_test(NAME docs_topics_table
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.sh $<TARGET_FILE:windpitch> ${PROJECT_SOURCE_DIR}/docs/topics.md)
+set_tests_properties(docs_topics_table PROPERTIES LABELS "unit")
+
+add_test(NAME idlgen_rejects_what_breaks_interop
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/idlgen_test.sh ${Python3_EXECUTABLE}
+                 ${PROJECT_SOURCE_DIR}/tools/idlgen/windpitch_idlgen.py ${PROJECT_SOURCE_DIR}/idl/windpitch.idl)
+set_tests_properties(idlgen_rejects_what_breaks_interop PROPERTIES LABELS "unit")

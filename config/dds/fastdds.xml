@@ -2,8 +2,11 @@
 <!-- windpitch default for Fast DDS 2.9: all traffic on loopback.
      Loaded through FASTRTPS_DEFAULT_PROFILES_FILE; windpitch sets that
      variable to this file unless you set it yourself.
-     - the builtin transports are off: only UDPv4 restricted to 127.0.0.1
-       and shared memory between processes of this host;
+     - the builtin transports are off: only UDPv4 restricted to 127.0.0.1,
+       with every locator given explicitly as 127.0.0.1. (Fast DDS's
+       shared-memory transport is left out: with a loopback-only UDP
+       whitelist, Fast DDS 2.9 then announces shared-memory locators only,
+       which Cyclone peers cannot use.)
      - no multicast: discovery goes by unicast to 127.0.0.1, to the ports of
        participant ids 0 to 31 (Cyclone peers use the same port formula);
      - data-sharing off, so every endpoint behaves the same whatever its
@@ -21,10 +24,6 @@
         </interfaceWhiteList>
         <maxInitialPeersRange>32</maxInitialPeersRange>
       </transport_descriptor>
-      <transport_descriptor>
-        <transport_id>windpitch_shm</transport_id>
-        <type>SHM</type>
-      </transport_descriptor>
     </transport_descriptors>
 
     <participant profile_name="windpitch_loopback" is_default_profile="true">
@@ -32,7 +31,6 @@
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
           <transport_id>windpitch_udp_loopback</transport_id>
-          <transport_id>windpitch_shm</transport_id>
         </userTransports>
         <builtin>
           <metatrafficUnicastLocatorList>
