@@ -27,12 +27,18 @@ target_compile_options(windpitch_warnings INTERFACE -Wall -Wextra -Wpedantic -Ws
 # Where the shipped config/ lives when running from the build tree.
 set(WINDPITCH_SOURCE_CONFIG_DIR "${PROJECT_SOURCE_DIR}/config")
 
+if(WINDPITCH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
 add_subdirectory(idl)   # the topics: one IDL, generated for both vendors
 add_subdirectory(bus)   # the vendor-neutral DDS layer
+add_subdirectory(plant) # the benchmark turbine: a pure library
 add_subdirectory(services)  # the `windpitch` executable and its subcommands
 
 if(WINDPITCH_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 

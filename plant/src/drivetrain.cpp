@@ -1,0 +1,50 @@
+#include "windpitch/plant/drivetrain.hpp"
+
+namespace windpitch::plant {
+
+DriveTrainRates drivetrain_rates(const DriveTrainParameters& p, double efficiency, const DriveTrainState& x,
+                                 double aerodynamic_torque_nm, double generator_torque_nm) {
+  const double n = p.gear_ratio, k = p.torsion_stiffness_nm_per_rad, b = p.torsion_damping_nm_s_per_rad;
+  const double wr = x.rotor_speed_rad_s, wg = x.generator_speed_rad_s, th = x.torsion_angle_rad;
+  DriveTrainRates r;
+  r.rotor_acceleration_rad_s2 =
+      (aerodynamic_torque_nm - k * th - (b + p.rotor_friction_nm_s_per_rad) * wr + b / n * wg) / p.rotor_inertia_kg_m2;
+  r.generator_acceleration_rad_s2 = (efficiency * k / n * th + efficiency * b / n * wr -
+                                     (efficiency * b / (n * n) + p.generator_friction_nm_s_per_rad) * wg -
+                                     generator_torque_nm) /
+                                    p.generator_inertia_kg_m2;
+  r.torsion_rate_rad_s = wr - wg / n;
+  return r;
+}
+
+DriveTrainEquilibrium drivetrain_equilibrium(const DriveTrainParameters& p, double efficiency,
+                                             double rotor_speed_rad_s, double generator_torque_nm) {
+  const double n = p.gear_ratio;
+  const double wg = n * rotor_speed_rad_s;
+  // Generator equation at rest with w_g = N w_r: eta K th / N = B_g w_g + T_g.
+  const double torsion = n * (p.generator_friction_nm_s_per_rad * wg + generator_torque_nm) /
+                         (efficiency * p.torsion_stiffness_nm_per_rad);
+  // Rotor equation at rest: T_a = K th + B_r w_r.
+  DriveTrainEquilibrium e;
+  e.state = {rotor_speed_rad_s, wg, torsion};
+  e.aerodynamic_torque_nm =
+      p.torsion_stiffness_nm_per_rad * torsion + p.rotor_friction_nm_s_per_rad * rotor_speed_rad_s;
+  return e;
+}
+
+double drivetrain_energy_j(const DriveTrainParameters& p, double efficiency, const DriveTrainState& x) {
+  return 0.5 * p.rotor_inertia_kg_m2 * x.rotor_speed_rad_s * x.rotor_speed_rad_s +
+         0.5 * p.generator_inertia_kg_m2 / efficiency * x.generator_speed_rad_s * x.generator_speed_rad_s +
+         0.5 * p.torsion_stiffness_nm_per_rad * x.torsion_angle_rad * x.torsion_angle_rad;
+}
+
+double drivetrain_power_balance_w(const DriveTrainParameters& p, double efficiency, const DriveTrainState& x,
+                                  double aerodynamic_torque_nm, double generator_torque_nm) {
+  const double wr = x.rotor_speed_rad_s, wg = x.generator_speed_rad_s;
+  const double slip = wr - wg / p.gear_ratio;
+  return aerodynamic_torque_nm * wr - generator_torque_nm * wg / efficiency -
+         p.torsion_damping_nm_s_per_rad * slip * slip - p.rotor_friction_nm_s_per_rad * wr * wr -
+         p.generator_friction_nm_s_per_rad / efficiency * wg * wg;
+}
+
+}  // namespace windpitch::plant

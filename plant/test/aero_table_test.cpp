@@ -1,0 +1,59 @@
+#include "windpitch/plant/aero_table.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+namespace {
+
+using windpitch::plant::AeroTable;
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+AeroTable small_table() {
+  // C_q = lambda + 10 * pitch_deg on a 2 x 2 grid: bilinear is exact for it.
+  return AeroTable({1.0, 3.0}, {0.0, 10.0 * kDeg}, {1.0, 101.0, 3.0, 103.0});
+}
+
+TEST(AeroTable, IsExactOnTheGridAndBilinearBetween) {
+  const AeroTable t = small_table();
+  EXPECT_DOUBLE_EQ(t.coefficient(1.0, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(t.coefficient(3.0, 10.0 * kDeg), 103.0);
+  EXPECT_NEAR(t.coefficient(2.0, 5.0 * kDeg), 52.0, 1e-12);
+}
+
+TEST(AeroTable, ExtrapolatesLinearlyOutsideTheGrid) {
+  const AeroTable t = small_table();
+  EXPECT_NEAR(t.coefficient(5.0, 0.0), 5.0, 1e-12);
+  EXPECT_NEAR(t.coefficient(1.0, -2.0 * kDeg), -19.0, 1e-12);
+  EXPECT_NEAR(t.coefficient(0.0, 20.0 * kDeg), 200.0, 1e-12);
+}
+
+TEST(AeroTable, TheBenchmarkTableLoadsWithItsGrid) {
+  const AeroTable t = AeroTable::load_csv(WINDPITCH_CQ_TABLE);
+  ASSERT_EQ(t.tip_speed_ratios().size(), 25u);
+  ASSERT_EQ(t.pitches_rad().size(), 33u);
+  EXPECT_DOUBLE_EQ(t.tip_speed_ratios().front(), 1.0);
+  EXPECT_NEAR(t.pitches_rad().back(), 95.0 * kDeg, 1e-12);
+  // C_p = lambda C_q peaks at lambda 8, beta 0, where the published C_p table
+  // says 0.4554 (benchmark.md). The published C_q table gives 8 x 0.0567 =
+  // 0.4536 there: the two tables differ by 0.4 %, more than their rounding.
+  EXPECT_DOUBLE_EQ(t.coefficient(8.0, 0.0), 0.0567);
+  EXPECT_NEAR(8.0 * t.coefficient(8.0, 0.0) / 0.4554, 1.0, 0.005);
+}
+
+TEST(AeroTable, ABadFileIsRefusedWithFileAndLine) {
+  const std::string path = ::testing::TempDir() + "/bad_cq.csv";
+  std::ofstream(path) << "# comment\nlambda\\beta_deg,0,10\n1.0,0.1,0.2\n2.0,0.1,oops\n";
+  try {
+    AeroTable::load_csv(path);
+    FAIL() << "accepted a table with a non-number";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad_cq.csv:4"), std::string::npos) << e.what();
+  }
+  std::ofstream(path) << "lambda\\beta_deg,0,10\n1.0,0.1\n";
+  EXPECT_THROW(AeroTable::load_csv(path), std::runtime_error);
+  EXPECT_THROW(AeroTable::load_csv(path + ".missing"), std::runtime_error);
+}
+
+}  // namespace
