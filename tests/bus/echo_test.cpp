@@ -8,13 +8,10 @@
 #include <tuple>
 
 #include "../common/child_process.hpp"
+#include "../common/vendor_print.hpp"
 #include "../common/distinct_sample.hpp"
 #include "common/sample_json.hpp"
 #include "windpitch/bus/vendor.hpp"
-
-namespace windpitch::bus {
-void PrintTo(Vendor vendor, std::ostream* os) { *os << to_string(vendor); }
-}  // namespace windpitch::bus
 
 namespace {
 

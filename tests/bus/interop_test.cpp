@@ -13,12 +13,8 @@
 #include <vector>
 
 #include "../common/child_process.hpp"
+#include "../common/vendor_print.hpp"
 #include "windpitch/bus/participant.hpp"
-
-namespace windpitch::bus {
-// gtest prints parameters with this.
-void PrintTo(Vendor vendor, std::ostream* os) { *os << to_string(vendor); }
-}  // namespace windpitch::bus
 
 namespace {
 

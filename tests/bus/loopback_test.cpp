@@ -9,11 +9,8 @@
 #include <string>
 
 #include "../common/child_process.hpp"
+#include "../common/vendor_print.hpp"
 #include "windpitch/bus/vendor.hpp"
-
-namespace windpitch::bus {
-void PrintTo(Vendor vendor, std::ostream* os) { *os << to_string(vendor); }
-}  // namespace windpitch::bus
 
 namespace {
 

@@ -125,28 +125,37 @@ class Session {
   std::map<std::string, dds::Topic*> topics_;
 };
 
+// The fastddsgen sample an endpoint converts through, made once with it.
+class VendorSample {
+ public:
+  explicit VendorSample(const FastddsTypeHooks& hooks) : hooks_(hooks), sample_(hooks.new_vendor_sample()) {}
+  ~VendorSample() { hooks_.delete_vendor_sample(sample_); }
+  VendorSample(const VendorSample&) = delete;
+  VendorSample& operator=(const VendorSample&) = delete;
+  void* get() const { return sample_; }
+  const FastddsTypeHooks& hooks() const { return hooks_; }
+
+ private:
+  const FastddsTypeHooks& hooks_;
+  void* sample_;
+};
+
 class FastddsWriter final : public RawWriter {
  public:
   FastddsWriter(std::shared_ptr<Session> session, const TopicDescriptor& d, const TopicQos& t,
                 const WriterOptions& options)
-      : session_(std::move(session)), hooks_(*d.fastdds), sample_(hooks_.new_vendor_sample()) {
+      : session_(std::move(session)), sample_(*d.fastdds) {
     dds::DataWriterQos q = session_->publisher()->get_default_datawriter_qos();
     apply(t, q);
     q.ownership_strength().value = static_cast<uint32_t>(options.ownership_strength);
     writer_ = session_->publisher()->create_datawriter(session_->topic(d), q);
-    if (writer_ == nullptr) {
-      hooks_.delete_vendor_sample(sample_);
-      throw BusError(std::string("Fast DDS could not create a writer of ") + d.topic_name);
-    }
+    if (writer_ == nullptr) throw BusError(std::string("Fast DDS could not create a writer of ") + d.topic_name);
   }
-  ~FastddsWriter() override {
-    session_->publisher()->delete_datawriter(writer_);
-    hooks_.delete_vendor_sample(sample_);
-  }
+  ~FastddsWriter() override { session_->publisher()->delete_datawriter(writer_); }
 
   bool write(const void* sample) override {
-    hooks_.to_vendor(sample, sample_);
-    return writer_->write(sample_);
+    sample_.hooks().to_vendor(sample, sample_.get());
+    return writer_->write(sample_.get());
   }
 
   WriterStatus status() override {
@@ -165,33 +174,26 @@ class FastddsWriter final : public RawWriter {
  private:
   using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
   std::shared_ptr<Session> session_;
-  const FastddsTypeHooks& hooks_;
-  void* sample_;
+  VendorSample sample_;
   dds::DataWriter* writer_ = nullptr;
 };
 
 class FastddsReader final : public RawReader {
  public:
   FastddsReader(std::shared_ptr<Session> session, const TopicDescriptor& d, const TopicQos& t)
-      : session_(std::move(session)), hooks_(*d.fastdds), sample_(hooks_.new_vendor_sample()) {
+      : session_(std::move(session)), sample_(*d.fastdds) {
     dds::DataReaderQos q = session_->subscriber()->get_default_datareader_qos();
     apply(t, q);
     reader_ = session_->subscriber()->create_datareader(session_->topic(d), q);
-    if (reader_ == nullptr) {
-      hooks_.delete_vendor_sample(sample_);
-      throw BusError(std::string("Fast DDS could not create a reader of ") + d.topic_name);
-    }
+    if (reader_ == nullptr) throw BusError(std::string("Fast DDS could not create a reader of ") + d.topic_name);
   }
-  ~FastddsReader() override {
-    session_->subscriber()->delete_datareader(reader_);
-    hooks_.delete_vendor_sample(sample_);
-  }
+  ~FastddsReader() override { session_->subscriber()->delete_datareader(reader_); }
 
   bool take(void* sample, SampleInfo* info) override {
     dds::SampleInfo vendor_info;
-    while (reader_->take_next_sample(sample_, &vendor_info) == ReturnCode_t::RETCODE_OK) {
+    while (reader_->take_next_sample(sample_.get(), &vendor_info) == ReturnCode_t::RETCODE_OK) {
       if (!vendor_info.valid_data) continue;  // an instance was disposed or lost its writers
-      hooks_.from_vendor(sample_, sample);
+      sample_.hooks().from_vendor(sample_.get(), sample);
       if (info != nullptr) info->source_timestamp_ns = vendor_info.source_timestamp.to_ns();
       return true;
     }
@@ -224,8 +226,7 @@ class FastddsReader final : public RawReader {
  private:
   using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
   std::shared_ptr<Session> session_;
-  const FastddsTypeHooks& hooks_;
-  void* sample_;
+  VendorSample sample_;
   dds::DataReader* reader_ = nullptr;
 };
 
