@@ -1,12 +1,19 @@
 # The benchmark turbine as a pure library: no DDS, no I/O in the step.
 add_library(windpitch_plant STATIC
   src/aero_table.cpp
-  src/drivetrain.cpp)
+  src/command_guard.cpp
+  src/drivetrain.cpp
+  src/faults.cpp
+  src/pitch_actuator.cpp
+  src/sensors.cpp
+  src/turbine.cpp
+  src/wind.cpp)
 target_include_directories(windpitch_plant PUBLIC include)
 target_link_libraries(windpitch_plant PRIVATE windpitch_warnings)
 
 if(WINDPITCH_BUILD_TESTS)
-  add_executable(plant_test test/aero_table_test.cpp test/drivetrain_test.cpp)
+  add_executable(plant_test test/aero_table_test.cpp test/drivetrain_test.cpp test/pitch_actuator_test.cpp
+                            test/wind_test.cpp test/faults_test.cpp)
   target_compile_definitions(plant_test PRIVATE WINDPITCH_CQ_TABLE="${PROJECT_SOURCE_DIR}/config/turbine/cq_table.csv")
   target_link_libraries(plant_test PRIVATE windpitch_plant GTest::gtest_main windpitch_warnings)
   gtest_discover_tests(plant_test PROPERTIES LABELS "unit")

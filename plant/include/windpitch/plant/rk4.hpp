@@ -38,3 +38,19 @@ State<N> rk4_step(const State<N>& x, double h, Derivative&& f) {
 }
 
 }  // namespace windpitch::plant
+
+namespace windpitch::plant {
+
+// One step of dx/dt = f(t, x) from time t over h [s].
+template <std::size_t N, class Derivative>
+State<N> rk4_step(const State<N>& x, double t, double h, Derivative&& f) {
+  const State<N> k1 = f(t, x);
+  const State<N> k2 = f(t + h / 2, add_scaled(x, h / 2, k1));
+  const State<N> k3 = f(t + h / 2, add_scaled(x, h / 2, k2));
+  const State<N> k4 = f(t + h, add_scaled(x, h, k3));
+  State<N> out;
+  for (std::size_t i = 0; i < N; ++i) out[i] = x[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+  return out;
+}
+
+}  // namespace windpitch::plant

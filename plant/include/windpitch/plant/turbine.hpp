@@ -1,0 +1,86 @@
+#pragma once
+// The benchmark turbine: drive train, generator/converter, three pitch
+// actuators, per-blade aerodynamics and wind, faults. step() advances one
+// sample period with the pitch reference held (zero-order hold), in
+// `substeps` RK4 steps (rk4.hpp says why). No allocation, no I/O in step().
+
+#include <array>
+#include <memory>
+
+#include "windpitch/plant/aero_table.hpp"
+#include "windpitch/plant/drivetrain.hpp"
+#include "windpitch/plant/faults.hpp"
+#include "windpitch/plant/parameters.hpp"
+#include "windpitch/plant/pitch_actuator.hpp"
+#include "windpitch/plant/wind.hpp"
+
+namespace windpitch::plant {
+
+enum class GeneratorTorqueMode : std::uint8_t {
+  constant_nominal,  // T_g,ref = T_g,N: the paper's full-load operation
+  constant_power,    // T_g,ref = P_r / (eta_g omega_g): the benchmark's own controller
+};
+
+struct TurbineConfig {
+  DriveTrainParameters drivetrain;
+  RotorParameters rotor;
+  GeneratorParameters generator;
+  PitchActuatorParameters actuator;
+  RotorWindParameters wind_geometry;
+  GeneratorTorqueMode torque_mode = GeneratorTorqueMode::constant_nominal;
+  double sample_time_s = 0.01;
+  int substeps = 10;  // 1 ms RK4 steps
+};
+
+// The paper's x(0) = [omega_r, omega_g, beta, T_g] (Section 8.1).
+struct InitialCondition {
+  double rotor_speed_rad_s = 1.7355;
+  double generator_speed_rad_s = 164.87;
+  double pitch_rad = 3.0 * 0.017453292519943295;
+  double generator_torque_nm = 32107.0;
+};
+
+struct TurbineTruth {
+  double time_s = 0;
+  DriveTrainState drivetrain;
+  double rotor_acceleration_rad_s2 = 0;
+  double azimuth_rad = 0;
+  std::array<ActuatorState, 3> blades{};
+  std::array<double, 3> pitch_reference_rad{};  // the reference of the last step
+  double generator_torque_nm = 0;
+  double aerodynamic_torque_nm = 0;
+  double electrical_power_w = 0;
+  double hub_wind_m_s = 0;
+  std::array<double, 3> blade_wind_m_s{};
+  FaultState faults;
+};
+
+class Turbine {
+ public:
+  Turbine(TurbineConfig config, std::shared_ptr<const AeroTable> aero, std::shared_ptr<const WindSeries> wind,
+          FaultSchedule faults, const InitialCondition& initial);
+
+  void step(const std::array<double, 3>& pitch_reference_rad);
+
+  const TurbineTruth& truth() const { return truth_; }
+  const TurbineConfig& config() const { return config_; }
+  FaultSchedule& faults() { return faults_; }
+
+ private:
+  static constexpr std::size_t kStates = 11;  // w_r, w_g, th, T_g, psi, (beta, beta') x 3
+  using Vector = State<kStates>;
+  Vector derivative(double time_s, const Vector& x, const std::array<double, 3>& reference,
+                    const std::array<ActuatorDynamics, 3>& dynamics, double torque_reference_nm) const;
+  double aerodynamic_torque(const Vector& x, double hub_wind_m_s, std::array<double, 3>* blade_wind) const;
+  void update_truth(const std::array<double, 3>& reference);
+
+  TurbineConfig config_;
+  std::shared_ptr<const AeroTable> aero_;
+  std::shared_ptr<const WindSeries> wind_;
+  FaultSchedule faults_;
+  FaultState active_;
+  Vector x_{};
+  TurbineTruth truth_;
+};
+
+}  // namespace windpitch::plant

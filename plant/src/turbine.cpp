@@ -1,0 +1,109 @@
+#include "windpitch/plant/turbine.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace windpitch::plant {
+namespace {
+
+constexpr double kTwoPi = 6.28318530717958647692;
+enum Index : std::size_t { kWr, kWg, kTh, kTg, kPsi, kBeta0 };  // blade i: kBeta0 + 2i (pitch), + 1 (rate)
+
+}  // namespace
+
+Turbine::Turbine(TurbineConfig config, std::shared_ptr<const AeroTable> aero, std::shared_ptr<const WindSeries> wind,
+                 FaultSchedule faults, const InitialCondition& initial)
+    : config_(config), aero_(std::move(aero)), wind_(std::move(wind)), faults_(std::move(faults)) {
+  if (!aero_ || !wind_) throw std::invalid_argument("the turbine needs an aerodynamic table and a wind series");
+  if (!(config_.sample_time_s > 0) || config_.substeps < 1) {
+    throw std::invalid_argument("the sample time must be positive and there must be at least one sub-step");
+  }
+  const DriveTrainParameters& d = config_.drivetrain;
+  x_[kWr] = initial.rotor_speed_rad_s;
+  x_[kWg] = initial.generator_speed_rad_s;
+  // Start with the shaft twisted as it would be at rest under the initial
+  // generator torque, so that no spurious torsional transient rings.
+  x_[kTh] = d.gear_ratio * (d.generator_friction_nm_s_per_rad * initial.generator_speed_rad_s +
+                            initial.generator_torque_nm) /
+            (d.efficiency * d.torsion_stiffness_nm_per_rad);
+  x_[kTg] = initial.generator_torque_nm;
+  for (int i = 0; i < 3; ++i) x_[kBeta0 + 2 * i] = initial.pitch_rad;
+  active_ = faults_.at(0.0, d.efficiency);
+  update_truth({initial.pitch_rad, initial.pitch_rad, initial.pitch_rad});
+}
+
+double Turbine::aerodynamic_torque(const Vector& x, double hub_wind_m_s, std::array<double, 3>* blade_wind) const {
+  const RotorParameters& r = config_.rotor;
+  double torque = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double v = blade_wind_m_s(config_.wind_geometry, hub_wind_m_s, x[kPsi] + i * kTwoPi / 3);
+    if (blade_wind != nullptr) (*blade_wind)[i] = v;
+    torque += blade_torque_nm(*aero_, r.air_density_kg_m3, r.radius_m, r.blade_count, x[kWr], v, x[kBeta0 + 2 * i]);
+  }
+  return active_.aero_torque_scale * torque;  // BAPC scales C_q, hence C_p
+}
+
+Turbine::Vector Turbine::derivative(double time_s, const Vector& x, const std::array<double, 3>& reference,
+                                    const std::array<ActuatorDynamics, 3>& dynamics,
+                                    double torque_reference_nm) const {
+  const double ta = aerodynamic_torque(x, wind_->at(time_s), nullptr);
+  const auto r = drivetrain_rates(config_.drivetrain, active_.drivetrain_efficiency, {x[kWr], x[kWg], x[kTh]}, ta,
+                                  x[kTg]);
+  Vector dx{};
+  dx[kWr] = r.rotor_acceleration_rad_s2;
+  dx[kWg] = r.generator_acceleration_rad_s2;
+  dx[kTh] = r.torsion_rate_rad_s;
+  dx[kTg] = config_.generator.bandwidth_rad_s * (torque_reference_nm - x[kTg]);
+  dx[kPsi] = x[kWr];
+  for (int i = 0; i < 3; ++i) {
+    const ActuatorState blade{x[kBeta0 + 2 * i], x[kBeta0 + 2 * i + 1]};
+    const auto db = actuator_derivative(dynamics[i], active_.actuator[i], blade, reference[i]);
+    dx[kBeta0 + 2 * i] = db[0];
+    dx[kBeta0 + 2 * i + 1] = db[1];
+  }
+  return dx;
+}
+
+void Turbine::step(const std::array<double, 3>& reference) {
+  const double t0 = truth_.time_s;
+  active_ = faults_.at(t0, config_.drivetrain.efficiency);
+  std::array<ActuatorDynamics, 3> dynamics;
+  for (int i = 0; i < 3; ++i) dynamics[i] = actuator_dynamics(config_.actuator, active_.actuator[i]);
+  const GeneratorParameters& g = config_.generator;
+  const double torque_reference = config_.torque_mode == GeneratorTorqueMode::constant_nominal
+                                      ? nominal_generator_torque_nm(g)
+                                      : g.rated_power_w / (g.efficiency * std::max(x_[kWg], 1.0));
+  const double h = config_.sample_time_s / config_.substeps;
+  for (int k = 0; k < config_.substeps; ++k) {
+    const double t = t0 + k * h;
+    x_ = rk4_step(x_, t, h, [&](double tt, const Vector& x) {
+      return derivative(tt, x, reference, dynamics, torque_reference);
+    });
+    for (int i = 0; i < 3; ++i) {
+      const ActuatorState held = apply_limits(config_.actuator, {x_[kBeta0 + 2 * i], x_[kBeta0 + 2 * i + 1]});
+      x_[kBeta0 + 2 * i] = held.pitch_rad;
+      x_[kBeta0 + 2 * i + 1] = held.rate_rad_s;
+    }
+    x_[kPsi] = std::fmod(x_[kPsi], kTwoPi);
+  }
+  truth_.time_s = t0 + config_.sample_time_s;
+  update_truth(reference);
+}
+
+void Turbine::update_truth(const std::array<double, 3>& reference) {
+  TurbineTruth& t = truth_;
+  t.drivetrain = {x_[kWr], x_[kWg], x_[kTh]};
+  t.azimuth_rad = x_[kPsi];
+  for (int i = 0; i < 3; ++i) t.blades[i] = {x_[kBeta0 + 2 * i], x_[kBeta0 + 2 * i + 1]};
+  t.pitch_reference_rad = reference;
+  t.generator_torque_nm = x_[kTg];
+  t.hub_wind_m_s = wind_->at(t.time_s);
+  t.aerodynamic_torque_nm = aerodynamic_torque(x_, t.hub_wind_m_s, &t.blade_wind_m_s);
+  t.rotor_acceleration_rad_s2 = drivetrain_rates(config_.drivetrain, active_.drivetrain_efficiency, t.drivetrain,
+                                                 t.aerodynamic_torque_nm, t.generator_torque_nm)
+                                    .rotor_acceleration_rad_s2;
+  t.electrical_power_w = config_.generator.efficiency * t.drivetrain.generator_speed_rad_s * t.generator_torque_nm;
+  t.faults = active_;
+}
+
+}  // namespace windpitch::plant
