@@ -13,7 +13,7 @@ target_link_libraries(windpitch_plant PRIVATE windpitch_warnings)
 
 if(WINDPITCH_BUILD_TESTS)
   add_executable(plant_test test/aero_table_test.cpp test/drivetrain_test.cpp test/pitch_actuator_test.cpp
-                            test/wind_test.cpp test/faults_test.cpp)
+                            test/wind_test.cpp test/faults_test.cpp test/turbine_test.cpp)
   target_compile_definitions(plant_test PRIVATE WINDPITCH_CQ_TABLE="${PROJECT_SOURCE_DIR}/config/turbine/cq_table.csv")
   target_link_libraries(plant_test PRIVATE windpitch_plant GTest::gtest_main windpitch_warnings)
   gtest_discover_tests(plant_test PROPERTIES LABELS "unit")
