@@ -17,6 +17,7 @@ find_package(fastrtps 2.9 REQUIRED)
 find_package(CycloneDDS 0.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
 # Warnings for windpitch's own code (generated code gets the vendors' defaults).

@@ -5,16 +5,21 @@ add_library(windpitch_plant STATIC
   src/drivetrain.cpp
   src/faults.cpp
   src/pitch_actuator.cpp
+  src/plant_runtime.cpp
   src/sensors.cpp
+  src/setup.cpp
   src/turbine.cpp
-  src/wind.cpp)
+  src/wind.cpp
+  src/yaml_reader.cpp)
 target_include_directories(windpitch_plant PUBLIC include)
-target_link_libraries(windpitch_plant PRIVATE windpitch_warnings)
+target_link_libraries(windpitch_plant PUBLIC yaml-cpp PRIVATE windpitch_warnings)
 
 if(WINDPITCH_BUILD_TESTS)
   add_executable(plant_test test/aero_table_test.cpp test/drivetrain_test.cpp test/pitch_actuator_test.cpp
-                            test/wind_test.cpp test/faults_test.cpp test/turbine_test.cpp)
-  target_compile_definitions(plant_test PRIVATE WINDPITCH_CQ_TABLE="${PROJECT_SOURCE_DIR}/config/turbine/cq_table.csv")
+                            test/wind_test.cpp test/faults_test.cpp test/turbine_test.cpp
+                            test/setup_test.cpp)
+  target_compile_definitions(plant_test PRIVATE WINDPITCH_CQ_TABLE="${PROJECT_SOURCE_DIR}/config/turbine/cq_table.csv"
+                                               WINDPITCH_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   target_link_libraries(plant_test PRIVATE windpitch_plant GTest::gtest_main windpitch_warnings)
   gtest_discover_tests(plant_test PROPERTIES LABELS "unit")
 endif()

@@ -1,0 +1,71 @@
+#pragma once
+// A plant's whole set-up, from two YAML files:
+//   config/turbine/*.yaml   the turbine (benchmark.md's parameters, the aero
+//                           table, actuator limits, the allowed reference range,
+//                           the sample time, the plant's supervision timings)
+//   config/scenarios/*.yaml a run: duration, initial condition, wind, noise
+//                           set and seed, faults (and the turbine file it uses)
+// Both are validated as a whole at load, each problem reported with file and key.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "windpitch/plant/aero_table.hpp"
+#include "windpitch/plant/command_guard.hpp"
+#include "windpitch/plant/faults.hpp"
+#include "windpitch/plant/sensors.hpp"
+#include "windpitch/plant/turbine.hpp"
+#include "windpitch/plant/wind.hpp"
+
+namespace windpitch::plant {
+
+// What the plant does when commands stop coming (counted in samples, so the
+// same in real time and in lockstep).
+struct SupervisionSettings {
+  double hold_after_s = 0.02;         // no fresh command this long: hold the last one
+  double feather_after_s = 1.0;       // this long: ramp the pitch towards feather
+  double feather_rate_rad_s = 5.0 * 0.017453292519943295;  // ramp rate
+  double feather_pitch_rad = 90.0 * 0.017453292519943295;
+  double resume_after_s = 0.1;        // fresh commands this long end the safe mode
+};
+
+struct TurbineSetup {
+  std::string file;
+  TurbineConfig turbine;
+  ReferenceLimits reference_limits;
+  SensorParameters sensors;
+  SupervisionSettings supervision;
+  std::shared_ptr<const AeroTable> aero;
+};
+
+struct WindSetup {
+  enum class Kind { constant, turbulent, csv } kind = Kind::constant;
+  double constant_m_s = 17.84;
+  TurbulenceSettings turbulence;
+  std::string csv_file;
+  bool rescale = false;  // set the mean and standard deviation over the run exactly
+  double rescale_mean_m_s = 0, rescale_std_m_s = 0;
+};
+
+struct Scenario {
+  std::string file;
+  std::string name;
+  std::string description;
+  double duration_s = 1000;
+  InitialCondition initial;
+  WindSetup wind;
+  int noise_set = 1;
+  std::uint64_t noise_seed = 1;
+  std::vector<Fault> faults;
+  TurbineSetup turbine;
+};
+
+// Throws config::ConfigError naming the file, the key and what is wrong.
+TurbineSetup load_turbine(const std::string& path);
+Scenario load_scenario(const std::string& path);
+
+// The scenario's wind over its whole duration, sampled every dt [s].
+std::shared_ptr<const WindSeries> make_wind(const Scenario& scenario, double sample_time_s);
+
+}  // namespace windpitch::plant

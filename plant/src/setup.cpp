@@ -1,0 +1,241 @@
+#include "windpitch/plant/setup.hpp"
+
+#include "windpitch/config/yaml_reader.hpp"
+
+namespace windpitch::plant {
+namespace {
+
+using config::at_least;
+using config::between;
+using config::positive;
+using config::YamlMap;
+
+constexpr double kRadPerDeg = 0.017453292519943295;
+
+ActuatorCondition read_condition(const YamlMap& m) {
+  ActuatorCondition c{m.number("natural_frequency_rad_s", positive()), m.number("damping_ratio", positive())};
+  m.finish();
+  return c;
+}
+
+void read_turbine_body(const YamlMap& top, TurbineSetup& s) {
+  TurbineConfig& t = s.turbine;
+  {
+    const YamlMap m = top.map("rotor");
+    t.rotor.radius_m = m.number("radius_m", positive());
+    t.rotor.air_density_kg_m3 = m.number("air_density_kg_m3", positive());
+    t.wind_geometry.rotor_radius_m = t.rotor.radius_m;
+    t.wind_geometry.hub_height_m = m.number("hub_height_m", positive());
+    m.finish();
+  }
+  {
+    const YamlMap m = top.map("drivetrain");
+    DriveTrainParameters& d = t.drivetrain;
+    d.rotor_inertia_kg_m2 = m.number("rotor_inertia_kg_m2", positive());
+    d.generator_inertia_kg_m2 = m.number("generator_inertia_kg_m2", positive());
+    d.torsion_stiffness_nm_per_rad = m.number("torsion_stiffness_nm_per_rad", positive());
+    d.torsion_damping_nm_s_per_rad = m.number("torsion_damping_nm_s_per_rad", at_least(0));
+    d.rotor_friction_nm_s_per_rad = m.number("rotor_friction_nm_s_per_rad", at_least(0));
+    d.generator_friction_nm_s_per_rad = m.number("generator_friction_nm_s_per_rad", at_least(0));
+    d.gear_ratio = m.number("gear_ratio", positive());
+    d.efficiency = m.number("efficiency", {0.0, 1.0, true});
+    m.finish();
+  }
+  {
+    const YamlMap m = top.map("generator");
+    GeneratorParameters& g = t.generator;
+    g.bandwidth_rad_s = m.number("bandwidth_rad_s", positive());
+    g.efficiency = m.number("efficiency", {0.0, 1.0, true});
+    g.rated_power_w = m.number("rated_power_w", positive());
+    g.nominal_speed_rad_s = m.number("nominal_speed_rad_s", positive());
+    t.torque_mode = m.choice_or("torque_mode", "constant_nominal", {"constant_nominal", "constant_power"}) ==
+                            "constant_power"
+                        ? GeneratorTorqueMode::constant_power
+                        : GeneratorTorqueMode::constant_nominal;
+    s.sensors.generator_efficiency = g.efficiency;
+    m.finish();
+  }
+  {
+    const YamlMap m = top.map("pitch_actuator");
+    PitchActuatorParameters& a = t.actuator;
+    a.normal = read_condition(m.map("normal"));
+    a.hydraulic_leak = read_condition(m.map("hydraulic_leak"));
+    a.high_air_content = read_condition(m.map("high_air_content"));
+    a.min_pitch_rad = m.number("min_pitch_deg", between(-90, 90)) * kRadPerDeg;
+    a.max_pitch_rad = m.number("max_pitch_deg", between(-90, 90)) * kRadPerDeg;
+    if (a.max_pitch_rad <= a.min_pitch_rad) m.fail("max_pitch_deg", "must be above min_pitch_deg");
+    a.max_rate_rad_s = m.number("max_rate_deg_s", at_least(0)) * kRadPerDeg;
+    m.finish();
+  }
+  {
+    const YamlMap m = top.map("pitch_reference");
+    s.reference_limits.min_rad = m.number("min_deg", between(-180, 180)) * kRadPerDeg;
+    s.reference_limits.max_rad = m.number("max_deg", between(-180, 180)) * kRadPerDeg;
+    if (s.reference_limits.max_rad <= s.reference_limits.min_rad) m.fail("max_deg", "must be above min_deg");
+    m.finish();
+  }
+  {
+    const YamlMap m = top.map("wind_field");
+    RotorWindParameters& w = t.wind_geometry;
+    w.shear = m.boolean_or("shear", true);
+    w.shear_exponent = m.number("shear_exponent", between(0, 1));
+    w.tower_shadow = m.boolean_or("tower_shadow", true);
+    w.tower_radius_m = m.number("tower_radius_m", positive());
+    w.tower_distance_m = m.number("tower_distance_m", positive());
+    w.blade_root_radius_m = m.number("blade_root_radius_m", at_least(0));
+    m.finish();
+  }
+  {
+    const YamlMap m = top.map("sensors");
+    s.sensors.anemometer_offset_m_s = m.number("anemometer_offset_m_s");
+    s.sensors.noise.wind_m_s = m.number_or("anemometer_noise_m_s", 0.0, at_least(0));
+    m.finish();
+  }
+  {
+    const YamlMap m = top.map("simulation");
+    t.sample_time_s = m.number("sample_time_s", {0.0, 1.0, true});
+    t.substeps = static_cast<int>(m.integer("substeps", between(1, 1000)));
+    m.finish();
+  }
+  {
+    const YamlMap m = top.map("supervision");
+    SupervisionSettings& v = s.supervision;
+    v.hold_after_s = m.number("hold_after_s", positive());
+    v.feather_after_s = m.number("feather_after_s", positive());
+    if (v.feather_after_s < v.hold_after_s) m.fail("feather_after_s", "must not be below hold_after_s");
+    v.feather_rate_rad_s = m.number("feather_rate_deg_s", positive()) * kRadPerDeg;
+    v.feather_pitch_rad = m.number("feather_pitch_deg", between(-90, 90)) * kRadPerDeg;
+    v.resume_after_s = m.number("resume_after_s", positive());
+    m.finish();
+  }
+  const std::string table = top.resolve_path(top.text("aero_table"));
+  try {
+    s.aero = std::make_shared<const AeroTable>(AeroTable::load_csv(table));
+  } catch (const std::runtime_error& e) {
+    top.fail("aero_table", e.what());
+  }
+}
+
+Fault read_fault(const YamlMap& m) {
+  Fault f;
+  const std::string kind = m.choice("kind", {"pitch_bias", "pitch_effectiveness", "pitch_dynamics",
+                                            "blade_aero_profile", "drivetrain_efficiency"});
+  f.start_s = m.number("start_s", at_least(0));
+  f.end_s = m.number_or("end_s", std::numeric_limits<double>::infinity(), at_least(f.start_s));
+  f.blade_mask = static_cast<std::uint32_t>(m.integer_or("blade_mask", 0, between(0, 7)));
+  if (kind == "pitch_bias") {
+    f.kind = FaultKind::pitch_bias;
+    f.value = m.number("bias_deg", between(-90, 90)) * kRadPerDeg;
+  } else if (kind == "pitch_effectiveness") {
+    f.kind = FaultKind::pitch_effectiveness;
+    f.value = m.number("effectiveness", {0.0, 1.0, true});
+  } else if (kind == "pitch_dynamics") {
+    f.kind = FaultKind::pitch_dynamics;
+    f.value = m.number("alpha_f1", between(0, 1));
+    f.value2 = m.number("alpha_f2", between(0, 1));
+  } else if (kind == "blade_aero_profile") {
+    f.kind = FaultKind::blade_aero_profile;
+    f.value = m.number("aero_torque_scale", {0.0, 1.0, true});
+  } else {
+    f.kind = FaultKind::drivetrain_efficiency;
+    f.value = m.number("efficiency", {0.0, 1.0, true});
+  }
+  m.text_or("note", "");  // a free comment, e.g. which row of the paper's table
+  m.finish();
+  return f;
+}
+
+WindSetup read_wind(const YamlMap& m) {
+  WindSetup w;
+  const std::string kind = m.choice("kind", {"constant", "turbulent", "csv"});
+  if (kind == "constant") {
+    w.kind = WindSetup::Kind::constant;
+    w.constant_m_s = m.number("speed_m_s", at_least(0));
+  } else if (kind == "turbulent") {
+    w.kind = WindSetup::Kind::turbulent;
+    w.turbulence.mean_m_s = m.number("mean_m_s", positive());
+    w.turbulence.turbulence_intensity_percent = m.number("turbulence_intensity_percent", at_least(0));
+    w.turbulence.length_scale_m = m.number_or("length_scale_m", 600.0, positive());
+    w.turbulence.seed = static_cast<std::uint64_t>(m.integer("seed", at_least(0)));
+  } else {
+    w.kind = WindSetup::Kind::csv;
+    w.csv_file = m.resolve_path(m.text("file"));
+  }
+  if (m.has("rescale")) {
+    const YamlMap r = m.map("rescale");
+    w.rescale = true;
+    w.rescale_mean_m_s = r.number("mean_m_s", positive());
+    w.rescale_std_m_s = r.number("std_m_s", positive());
+    r.finish();
+  }
+  m.text_or("note", "");
+  m.finish();
+  return w;
+}
+
+}  // namespace
+
+TurbineSetup load_turbine(const std::string& path) {
+  const YamlMap top = YamlMap::load_file(path);
+  TurbineSetup s;
+  s.file = path;
+  top.text_or("name", "");
+  read_turbine_body(top, s);
+  top.finish();
+  return s;
+}
+
+Scenario load_scenario(const std::string& path) {
+  const YamlMap top = YamlMap::load_file(path);
+  Scenario s;
+  s.file = path;
+  s.name = top.text("name");
+  s.description = top.text_or("description", "");
+  s.duration_s = top.number("duration_s", positive());
+  {
+    const YamlMap m = top.map("initial_condition");
+    s.initial.rotor_speed_rad_s = m.number("rotor_speed_rad_s", at_least(0));
+    s.initial.generator_speed_rad_s = m.number("generator_speed_rad_s", at_least(0));
+    s.initial.pitch_rad = m.number("pitch_deg", between(-2, 90)) * kRadPerDeg;
+    s.initial.generator_torque_nm = m.number("generator_torque_nm", at_least(0));
+    m.finish();
+  }
+  s.wind = read_wind(top.map("wind"));
+  {
+    const YamlMap m = top.map("noise");
+    s.noise_set = static_cast<int>(m.integer("set", between(0, 3)));
+    s.noise_seed = static_cast<std::uint64_t>(m.integer("seed", at_least(0)));
+    m.finish();
+  }
+  FaultSchedule check;
+  for (const YamlMap& f : top.list_of_maps("faults")) {
+    s.faults.push_back(read_fault(f));
+    try {
+      check.add(s.faults.back());
+    } catch (const std::invalid_argument& e) {
+      f.fail("kind", e.what());
+    }
+  }
+  const std::string turbine = top.resolve_path(top.text_or("turbine", "../turbine/benchmark_4p8mw.yaml"));
+  top.finish();
+  s.turbine = load_turbine(turbine);
+  return s;
+}
+
+std::shared_ptr<const WindSeries> make_wind(const Scenario& s, double sample_time_s) {
+  WindSeries series = WindSeries::constant(s.wind.constant_m_s);
+  switch (s.wind.kind) {
+    case WindSetup::Kind::constant:
+      break;
+    case WindSetup::Kind::turbulent:
+      series = WindSeries::turbulent(s.wind.turbulence, s.turbine.turbine.rotor.radius_m, s.duration_s, sample_time_s);
+      break;
+    case WindSetup::Kind::csv:
+      series = WindSeries::load_csv(s.wind.csv_file);
+      break;
+  }
+  if (s.wind.rescale) series = series.rescaled(s.wind.rescale_mean_m_s, s.wind.rescale_std_m_s);
+  return std::make_shared<const WindSeries>(std::move(series));
+}
+
+}  // namespace windpitch::plant

@@ -1,0 +1,149 @@
+#include "windpitch/config/yaml_reader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace windpitch::config {
+namespace {
+
+std::string number_text(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+YamlMap YamlMap::load_file(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(path + ": cannot open");
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw ConfigError(path + ": expected a mapping of keys at the top");
+  return YamlMap(root, path, "");
+}
+
+YamlMap::YamlMap(YAML::Node node, std::string file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+void YamlMap::fail(const std::string& key, const std::string& problem) const {
+  const std::string where = path_.empty() ? key : path_ + "." + key;
+  throw ConfigError(file_ + ": " + where + ": " + problem);
+}
+
+bool YamlMap::has(const std::string& key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }
+
+YAML::Node YamlMap::get(const std::string& key) const {
+  read_.insert(key);
+  const YAML::Node n = node_[key];
+  if (!n.IsDefined() || n.IsNull()) fail(key, "is required");
+  return n;
+}
+
+double YamlMap::checked(const std::string& key, double v, Range r) const {
+  if (!std::isfinite(v)) fail(key, "must be a finite number");
+  const bool below = r.min_open ? !(v > r.min) : v < r.min;
+  if (below) fail(key, std::string("must be ") + (r.min_open ? "> " : ">= ") + number_text(r.min) + ", got " + number_text(v));
+  if (v > r.max) fail(key, "must be <= " + number_text(r.max) + ", got " + number_text(v));
+  return v;
+}
+
+double YamlMap::number(const std::string& key, Range range) const {
+  const YAML::Node n = get(key);
+  double v = 0;
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) fail(key, "must be a number, got '" + YAML::Dump(n) + "'");
+  return checked(key, v, range);
+}
+
+double YamlMap::number_or(const std::string& key, double fallback, Range range) const {
+  read_.insert(key);
+  return has(key) ? number(key, range) : fallback;
+}
+
+std::int64_t YamlMap::integer(const std::string& key, Range range) const {
+  const YAML::Node n = get(key);
+  std::int64_t v = 0;
+  if (!n.IsScalar() || !YAML::convert<std::int64_t>::decode(n, v)) fail(key, "must be a whole number");
+  checked(key, static_cast<double>(v), range);
+  return v;
+}
+
+std::int64_t YamlMap::integer_or(const std::string& key, std::int64_t fallback, Range range) const {
+  read_.insert(key);
+  return has(key) ? integer(key, range) : fallback;
+}
+
+bool YamlMap::boolean_or(const std::string& key, bool fallback) const {
+  read_.insert(key);
+  if (!has(key)) return fallback;
+  bool v = false;
+  if (!YAML::convert<bool>::decode(node_[key], v)) fail(key, "must be true or false");
+  return v;
+}
+
+std::string YamlMap::text(const std::string& key) const {
+  const YAML::Node n = get(key);
+  if (!n.IsScalar()) fail(key, "must be text");
+  return n.as<std::string>();
+}
+
+std::string YamlMap::text_or(const std::string& key, const std::string& fallback) const {
+  read_.insert(key);
+  return has(key) ? text(key) : fallback;
+}
+
+std::string YamlMap::choice(const std::string& key, const std::vector<std::string>& choices) const {
+  const std::string v = text(key);
+  std::string all;
+  for (const auto& c : choices) {
+    if (v == c) return v;
+    all += (all.empty() ? "" : ", ") + c;
+  }
+  fail(key, "must be one of " + all + ", got '" + v + "'");
+}
+
+std::string YamlMap::choice_or(const std::string& key, const std::string& fallback,
+                               const std::vector<std::string>& choices) const {
+  read_.insert(key);
+  return has(key) ? choice(key, choices) : fallback;
+}
+
+YamlMap YamlMap::map(const std::string& key) const {
+  const YAML::Node n = get(key);
+  if (!n.IsMap()) fail(key, "must be a mapping of keys");
+  return YamlMap(n, file_, path_.empty() ? key : path_ + "." + key);
+}
+
+std::vector<YamlMap> YamlMap::list_of_maps(const std::string& key) const {
+  read_.insert(key);
+  std::vector<YamlMap> out;
+  if (!has(key)) return out;
+  const YAML::Node n = node_[key];
+  if (!n.IsSequence()) fail(key, "must be a list");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string where = key + "[" + std::to_string(i) + "]";
+    if (!n[i].IsMap()) fail(where, "must be a mapping of keys");
+    out.emplace_back(n[i], file_, path_.empty() ? where : path_ + "." + where);
+  }
+  return out;
+}
+
+void YamlMap::finish() const {
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>();
+    if (read_.count(key) == 0) fail(key, "is not a known key here (a typo?)");
+  }
+}
+
+std::string YamlMap::resolve_path(const std::string& relative) const {
+  const std::filesystem::path p(relative);
+  if (p.is_absolute()) return p.string();
+  return (std::filesystem::path(file_).parent_path() / p).lexically_normal().string();
+}
+
+}  // namespace windpitch::config

@@ -1,0 +1,119 @@
+#include "windpitch/plant/setup.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "windpitch/config/yaml_reader.hpp"
+#include "windpitch/plant/plant_runtime.hpp"
+
+namespace {
+
+using namespace windpitch::plant;
+constexpr double kDeg = 0.017453292519943295;
+const std::string kScenarios = WINDPITCH_CONFIG_DIR "/scenarios/";
+
+TEST(Scenarios, ThePapersScenariosLoadWithItsInitialCondition) {
+  for (const char* name : {"fault_free", "single_fault", "simultaneous_fault"}) {
+    const Scenario s = load_scenario(kScenarios + name + ".yaml");
+    EXPECT_EQ(s.name, name);
+    EXPECT_DOUBLE_EQ(s.initial.rotor_speed_rad_s, 1.7355);
+    EXPECT_DOUBLE_EQ(s.initial.generator_speed_rad_s, 164.87);
+    EXPECT_DOUBLE_EQ(s.initial.pitch_rad, 3 * kDeg);
+    EXPECT_DOUBLE_EQ(s.initial.generator_torque_nm, 32107);
+    EXPECT_EQ(s.noise_set, 1);
+  }
+  EXPECT_EQ(load_scenario(kScenarios + "single_fault.yaml").faults.size(), 5u);
+  const Scenario both = load_scenario(kScenarios + "simultaneous_fault.yaml");
+  const FaultState f = FaultSchedule(both.faults).at(250, 0.97);  // Table 3: bias 15 deg with pump wear
+  EXPECT_DOUBLE_EQ(f.actuator[0].bias_rad, 15 * kDeg);
+  EXPECT_DOUBLE_EQ(f.actuator[2].alpha_f1, 0.63);
+}
+
+TEST(Scenarios, TheDefaultWindHasThePapersStatisticsAndStaysInFullLoad) {
+  const Scenario s = load_scenario(kScenarios + "single_fault.yaml");
+  const auto wind = make_wind(s, 0.01);
+  EXPECT_NEAR(wind->mean(), 17.84, 1e-9);
+  EXPECT_NEAR(wind->standard_deviation(), 1.94, 1e-9);
+  EXPECT_GT(wind->minimum(), 13.0);  // above rated wind for the whole run
+  EXPECT_NEAR(wind->minimum(), 13.61, 0.01);
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string scenario_text(const std::string& faults, const std::string& extra = "") {
+  return "name: t\nduration_s: 10\n" + extra +
+         "initial_condition: {rotor_speed_rad_s: 1.7, generator_speed_rad_s: 161.5, pitch_deg: 3, "
+         "generator_torque_nm: 30000}\nwind: {kind: constant, speed_m_s: 17}\nnoise: {set: 1, seed: 3}\nturbine: " +
+         WINDPITCH_CONFIG_DIR "/turbine/benchmark_4p8mw.yaml\nfaults:\n" + faults;
+}
+
+void expect_error(const std::string& text, const std::string& part) {
+  const std::string path = write("bad_scenario.yaml", text);
+  try {
+    load_scenario(path);
+    FAIL() << "accepted: " << text;
+  } catch (const windpitch::config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad_scenario.yaml"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Scenarios, EveryMistakeIsReportedWithFileAndKey) {
+  expect_error(scenario_text("  - {kind: pitch_bias, start_s: 5, end_s: 2, bias_deg: 1}\n"), "faults[0].end_s");
+  expect_error(scenario_text("  - {kind: pitch_effectiveness, start_s: 1, effectiveness: 1.5}\n"),
+               "faults[0].effectiveness: must be <= 1");
+  expect_error(scenario_text("  - {kind: pitch_wobble, start_s: 1}\n"), "must be one of");
+  expect_error(scenario_text("  - {kind: pitch_bias, start_s: 1, bias_dge: 3}\n"), "bias_deg: is required");
+  expect_error(scenario_text("  []\n", "duraton_s: 3\n"), "duraton_s: is not a known key");
+  expect_error(scenario_text("  []\n").replace(scenario_text("  []\n").find("set: 1"), 6, "set: 4"), "noise.set");
+}
+
+TEST(PlantRuntime, HoldsThenFeathersWhenCommandsStopAndResumesWhenTheyReturn) {
+  Scenario s = load_scenario(kScenarios + "fault_free.yaml");
+  PlantRuntime plant(s, make_wind(s, 0.01), 1);
+  for (int i = 0; i < 50; ++i) {
+    plant.measure();
+    plant.command({0.2, 0.2, 0.2});
+    plant.step();
+  }
+  EXPECT_EQ(plant.mode(), PlantMode::normal);
+  plant.measure();
+  plant.step();  // one sample late: still normal
+  EXPECT_EQ(plant.mode(), PlantMode::normal);
+  plant.step();  // 0.02 s without a command: holding the last reference
+  EXPECT_EQ(plant.mode(), PlantMode::holding);
+  EXPECT_DOUBLE_EQ(plant.applied_reference()[0], 0.2);
+  for (int i = 0; i < 98; ++i) plant.step();  // 1 s without a command
+  EXPECT_EQ(plant.mode(), PlantMode::safe_feathering);
+  for (int i = 0; i < 100; ++i) plant.step();
+  EXPECT_NEAR(plant.applied_reference()[1], 0.2 + 1.01 * 5 * kDeg, 1e-9);  // 5 deg/s ramp
+  for (int i = 0; i < 9; ++i) {
+    plant.command({0.2, 0.2, 0.2});
+    plant.step();
+  }
+  EXPECT_EQ(plant.mode(), PlantMode::safe_feathering);  // not before 0.1 s of fresh commands
+  plant.command({0.2, 0.2, 0.2});
+  plant.step();
+  EXPECT_EQ(plant.mode(), PlantMode::normal);
+  EXPECT_EQ(plant.missed_samples(), 200u);  // 1 + 1 + 98 + 100
+}
+
+TEST(PlantRuntime, InjectedFaultsStartNowAndClearNow) {
+  Scenario s = load_scenario(kScenarios + "fault_free.yaml");
+  PlantRuntime plant(s, make_wind(s, 0.01), 1);
+  for (int i = 0; i < 100; ++i) plant.step();
+  plant.inject({FaultKind::pitch_bias, 0, 2.0, 0, 5 * kDeg, 0});  // for 2 s from now
+  plant.step();
+  EXPECT_DOUBLE_EQ(plant.truth().faults.actuator[0].bias_rad, 5 * kDeg);
+  plant.clear(FaultKind::pitch_bias, 0);
+  plant.step();
+  plant.step();
+  EXPECT_DOUBLE_EQ(plant.truth().faults.actuator[0].bias_rad, 0.0);
+}
+
+}  // namespace
