@@ -2,6 +2,7 @@
 # backends (src/fastdds, src/cyclonedds) are the only code that does.
 add_library(windpitch_bus STATIC
   src/participant.cpp
+  src/config_path.cpp
   src/dds_config.cpp
   src/topic_qos.cpp
   src/fastdds/participant.cpp

@@ -3,6 +3,8 @@
 # (plant/, monitor/, ...) and the bus; none includes a vendor header.
 add_library(windpitch_services_common STATIC
   common/bus_options.cpp
+  common/periodic.cpp
+  common/service_status.cpp
   common/shutdown.cpp)
 target_include_directories(windpitch_services_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(windpitch_services_common PUBLIC windpitch_bus CLI11::CLI11 nlohmann_json::nlohmann_json
@@ -11,6 +13,8 @@ target_link_libraries(windpitch_services_common PUBLIC windpitch_bus CLI11::CLI1
 add_executable(windpitch
   main.cpp
   echo/echo.cpp
+  plant/plant_messages.cpp
+  plant/plant_service.cpp
   topics/topics.cpp)
-target_link_libraries(windpitch PRIVATE windpitch_services_common windpitch_warnings)
+target_link_libraries(windpitch PRIVATE windpitch_services_common windpitch_plant windpitch_warnings)
 install(TARGETS windpitch RUNTIME DESTINATION bin)

@@ -1,7 +1,5 @@
 #include "dds_config.hpp"
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -9,6 +7,7 @@
 #include <vector>
 
 #include "windpitch/bus/participant.hpp"
+#include "windpitch/config_path.hpp"
 
 namespace windpitch::bus::detail {
 namespace {
@@ -16,24 +15,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* default_file(Vendor vendor) { return vendor == Vendor::fastdds ? "fastdds.xml" : "cyclonedds.xml"; }
-
-fs::path executable_dir() {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? fs::path() : exe.parent_path();
-}
-
-// Where the shipped config/ directory may be, most specific first.
-std::vector<fs::path> config_dirs() {
-  std::vector<fs::path> dirs;
-  if (const char* dir = std::getenv("WINDPITCH_CONFIG_DIR"); dir && *dir) dirs.emplace_back(dir);
-  const fs::path exe_dir = executable_dir();
-  if (!exe_dir.empty()) dirs.push_back(exe_dir / ".." / "share" / "windpitch" / "config");
-#ifdef WINDPITCH_SOURCE_CONFIG_DIR
-  dirs.emplace_back(WINDPITCH_SOURCE_CONFIG_DIR);
-#endif
-  return dirs;
-}
 
 }  // namespace
 
@@ -46,9 +27,10 @@ std::string select_config(Vendor vendor) {
   if (const char* value = std::getenv(variable); value && *value) {
     return std::string(variable) + "=" + value + " (from the environment)";
   }
+  const std::string relative = std::string("dds/") + default_file(vendor);
   std::string searched;
-  for (const fs::path& dir : config_dirs()) {
-    const fs::path file = dir / "dds" / default_file(vendor);
+  for (const std::string& dir : config_dirs()) {
+    const fs::path file = fs::path(dir) / relative;
     std::error_code ec;
     if (fs::is_regular_file(file, ec)) {
       const std::string path = fs::weakly_canonical(file, ec).string();

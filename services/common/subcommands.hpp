@@ -8,5 +8,6 @@ namespace windpitch::services {
 // Each sets `exit_code` when its command ends (0: success).
 void add_echo_command(CLI::App& app, int& exit_code);
 void add_topics_command(CLI::App& app, int& exit_code);
+void add_plant_command(CLI::App& app, int& exit_code);
 
 }  // namespace windpitch::services

@@ -1,0 +1,240 @@
+// windpitch plant: the benchmark turbine(s) as a DDS participant.
+//
+// Each sample, for every turbine: publish Measurement and PlantTruth, take the
+// PitchCommand that answers it, step. Real time: paced by absolute deadlines
+// on the monotonic clock (--speed scales them). Lockstep: wait for the answer
+// to every turbine's measurement before stepping, so the closed loop is
+// deterministic and as fast as the round trip.
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../common/bus_options.hpp"
+#include "../common/periodic.hpp"
+#include "../common/service_status.hpp"
+#include "../common/shutdown.hpp"
+#include "../common/subcommands.hpp"
+#include "plant_messages.hpp"
+#include "windpitch/config/yaml_reader.hpp"
+#include "windpitch/config_path.hpp"
+#include "windpitch/plant/setup.hpp"
+
+namespace windpitch::services {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct PlantOptions {
+  BusOptions bus;
+  std::string scenario = "scenarios/fault_free.yaml";
+  std::string name = "plant";
+  std::uint32_t turbines = 1;
+  std::uint32_t first_turbine_id = 1;
+  std::int64_t seed = -1;            // noise seed of the first turbine; -1: the scenario's
+  bool lockstep = false;
+  double command_timeout_s = 1.0;    // lockstep: longest wait for an answer
+  double speed = 1.0;                // real time: this many times faster
+  double duration_s = 0;             // 0: the scenario's
+  double wait_for_peers_s = 30.0;    // lockstep: how long to wait for a controller at start
+};
+
+// One turbine served by this process.
+struct Served {
+  std::uint32_t id;
+  std::unique_ptr<plant::PlantRuntime> runtime;
+  CommandCounters counters;
+  Clock::time_point measured_at;
+  bool answered = false;
+};
+
+class PlantService {
+ public:
+  explicit PlantService(const PlantOptions& o)
+      : options_(o),
+        scenario_(plant::load_scenario(config_file(o.scenario))),
+        participant_(bus::Participant::create(o.bus.participant(o.name))),
+        measurements_(participant_->create_writer<msg::Measurement>()),
+        truths_(participant_->create_writer<msg::PlantTruth>()),
+        commands_(participant_->create_reader<msg::PitchCommand>()),
+        faults_(participant_->create_reader<msg::FaultCommand>()),
+        status_(*participant_, o.name, msg::ServiceRole::ROLE_PLANT, msg::ControlLaw::LAW_NONE, o.turbines) {
+    const auto wind = plant::make_wind(scenario_, scenario_.turbine.turbine.sample_time_s);
+    const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario_.noise_seed;
+    for (std::uint32_t i = 0; i < o.turbines; ++i) {
+      served_.push_back({o.first_turbine_id + i, std::make_unique<plant::PlantRuntime>(scenario_, wind, seed + i), {},
+                         {}, false});
+    }
+  }
+
+  int run() {
+    const double dt = scenario_.turbine.turbine.sample_time_s;
+    const double duration = options_.duration_s > 0 ? options_.duration_s : scenario_.duration_s;
+    const auto samples = static_cast<std::uint64_t>(std::llround(duration / dt));
+    PeriodicSchedule schedule(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(dt / options_.speed)));
+    std::fprintf(stderr, "windpitch plant: %s, %u turbine(s) from id %u, %.0f s, %s on %s domain %d\n",
+                 scenario_.name.c_str(), options_.turbines, options_.first_turbine_id, duration,
+                 options_.lockstep ? "lockstep" : "real time", bus::to_string(participant_->vendor()),
+                 participant_->domain_id());
+    if (options_.lockstep) wait_for_controller();
+    std::uint64_t k = 0;
+    for (; k < samples && !stop_requested(); ++k) {
+      publish_sample();
+      if (options_.lockstep) {
+        await_answers();
+      } else {
+        schedule.wait_for_next_cycle();
+        take_commands();
+      }
+      take_fault_commands();
+      for (Served& s : served_) s.runtime->step();
+      status_.tick(k + 1, schedule.overruns());
+    }
+    report(k, schedule.overruns());
+    return 0;
+  }
+
+ private:
+  void wait_for_controller() {
+    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(options_.wait_for_peers_s));
+    while (!stop_requested() && Clock::now() < until &&
+           (commands_.status().matched_writers < 1 || measurements_.status().matched_readers < 1)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+
+  void publish_sample() {
+    for (Served& s : served_) {
+      fill_measurement(*s.runtime, s.runtime->measure(), s.id, measurement_);
+      fill_truth(*s.runtime, s.id, s.counters, truth_);
+      s.answered = false;
+      s.measured_at = Clock::now();
+      measurements_.write(measurement_);
+      truths_.write(truth_);
+    }
+  }
+
+  // Applies every command taken; true when each turbine has its answer.
+  bool take_commands() {
+    while (commands_.take(command_)) {
+      for (Served& s : served_) {
+        if (s.id != command_.turbine_id) continue;
+        if (command_.measurement_sequence != s.runtime->sample() || s.answered) {
+          ++s.counters.late;  // answers an older sample (or a second answer): not applied
+          continue;
+        }
+        s.runtime->command(command_.pitch_reference_rad);
+        s.answered = true;
+        s.counters.last_latency_s = std::chrono::duration<double>(Clock::now() - s.measured_at).count();
+      }
+    }
+    for (const Served& s : served_) {
+      if (!s.answered) return false;
+    }
+    return true;
+  }
+
+  void await_answers() {
+    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(options_.command_timeout_s));
+    while (!take_commands()) {
+      const Clock::duration left = until - Clock::now();
+      if (left <= Clock::duration::zero() || stop_requested()) return;  // counted as missed by the runtime
+      commands_.wait(std::min<Clock::duration>(left, std::chrono::milliseconds(100)));
+    }
+  }
+
+  void take_fault_commands() {
+    while (faults_.take(fault_)) {
+      for (Served& s : served_) {
+        if (fault_.turbine_id != 0 && fault_.turbine_id != s.id) continue;
+        try {
+          if (fault_.clear) {
+            s.runtime->clear(to_fault_kind(fault_.kind), fault_.blade_mask);
+          } else {
+            s.runtime->inject(to_fault(fault_));
+          }
+          std::fprintf(stderr, "windpitch plant: turbine %u: %s %s at t = %.2f s (command %llu from %s)\n", s.id,
+                       fault_.clear ? "cleared" : "injected", msg::enum_name(fault_.kind), s.runtime->time_s(),
+                       static_cast<unsigned long long>(fault_.command_id), fault_.issued_by.c_str());
+        } catch (const std::invalid_argument& e) {
+          std::fprintf(stderr, "windpitch plant: turbine %u: fault command %llu refused: %s\n", s.id,
+                       static_cast<unsigned long long>(fault_.command_id), e.what());
+        }
+      }
+    }
+  }
+
+  void report(std::uint64_t samples, std::uint64_t overruns) const {
+    for (const Served& s : served_) {
+      const auto& g = s.runtime->guard();
+      std::fprintf(stderr,
+                   "windpitch plant: turbine %u: %llu samples to t = %.2f s, mode %s; commands applied %llu, "
+                   "clamped %llu, rejected %llu, late %llu; samples without an answer %llu\n",
+                   s.id, static_cast<unsigned long long>(samples), s.runtime->time_s(),
+                   plant::to_string(s.runtime->mode()), static_cast<unsigned long long>(g.applied()),
+                   static_cast<unsigned long long>(g.clamped()), static_cast<unsigned long long>(g.rejected()),
+                   static_cast<unsigned long long>(s.counters.late),
+                   static_cast<unsigned long long>(s.runtime->missed_samples()));
+    }
+    if (!options_.lockstep) {
+      std::fprintf(stderr, "windpitch plant: %llu deadline overrun(s)\n", static_cast<unsigned long long>(overruns));
+    }
+  }
+
+  PlantOptions options_;
+  plant::Scenario scenario_;
+  std::unique_ptr<bus::Participant> participant_;
+  bus::Writer<msg::Measurement> measurements_;
+  bus::Writer<msg::PlantTruth> truths_;
+  bus::Reader<msg::PitchCommand> commands_;
+  bus::Reader<msg::FaultCommand> faults_;
+  StatusAnnouncer status_;
+  std::vector<Served> served_;
+  msg::Measurement measurement_{};
+  msg::PlantTruth truth_{};
+  msg::PitchCommand command_{};
+  msg::FaultCommand fault_{};
+};
+
+}  // namespace
+
+void add_plant_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<PlantOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "plant", "Simulate the 4.8 MW benchmark turbine(s): publish Measurement and PlantTruth, apply PitchCommand");
+  cmd->add_option("--scenario", o->scenario, "Scenario file (a path, or relative to config/)")->capture_default_str();
+  cmd->add_option("--turbines", o->turbines, "Number of turbines served by this process")
+      ->check(CLI::Range(1u, 1000u))
+      ->capture_default_str();
+  cmd->add_option("--first-turbine-id", o->first_turbine_id, "turbine_id of the first turbine")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Noise seed of the first turbine (+1 for each next one); default: the scenario's");
+  cmd->add_flag("--lockstep", o->lockstep, "Wait for the answer to each measurement before stepping (deterministic)");
+  cmd->add_option("--command-timeout", o->command_timeout_s, "Lockstep: longest wait for an answer [s]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--speed", o->speed, "Real time: run this many times faster than real time")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--duration", o->duration_s, "Simulated seconds to run (default: the scenario's)");
+  cmd->add_option("--wait-for-controller", o->wait_for_peers_s, "Lockstep: how long to wait for a controller [s]")
+      ->capture_default_str();
+  cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
+  o->bus.add_to(*cmd);
+  cmd->callback([o, &exit_code] {
+    try {
+      exit_code = PlantService(*o).run();
+    } catch (const config::ConfigError& e) {
+      std::cerr << "windpitch plant: " << e.what() << "\n";
+      exit_code = 2;
+    }
+  });
+}
+
+}  // namespace windpitch::services

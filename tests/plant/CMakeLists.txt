@@ -1,0 +1,12 @@
+add_executable(scripted_controller scripted_controller.cpp)
+target_link_libraries(scripted_controller PRIVATE windpitch_services_common windpitch_warnings)
+
+add_executable(plant_lockstep_test lockstep_test.cpp)
+target_compile_definitions(plant_lockstep_test PRIVATE
+  WINDPITCH_PATH="$<TARGET_FILE:windpitch>"
+  SCRIPTED_CONTROLLER_PATH="$<TARGET_FILE:scripted_controller>"
+  LOCKSTEP_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/lockstep_scenario.yaml")
+target_link_libraries(plant_lockstep_test PRIVATE windpitch_plant windpitch_bus windpitch_test_common GTest::gtest_main
+                                                  windpitch_warnings)
+add_dependencies(plant_lockstep_test windpitch scripted_controller)
+gtest_discover_tests(plant_lockstep_test PROPERTIES LABELS "multiprocess" TIMEOUT 120)
