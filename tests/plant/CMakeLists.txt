@@ -10,3 +10,10 @@ target_link_libraries(plant_lockstep_test PRIVATE windpitch_plant windpitch_bus 
                                                   windpitch_warnings)
 add_dependencies(plant_lockstep_test windpitch scripted_controller)
 gtest_discover_tests(plant_lockstep_test PROPERTIES LABELS "multiprocess" TIMEOUT 120)
+
+add_executable(plant_service_test plant_service_test.cpp)
+target_compile_definitions(plant_service_test PRIVATE WINDPITCH_PATH="$<TARGET_FILE:windpitch>")
+target_link_libraries(plant_service_test PRIVATE windpitch_bus windpitch_test_common GTest::gtest_main
+                                                 windpitch_warnings)
+add_dependencies(plant_service_test windpitch)
+gtest_discover_tests(plant_service_test PROPERTIES LABELS "multiprocess" TIMEOUT 60 RUN_SERIAL TRUE)

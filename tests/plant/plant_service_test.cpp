@@ -1,0 +1,111 @@
+// The plant service as an operator and a misbehaving controller see it:
+// faults injected and cleared at run time through FaultCommand, commands that
+// are not finite or out of range counted and never applied, and the safe mode
+// when no controller answers.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "../common/child_process.hpp"
+#include "windpitch/bus/participant.hpp"
+
+namespace {
+
+using namespace windpitch;
+using namespace std::chrono_literals;
+
+class PlantService : public ::testing::Test {
+ protected:
+  static constexpr int kDomain = 60;
+  void SetUp() override {
+    participant_ = bus::Participant::create({bus::Vendor::cyclonedds, kDomain, "plant_service_test"});
+    truths_ = std::make_unique<bus::Reader<msg::PlantTruth>>(participant_->create_reader<msg::PlantTruth>());
+    plant_ = std::make_unique<test::ChildProcess>(std::vector<std::string>{
+        WINDPITCH_PATH, "plant", "--scenario", "scenarios/fault_free.yaml", "--speed", "4", "--duration", "60",
+        "--turbines", "2", "--domain", std::to_string(kDomain)});
+  }
+
+  // Waits (up to 10 s) for a PlantTruth of turbine 1 that satisfies `done`.
+  bool wait_for(const std::function<bool(const msg::PlantTruth&)>& done) {
+    const auto until = std::chrono::steady_clock::now() + 10s;
+    msg::PlantTruth t{};
+    while (std::chrono::steady_clock::now() < until) {
+      if (!truths_->wait(100ms)) continue;
+      while (truths_->take(t)) {
+        last_ = t;
+        if (t.turbine_id == 1 && done(t)) return true;
+      }
+    }
+    return false;
+  }
+
+  std::unique_ptr<bus::Participant> participant_;
+  std::unique_ptr<bus::Reader<msg::PlantTruth>> truths_;
+  std::unique_ptr<test::ChildProcess> plant_;
+  msg::PlantTruth last_{};
+};
+
+constexpr unsigned bit(msg::FaultKind k) { return 1u << static_cast<unsigned>(k); }
+
+TEST_F(PlantService, InjectsAndClearsFaultsFromFaultCommand) {
+  auto faults = participant_->create_writer<msg::FaultCommand>();
+  ASSERT_TRUE(faults.wait_for_readers(1, 10s));
+  msg::FaultCommand c{};
+  c.turbine_id = 1;
+  c.command_id = 1;
+  c.kind = msg::FaultKind::FAULT_PITCH_BIAS;
+  c.pitch_bias_rad = 0.1;
+  c.blade_mask = 0b010;
+  c.issued_by.assign("plant_service_test");
+  ASSERT_TRUE(faults.write(c));
+  ASSERT_TRUE(wait_for([](const msg::PlantTruth& t) { return (t.active_faults & bit(msg::FaultKind::FAULT_PITCH_BIAS)) != 0; }));
+  EXPECT_DOUBLE_EQ(last_.pitch_bias_rad[1], 0.1);
+  EXPECT_DOUBLE_EQ(last_.pitch_bias_rad[0], 0.0);
+  c.command_id = 2;
+  c.clear = true;
+  ASSERT_TRUE(faults.write(c));
+  EXPECT_TRUE(wait_for([](const msg::PlantTruth& t) { return t.active_faults == 0; }));
+}
+
+TEST_F(PlantService, NeverAppliesACommandThatIsNotFiniteAndClampsOneOutOfRange) {
+  auto commands = participant_->create_writer<msg::PitchCommand>();
+  auto measurements = participant_->create_reader<msg::Measurement>();
+  ASSERT_TRUE(commands.wait_for_readers(1, 10s));
+  msg::Measurement m{};
+  msg::PitchCommand c{};
+  int answered = 0;
+  const auto until = std::chrono::steady_clock::now() + 10s;
+  while (answered < 40 && std::chrono::steady_clock::now() < until) {
+    if (!measurements.wait(100ms)) continue;
+    while (measurements.take(m)) {
+      if (m.turbine_id != 1) continue;
+      c.turbine_id = 1;
+      c.measurement_sequence = m.sample_sequence;
+      const double v = answered % 2 == 0 ? std::numeric_limits<double>::quiet_NaN() : 10.0;  // 10 rad: far too big
+      c.pitch_reference_rad = {v, v, v};
+      commands.write(c);
+      ++answered;
+    }
+  }
+  ASSERT_EQ(answered, 40);
+  ASSERT_TRUE(wait_for([](const msg::PlantTruth& t) { return t.commands_rejected + t.commands_clamped >= 30; }));
+  EXPECT_GT(last_.commands_rejected, 0u);
+  EXPECT_GT(last_.commands_clamped, 0u);
+  for (double p : last_.pitch_rad) {
+    EXPECT_TRUE(std::isfinite(p));
+    EXPECT_LE(p, 90 * 0.017453292519943295 + 1e-12);
+  }
+  for (double r : last_.pitch_reference_applied_rad) EXPECT_LE(r, 90 * 0.017453292519943295 + 1e-12);
+}
+
+TEST_F(PlantService, HoldsThenFeathersWhenNoControllerAnswers) {
+  ASSERT_TRUE(wait_for([](const msg::PlantTruth& t) { return t.mode == msg::PlantMode::PLANT_HOLDING; }));
+  ASSERT_TRUE(wait_for([](const msg::PlantTruth& t) { return t.mode == msg::PlantMode::PLANT_SAFE_FEATHERING; }));
+  const double pitch_then = last_.pitch_rad[0];
+  ASSERT_TRUE(wait_for([&](const msg::PlantTruth& t) { return t.pitch_rad[0] > pitch_then + 0.05; }));
+}
+
+}  // namespace
