@@ -36,6 +36,7 @@ struct PlantOptions {
   std::uint32_t turbines = 1;
   std::uint32_t first_turbine_id = 1;
   std::int64_t seed = -1;            // noise seed of the first turbine; -1: the scenario's
+  int noise_set = -1;                // Table 4 set; -1: the scenario's
   bool lockstep = false;
   double command_timeout_s = 1.0;    // lockstep: longest wait for an answer
   double speed = 1.0;                // real time: this many times faster
@@ -56,7 +57,7 @@ class PlantService {
  public:
   explicit PlantService(const PlantOptions& o)
       : options_(o),
-        scenario_(plant::load_scenario(config_file(o.scenario))),
+        scenario_(load(o)),
         participant_(bus::Participant::create(o.bus.participant(o.name))),
         measurements_(participant_->create_writer<msg::Measurement>()),
         truths_(participant_->create_writer<msg::PlantTruth>()),
@@ -71,14 +72,20 @@ class PlantService {
     }
   }
 
+  static plant::Scenario load(const PlantOptions& o) {
+    plant::Scenario s = plant::load_scenario(config_file(o.scenario));
+    if (o.noise_set >= 0) s.noise_set = o.noise_set;
+    return s;
+  }
+
   int run() {
     const double dt = scenario_.turbine.turbine.sample_time_s;
     const double duration = options_.duration_s > 0 ? options_.duration_s : scenario_.duration_s;
     const auto samples = static_cast<std::uint64_t>(std::llround(duration / dt));
     PeriodicSchedule schedule(
         std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(dt / options_.speed)));
-    std::fprintf(stderr, "windpitch plant: %s, %u turbine(s) from id %u, %.0f s, %s on %s domain %d\n",
-                 scenario_.name.c_str(), options_.turbines, options_.first_turbine_id, duration,
+    std::fprintf(stderr, "windpitch plant: %s, noise set %d, %u turbine(s) from id %u, %.0f s, %s on %s domain %d\n",
+                 scenario_.name.c_str(), scenario_.noise_set, options_.turbines, options_.first_turbine_id, duration,
                  options_.lockstep ? "lockstep" : "real time", bus::to_string(participant_->vendor()),
                  participant_->domain_id());
     if (options_.lockstep) wait_for_controller();
@@ -215,6 +222,9 @@ void add_plant_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--first-turbine-id", o->first_turbine_id, "turbine_id of the first turbine")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Noise seed of the first turbine (+1 for each next one); default: the scenario's");
+  cmd->add_option("--noise-set", o->noise_set, "Sensor noise of the paper's Table 4: 0 (none), 1, 2 or 3; default: "
+                                               "the scenario's")
+      ->check(CLI::Range(0, 3));
   cmd->add_flag("--lockstep", o->lockstep, "Wait for the answer to each measurement before stepping (deterministic)");
   cmd->add_option("--command-timeout", o->command_timeout_s, "Lockstep: longest wait for an answer [s]")
       ->check(CLI::PositiveNumber)
