@@ -18,6 +18,7 @@ find_package(CycloneDDS 0.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
 # Warnings for windpitch's own code (generated code gets the vendors' defaults).
@@ -37,6 +38,7 @@ endif()
 add_subdirectory(idl)   # the topics: one IDL, generated for both vendors
 add_subdirectory(bus)   # the vendor-neutral DDS layer
 add_subdirectory(plant) # the benchmark turbine: a pure library
+add_subdirectory(control)  # the pitch laws: a pure library
 add_subdirectory(services)  # the `windpitch` executable and its subcommands
 
 if(WINDPITCH_BUILD_TESTS)

@@ -4,6 +4,7 @@
 add_library(windpitch_services_common STATIC
   common/bus_options.cpp
   common/periodic.cpp
+  common/progress.cpp
   common/service_status.cpp
   common/shutdown.cpp)
 target_include_directories(windpitch_services_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -15,6 +16,7 @@ add_executable(windpitch
   echo/echo.cpp
   plant/plant_messages.cpp
   plant/plant_service.cpp
+  sim/sim_command.cpp
   topics/topics.cpp)
-target_link_libraries(windpitch PRIVATE windpitch_services_common windpitch_plant windpitch_warnings)
+target_link_libraries(windpitch PRIVATE windpitch_services_common windpitch_plant windpitch_control windpitch_warnings)
 install(TARGETS windpitch RUNTIME DESTINATION bin)

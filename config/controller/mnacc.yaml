@@ -1,0 +1,41 @@
+# MNACC (the paper's Sections 3 to 8.1). Rad and rad/s unless a key says
+# otherwise. docs/mnacc.md explains every choice that is not the paper's.
+law: mnacc
+kappa1: 0.1                # Section 8.1 (from OP, eq. 47)
+kappa2: 4.0
+sigma_f1: 10.0             # eq. 21
+sigma_f2: 10.0
+e1_constraint:             # eq. 40, on e1 [rad/s]
+  phi: 0.02                # decay rate [1/s]
+  b_upper: 0.02
+  b_lower: 0.02
+  epsilon: 0.001           # Remark 2
+e2_constraint:             # eq. 40, on e2 [rad/s^2]
+  phi: 0.02
+  b_upper: 0.05
+  b_lower: 0.05
+  epsilon: 0.001
+rotor_speed_limit_rad_s: 1.736         # delta_omega_r (Algorithm 1; the monitor's limit)
+rotor_acceleration_limit_rad_s2: 0.07  # delta_domega_r
+zeta1_initial: 0.5         # not in the paper (mnacc-notes item 1)
+warm_up_samples: 30        # hold the pitch while the acceleration estimate fills its window
+theta_initial: 0.0         # not in the paper
+output: incremental        # incremental: beta_ref = beta_s + N alpha_2; as_printed: N alpha_2
+guard: true                # hold |e_i / delta_i| below chi_max; no adaptation while saturated
+chi_max: 0.99
+min_reference_deg: -45.0
+max_reference_deg: 90.0
+torque_pitch_bound_nm_per_rad: 5.0e7   # L of eq. 10: |dT_a/dbeta| <= L in full load
+max_generator_torque_nm: 3.3e4         # T_g,max of eq. 10
+rotor_speed_gp:            # the Gaussian-process derivative of omega_r,s
+  window: 30
+  length_scale_s: 0.2
+  signal_std: 0.01
+  noise_std: 0.002         # Table 4, Set 1
+  mean_degree: 1
+pitch_gp:                  # the second derivative of beta_s, for f_1
+  window: 20
+  length_scale_s: 0.2
+  signal_std: 0.02
+  noise_std: 0.0035        # 0.2 deg
+  mean_degree: 2

@@ -1,0 +1,47 @@
+#pragma once
+// The plant and a pitch law in one process, no DDS: one sample is
+// measure -> law step -> command -> plant step, exactly what the plant service
+// does in lockstep with a controller service. Used by `windpitch sim`, the
+// Monte-Carlo study and the tests.
+
+#include <cstdint>
+#include <functional>
+
+#include "windpitch/control/pitch_law.hpp"
+#include "windpitch/plant/plant_runtime.hpp"
+
+namespace windpitch::control {
+
+struct SampleRecord {
+  std::uint64_t sample = 0;
+  double time_s = 0;
+  const plant::TurbineTruth* truth = nullptr;     // the state the measurement was taken of
+  const plant::MeasuredSignals* measured = nullptr;
+  const ControllerOutput* output = nullptr;
+  plant::PlantMode mode = plant::PlantMode::normal;
+  double pm_percent = 0;                          // eq. 48 on the true P_g
+};
+
+struct RunSummary {
+  std::uint64_t samples = 0;
+  double pm_max_percent = 0, pm_min_percent = 0, pm_mean_percent = 0, pm_std_percent = 0;
+  std::uint64_t constraint_violation_samples = 0;  // e1 or e2 on or past its bound (laws with bounds)
+  std::uint64_t rotor_speed_over_limit_samples = 0;
+  double peak_rotor_speed_rad_s = 0;
+  double min_rotor_speed_rad_s = 0;
+  double pitch_travel_rad = 0;                     // sum over blades of |d beta|
+  std::uint64_t saturated_samples = 0;
+  bool finite = true;                              // every signal stayed finite
+};
+
+// PM(t) = 100 |P_g - P_g,N| / P_g,N (eq. 48).
+inline double power_metric_percent(double power_w, double rated_power_w) {
+  return 100.0 * (power_w > rated_power_w ? power_w - rated_power_w : rated_power_w - power_w) / rated_power_w;
+}
+
+// Runs `samples` samples; calls `observe` (if given) for each. Stops early if
+// a signal stops being finite.
+RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint64_t samples,
+                           double rotor_speed_limit_rad_s, const std::function<void(const SampleRecord&)>& observe = {});
+
+}  // namespace windpitch::control

@@ -1,0 +1,22 @@
+#pragma once
+// A pitch law from its YAML file (config/controller/*.yaml) and the turbine it
+// controls. Every problem is reported with file and key.
+
+#include <memory>
+#include <string>
+
+#include "windpitch/control/mnacc.hpp"
+#include "windpitch/control/pitch_law.hpp"
+#include "windpitch/plant/setup.hpp"
+
+namespace windpitch::control {
+
+// "mnacc", "mnacc_as_printed", "pi" or "gspi"; the law's file is read from
+// `config_file` (its `law:` must agree, except that mnacc_as_printed reads
+// mnacc's file and sets the as-printed variant).
+std::unique_ptr<PitchLaw> make_law(const std::string& law, const std::string& config_file,
+                                   const plant::TurbineSetup& turbine);
+
+MnaccParameters load_mnacc(const std::string& config_file, const plant::TurbineSetup& turbine);
+
+}  // namespace windpitch::control

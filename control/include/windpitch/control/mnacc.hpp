@@ -1,0 +1,102 @@
+#pragma once
+// MNACC, the paper's modified nonlinear adaptive constrained control (Sections
+// 3 to 6), as a pipeline in the order of the equations:
+//
+//   1. e1 = omega_r,s - omega_r,d; the rotor acceleration by GP regression  (eq. 11)
+//   2. the constraint on e1 and alpha_1, with alpha_bar_1                  (eqs. 40, 41)
+//   3. e2 = d omega_r/dt - alpha_1, its constraint                          (eqs. 11, 40)
+//   4. alpha_1' (exact, by dual numbers), the core function phi_F            (eq. 10)
+//   5. alpha_2                                                              (eq. 42)
+//   6. the adaptive laws for zeta_1 and theta_F                             (eqs. 34, 21)
+//   7. N(zeta_1) and the reference                                          (eqs. 33, 18)
+//
+// Two readings of the output, selectable (docs/mnacc.md says why):
+//   as_printed:  beta_ref = N(zeta_1) alpha_2                              (eq. 18)
+//   incremental: beta_ref = beta_s + N(zeta_1) alpha_2, which takes eq. 8's
+//                -G beta out of F (mnacc-notes item 5)
+// and a guard, on by default: the normalised errors chi_i are held below 1
+// (sec^2 means nothing past the bound; mnacc-notes item 4) and adaptation
+// stops while the output is saturated. Both can be turned off to measure the
+// law as printed.
+
+#include <array>
+
+#include "windpitch/control/constraints.hpp"
+#include "windpitch/control/gp_derivative.hpp"
+#include "windpitch/control/pitch_law.hpp"
+
+namespace windpitch::control {
+
+// The plant constants of eq. 3 and eq. 10, from the turbine's parameters.
+struct MnaccPlantConstants {
+  double c1 = 0, c2 = 0, c3 = 0, c4 = 0, a3 = 0;
+  double torque_pitch_bound_nm_per_rad = 0;  // L: |T_a,beta| <= L
+  double actuator_natural_frequency_rad_s = 11.11;
+  double actuator_damping_ratio = 0.6;
+  double gear_ratio = 95;
+  double drivetrain_efficiency = 0.97;
+  double max_generator_torque_nm = 0;
+};
+
+// c1..c4 and a3 from the drive train's parameters (the paper's definitions
+// below eq. 3).
+MnaccPlantConstants mnacc_plant_constants(double rotor_inertia_kg_m2, double generator_inertia_kg_m2,
+                                          double torsion_damping_nm_s_per_rad, double rotor_friction_nm_s_per_rad,
+                                          double generator_friction_nm_s_per_rad, double gear_ratio,
+                                          double drivetrain_efficiency);
+
+enum class MnaccOutput { incremental, as_printed };
+
+struct MnaccParameters {
+  double kappa1 = 0.1, kappa2 = 4.0;       // design gains (Section 8.1)
+  double sigma_f1 = 10, sigma_f2 = 10;     // adaptation of theta_F (eq. 21)
+  ConstraintParameters e1{0.02, 0.02, 0.02, 0.001};  // phi_1, b_1 up/low [rad/s], epsilon_1
+  ConstraintParameters e2{0.02, 0.05, 0.05, 0.001};  // phi_2, b_2 up/low [rad/s^2], epsilon_2
+  double rotor_speed_reference_rad_s = 162.0 / 95.0;  // omega_r,d = omega_r,N
+  double zeta1_initial = 0.5;              // not given by the paper (mnacc-notes item 1)
+  // Samples during which the law only holds the pitch while the acceleration
+  // estimate fills its window; the constraints start after it, from the
+  // errors then (Algorithm 1, step 1.2, with a measured e2(0)).
+  int warm_up_samples = 30;
+  double theta_initial = 0.0;              // not given by the paper
+  MnaccOutput output = MnaccOutput::incremental;
+  bool guard = true;                       // hold chi below chi_max; no adaptation while saturated
+  double chi_max = 0.99;
+  double min_reference_rad = -45 * 0.017453292519943295;
+  double max_reference_rad = 90 * 0.017453292519943295;
+  GpSettings rotor_speed_gp{30, 0.2, 0.01, 0.002, 1};
+  GpSettings pitch_gp{20, 0.2, 0.02, 0.0035, 2};
+  MnaccPlantConstants plant;
+};
+
+class Mnacc final : public PitchLaw {
+ public:
+  Mnacc(const MnaccParameters& p, double sample_time_s);
+
+  void reset(const ControllerInput& first) override;
+  ControllerOutput step(const ControllerInput& input, double dt_s) override;
+  const char* name() const override { return "mnacc"; }
+
+  // alpha_1 of eq. 41 at error e1 and time t (from the start of the run).
+  template <class T>
+  T alpha1(T e1, T t) const;
+  // phi_F of eq. 10.
+  double core_function(const ControllerInput& in, double pitch_acceleration_rad_s2) const;
+  const TimeVaryingConstraint& e1_constraint() const { return e1_bound_; }
+  const TimeVaryingConstraint& e2_constraint() const { return e2_bound_; }
+
+ private:
+  template <class T>
+  T sec2_of_error(T e, T delta) const;
+  void start_constraints(double time_s, double e1, double acceleration);
+
+  MnaccParameters p_;
+  GpDerivative rotor_acceleration_;
+  GpDerivative pitch_acceleration_;
+  TimeVaryingConstraint e1_bound_, e2_bound_;
+  double start_s_ = 0;
+  double zeta1_ = 0, theta_ = 0;
+  int warm_up_left_ = 0;
+};
+
+}  // namespace windpitch::control

@@ -1,0 +1,81 @@
+#pragma once
+// The baselines MNACC must beat.
+//
+// BenchmarkPi: the benchmark's own full-load controller (benchmark.md): on the
+// generator speed error e = omega_g,s - omega_g,N [rad/s],
+//   beta_ref = sat[-2, 90](K_p e + K_i integral(e)) in degrees, K_p = 4, K_i = 1,
+// with the integrator held in [-2, 90] deg (anti-windup).
+//
+// GainScheduledPi: a PI on generator speed whose gains are scheduled on the
+// measured pitch, in the style of NREL's ROSCO: at above-rated operating points
+// of this turbine's C_q table, the linearisation omega_r' = A d omega_r + B d beta
+// (A = (dT_a/domega_r)/J, B = (dT_a/dbeta)/J, J the rotor-side inertia) gives
+// the gains that place the closed-loop poles at s^2 + 2 zeta w s + w^2:
+//   K_p = -(2 zeta w + A) / B,   K_i = -w^2 / B   (per rad/s of rotor speed).
+// Saturation and integrator clamping as the benchmark's.
+
+#include <vector>
+
+#include "windpitch/control/pitch_law.hpp"
+#include "windpitch/plant/aero_table.hpp"
+
+namespace windpitch::control {
+
+struct BenchmarkPiParameters {
+  double kp_deg_per_rad_s = 4.0;
+  double ki_deg_per_rad = 1.0;
+  double nominal_generator_speed_rad_s = 162.0;
+  double min_pitch_deg = -2.0, max_pitch_deg = 90.0;
+};
+
+class BenchmarkPi final : public PitchLaw {
+ public:
+  explicit BenchmarkPi(const BenchmarkPiParameters& p) : p_(p) {}
+  void reset(const ControllerInput& first) override;
+  ControllerOutput step(const ControllerInput& input, double dt_s) override;
+  const char* name() const override { return "pi"; }
+
+ private:
+  BenchmarkPiParameters p_;
+  double integral_deg_ = 0;
+};
+
+struct GainPoint {
+  double wind_m_s;
+  double pitch_rad;       // operating pitch at nominal speed and torque
+  double kp_rad_per_rad_s;  // per rad/s of generator speed
+  double ki_rad_per_rad;
+};
+
+struct TurbineForSchedule {
+  double rotor_radius_m, air_density_kg_m3, gear_ratio, rotor_inertia_kg_m2, generator_inertia_kg_m2;
+  double nominal_rotor_speed_rad_s;
+  double nominal_aerodynamic_torque_nm;  // what holds nominal speed with T_g,N
+};
+
+// The schedule at wind speeds from `from` to `to` m/s (steps of 1 m/s).
+std::vector<GainPoint> gain_schedule(const plant::AeroTable& table, const TurbineForSchedule& turbine,
+                                     double natural_frequency_rad_s, double damping_ratio, double from_m_s = 13,
+                                     double to_m_s = 25);
+
+struct GainScheduledPiParameters {
+  std::vector<GainPoint> schedule;  // ordered by pitch
+  double nominal_generator_speed_rad_s = 162.0;
+  double min_pitch_rad = -2 * 0.017453292519943295, max_pitch_rad = 90 * 0.017453292519943295;
+};
+
+class GainScheduledPi final : public PitchLaw {
+ public:
+  explicit GainScheduledPi(GainScheduledPiParameters p);
+  void reset(const ControllerInput& first) override;
+  ControllerOutput step(const ControllerInput& input, double dt_s) override;
+  const char* name() const override { return "gspi"; }
+  // The gains at a pitch (interpolated, held beyond the schedule's ends).
+  GainPoint gains_at(double pitch_rad) const;
+
+ private:
+  GainScheduledPiParameters p_;
+  double integral_rad_ = 0;
+};
+
+}  // namespace windpitch::control

@@ -1,0 +1,46 @@
+#pragma once
+// What every pitch law takes and gives, in SI units (angles in rad). A law is
+// a value object: reset() with the first measurement, then step() once per
+// sample with the measured signals and the sample time. step() allocates
+// nothing and never blocks.
+
+#include <array>
+#include <cstdint>
+
+namespace windpitch::control {
+
+struct ControllerInput {
+  double time_s = 0;                 // simulation time of the measurement [s]
+  double rotor_speed_rad_s = 0;      // omega_r,s
+  double generator_speed_rad_s = 0;  // omega_g,s
+  std::array<double, 3> pitch_rad{}; // beta_s per blade
+  double generator_torque_nm = 0;    // T_g,s
+  double electrical_power_w = 0;     // P_g,s
+};
+
+// The law's internal signals; fields a law does not have stay 0.
+struct ControllerSignals {
+  double e1_rad_s = 0, e1_upper_rad_s = 0, e1_lower_rad_s = 0;
+  double e2_rad_s2 = 0, e2_upper_rad_s2 = 0, e2_lower_rad_s2 = 0;
+  double alpha1_rad_s2 = 0, alpha2_rad_s3 = 0;
+  double nussbaum_argument = 0, nussbaum_gain = 0, theta_f_estimate = 0;
+  double rotor_acceleration_estimate_rad_s2 = 0;
+  double integrator_state = 0;
+  bool output_saturated = false;
+  bool constraint_breached = false;  // e1 or e2 reached its bound this step
+};
+
+struct ControllerOutput {
+  std::array<double, 3> pitch_reference_rad{};
+  ControllerSignals signals;
+};
+
+class PitchLaw {
+ public:
+  virtual ~PitchLaw() = default;
+  virtual void reset(const ControllerInput& first) = 0;
+  virtual ControllerOutput step(const ControllerInput& input, double dt_s) = 0;
+  virtual const char* name() const = 0;
+};
+
+}  // namespace windpitch::control

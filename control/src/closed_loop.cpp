@@ -1,0 +1,58 @@
+#include "windpitch/control/closed_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace windpitch::control {
+
+RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint64_t samples, double speed_limit,
+                           const std::function<void(const SampleRecord&)>& observe) {
+  const double dt = plant.turbine().config().sample_time_s;
+  const double rated = plant.turbine().config().generator.rated_power_w;
+  RunSummary s;
+  double mean = 0, m2 = 0;  // Welford
+  std::array<double, 3> last_pitch{};
+  for (std::uint64_t k = 0; k < samples; ++k) {
+    const plant::TurbineTruth truth = plant.truth();
+    const plant::MeasuredSignals m = plant.measure();
+    const ControllerInput in{plant.time_s(), m.rotor_speed_rad_s, m.generator_speed_rad_s, m.pitch_rad,
+                             m.generator_torque_nm, m.electrical_power_w};
+    if (k == 0) law.reset(in);
+    const ControllerOutput out = law.step(in, dt);
+    plant.command(out.pitch_reference_rad);
+
+    const double pm = power_metric_percent(truth.electrical_power_w, rated);
+    const double wr = truth.drivetrain.rotor_speed_rad_s;
+    if (!std::isfinite(pm) || !std::isfinite(wr)) {
+      s.finite = false;
+      break;
+    }
+    ++s.samples;
+    const double delta = pm - mean;
+    mean += delta / static_cast<double>(s.samples);
+    m2 += delta * (pm - mean);
+    s.pm_max_percent = k == 0 ? pm : std::max(s.pm_max_percent, pm);
+    s.pm_min_percent = k == 0 ? pm : std::min(s.pm_min_percent, pm);
+    s.peak_rotor_speed_rad_s = k == 0 ? wr : std::max(s.peak_rotor_speed_rad_s, wr);
+    s.min_rotor_speed_rad_s = k == 0 ? wr : std::min(s.min_rotor_speed_rad_s, wr);
+    if (wr > speed_limit) ++s.rotor_speed_over_limit_samples;
+    const ControllerSignals& c = out.signals;
+    const bool has_bounds = c.e1_upper_rad_s != 0 || c.e1_lower_rad_s != 0;
+    if (has_bounds && (c.e1_rad_s >= c.e1_upper_rad_s || c.e1_rad_s <= c.e1_lower_rad_s ||
+                       c.e2_rad_s2 >= c.e2_upper_rad_s2 || c.e2_rad_s2 <= c.e2_lower_rad_s2)) {
+      ++s.constraint_violation_samples;
+    }
+    if (c.output_saturated) ++s.saturated_samples;
+    for (int i = 0; i < 3; ++i) {
+      if (k > 0) s.pitch_travel_rad += std::abs(truth.blades[i].pitch_rad - last_pitch[i]);
+      last_pitch[i] = truth.blades[i].pitch_rad;
+    }
+    if (observe) observe({k, truth.time_s, &truth, &m, &out, plant.mode(), pm});
+    plant.step();
+  }
+  s.pm_mean_percent = mean;
+  s.pm_std_percent = s.samples > 1 ? std::sqrt(m2 / static_cast<double>(s.samples)) : 0.0;
+  return s;
+}
+
+}  // namespace windpitch::control

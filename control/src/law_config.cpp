@@ -1,0 +1,123 @@
+#include "windpitch/control/law_config.hpp"
+
+#include "windpitch/config/yaml_reader.hpp"
+#include "windpitch/control/pi_laws.hpp"
+
+namespace windpitch::control {
+namespace {
+
+using config::at_least;
+using config::between;
+using config::positive;
+using config::YamlMap;
+
+constexpr double kRadPerDeg = 0.017453292519943295;
+
+ConstraintParameters read_constraint(const YamlMap& m) {
+  ConstraintParameters c{m.number("phi", positive()), m.number("b_upper", positive()), m.number("b_lower", positive()),
+                         m.number("epsilon", positive())};
+  m.finish();
+  return c;
+}
+
+GpSettings read_gp(const YamlMap& m) {
+  GpSettings g;
+  g.window = static_cast<int>(m.integer("window", between(3, 2000)));
+  g.length_scale_s = m.number("length_scale_s", positive());
+  g.signal_std = m.number("signal_std", positive());
+  g.noise_std = m.number("noise_std", positive());
+  g.mean_degree = static_cast<int>(m.integer("mean_degree", between(0, 2)));
+  m.finish();
+  return g;
+}
+
+void check_law(const YamlMap& top, const std::string& expected) {
+  const std::string law = top.text("law");
+  if (law != expected) top.fail("law", "this file is for '" + law + "', not '" + expected + "'");
+}
+
+}  // namespace
+
+MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& turbine) {
+  const YamlMap top = YamlMap::load_file(path);
+  check_law(top, "mnacc");
+  MnaccParameters p;
+  p.kappa1 = top.number("kappa1", positive());
+  p.kappa2 = top.number("kappa2", positive());
+  p.sigma_f1 = top.number("sigma_f1", positive());
+  p.sigma_f2 = top.number("sigma_f2", positive());
+  p.e1 = read_constraint(top.map("e1_constraint"));
+  p.e2 = read_constraint(top.map("e2_constraint"));
+  top.number("rotor_speed_limit_rad_s", positive());          // used by tune and the monitor
+  top.number("rotor_acceleration_limit_rad_s2", positive());
+  p.zeta1_initial = top.number("zeta1_initial");
+  p.warm_up_samples = static_cast<int>(top.integer("warm_up_samples", between(0, 100000)));
+  p.theta_initial = top.number("theta_initial", at_least(0));
+  p.output = top.choice("output", {"incremental", "as_printed"}) == "incremental" ? MnaccOutput::incremental
+                                                                                 : MnaccOutput::as_printed;
+  p.guard = top.boolean_or("guard", true);
+  p.chi_max = top.number("chi_max", {0.0, 1.0, true});
+  p.min_reference_rad = top.number("min_reference_deg", between(-180, 180)) * kRadPerDeg;
+  p.max_reference_rad = top.number("max_reference_deg", between(-180, 180)) * kRadPerDeg;
+  if (p.max_reference_rad <= p.min_reference_rad) top.fail("max_reference_deg", "must be above min_reference_deg");
+  p.rotor_speed_gp = read_gp(top.map("rotor_speed_gp"));
+  p.pitch_gp = read_gp(top.map("pitch_gp"));
+  const plant::DriveTrainParameters& d = turbine.turbine.drivetrain;
+  p.plant = mnacc_plant_constants(d.rotor_inertia_kg_m2, d.generator_inertia_kg_m2, d.torsion_damping_nm_s_per_rad,
+                                  d.rotor_friction_nm_s_per_rad, d.generator_friction_nm_s_per_rad, d.gear_ratio,
+                                  d.efficiency);
+  p.plant.torque_pitch_bound_nm_per_rad = top.number("torque_pitch_bound_nm_per_rad", positive());
+  p.plant.max_generator_torque_nm = top.number("max_generator_torque_nm", positive());
+  p.plant.actuator_natural_frequency_rad_s = turbine.turbine.actuator.normal.natural_frequency_rad_s;
+  p.plant.actuator_damping_ratio = turbine.turbine.actuator.normal.damping_ratio;
+  p.rotor_speed_reference_rad_s = plant::nominal_rotor_speed_rad_s(d, turbine.turbine.generator);
+  top.finish();
+  return p;
+}
+
+std::unique_ptr<PitchLaw> make_law(const std::string& law, const std::string& path, const plant::TurbineSetup& t) {
+  const double dt = t.turbine.sample_time_s;
+  if (law == "mnacc" || law == "mnacc_as_printed") {
+    MnaccParameters p = load_mnacc(path, t);
+    if (law == "mnacc_as_printed") {
+      p.output = MnaccOutput::as_printed;
+      p.guard = false;
+    }
+    return std::make_unique<Mnacc>(p, dt);
+  }
+  const YamlMap top = YamlMap::load_file(path);
+  check_law(top, law);
+  if (law == "pi") {
+    BenchmarkPiParameters p;
+    p.kp_deg_per_rad_s = top.number("kp_deg_per_rad_s", positive());
+    p.ki_deg_per_rad = top.number("ki_deg_per_rad", at_least(0));
+    p.min_pitch_deg = top.number("min_pitch_deg", between(-90, 90));
+    p.max_pitch_deg = top.number("max_pitch_deg", between(-90, 90));
+    p.nominal_generator_speed_rad_s = t.turbine.generator.nominal_speed_rad_s;
+    top.finish();
+    return std::make_unique<BenchmarkPi>(p);
+  }
+  if (law == "gspi") {
+    const plant::TurbineConfig& c = t.turbine;
+    const double wr = plant::nominal_rotor_speed_rad_s(c.drivetrain, c.generator);
+    const auto eq = plant::drivetrain_equilibrium(c.drivetrain, c.drivetrain.efficiency, wr,
+                                                  plant::nominal_generator_torque_nm(c.generator));
+    TurbineForSchedule ts{c.rotor.radius_m, c.rotor.air_density_kg_m3, c.drivetrain.gear_ratio,
+                          c.drivetrain.rotor_inertia_kg_m2, c.drivetrain.generator_inertia_kg_m2, wr,
+                          eq.aerodynamic_torque_nm};
+    GainScheduledPiParameters p;
+    const double w = top.number("closed_loop_frequency_rad_s", positive());
+    const double zeta = top.number("closed_loop_damping", positive());
+    const double from = top.number("schedule_from_wind_m_s", positive());
+    const double to = top.number("schedule_to_wind_m_s", positive());
+    p.min_pitch_rad = top.number("min_pitch_deg", between(-90, 90)) * kRadPerDeg;
+    p.max_pitch_rad = top.number("max_pitch_deg", between(-90, 90)) * kRadPerDeg;
+    p.nominal_generator_speed_rad_s = c.generator.nominal_speed_rad_s;
+    top.finish();
+    p.schedule = gain_schedule(*t.aero, ts, w, zeta, from, to);
+    return std::make_unique<GainScheduledPi>(p);
+  }
+  throw config::ConfigError("unknown law '" + law + "': use mnacc, mnacc_as_printed, pi or gspi");
+}
+
+}  // namespace windpitch::control

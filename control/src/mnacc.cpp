@@ -1,0 +1,144 @@
+#include "windpitch/control/mnacc.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "windpitch/control/nussbaum.hpp"
+
+namespace windpitch::control {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double mean(const std::array<double, 3>& v) { return (v[0] + v[1] + v[2]) / 3.0; }
+
+}  // namespace
+
+MnaccPlantConstants mnacc_plant_constants(double jr, double jg, double bdt, double br, double bg, double n,
+                                          double eta) {
+  const double a1 = -(bdt + br) / jr, a2 = bdt / (n * jr), a3 = 1 / jr;
+  const double b1 = eta * bdt / (n * jg), b2 = (-eta * bdt / (n * n) - bg) / jg, b3 = -1 / jg;
+  MnaccPlantConstants c;
+  c.c1 = a1 * a1 + a2 * b1;
+  c.c2 = a1 * a2 + a2 * b2;
+  c.c3 = a1 * a3;
+  c.c4 = a2 * b3;
+  c.a3 = a3;
+  c.gear_ratio = n;
+  c.drivetrain_efficiency = eta;
+  return c;
+}
+
+Mnacc::Mnacc(const MnaccParameters& p, double sample_time_s)
+    : p_(p), rotor_acceleration_(p.rotor_speed_gp, sample_time_s, 1), pitch_acceleration_(p.pitch_gp, sample_time_s, 2) {}
+
+template <class T>
+T Mnacc::sec2_of_error(T e, T delta) const {
+  const T chi = e / delta;
+  const T y = T(kPi / 2) * chi * chi;
+  const T c = cos(y);
+  return T(1.0) / (c * c);
+}
+
+template <class T>
+T Mnacc::alpha1(T e1, T t) const {
+  const T delta = e1_bound_.bound(value(e1), t);
+  return T(-p_.kappa1) * e1 - T(0.5) * e1 * sec2_of_error(e1, delta) - e1_bound_.alpha_bar(e1, t);
+}
+template double Mnacc::alpha1<double>(double, double) const;
+template Dual Mnacc::alpha1<Dual>(Dual, Dual) const;
+
+double Mnacc::core_function(const ControllerInput& in, double pitch_acceleration) const {
+  const MnaccPlantConstants& c = p_.plant;
+  const double wn = c.actuator_natural_frequency_rad_s, z = c.actuator_damping_ratio;
+  const double f1 = c.a3 * wn * mean(in.pitch_rad) / (2 * z) + c.a3 * pitch_acceleration / (2 * wn * z);
+  return std::abs(c.c1 * in.rotor_speed_rad_s) + std::abs(c.c2 * in.generator_speed_rad_s) +
+         std::abs(c.c3 * c.gear_ratio * c.max_generator_torque_nm / c.drivetrain_efficiency) +
+         std::abs(c.c4 * in.generator_torque_nm) + c.torque_pitch_bound_nm_per_rad * std::abs(f1) + 1.0;
+}
+
+void Mnacc::reset(const ControllerInput& first) {
+  rotor_acceleration_.reset(first.rotor_speed_rad_s);
+  pitch_acceleration_.reset(mean(first.pitch_rad));
+  zeta1_ = p_.zeta1_initial;
+  theta_ = p_.theta_initial;
+  warm_up_left_ = p_.warm_up_samples;
+  if (warm_up_left_ <= 0) start_constraints(first.time_s, first.rotor_speed_rad_s - p_.rotor_speed_reference_rad_s, 0.0);
+}
+
+// Algorithm 1, step 1.2: the constraints start wide enough for the errors at
+// their start.
+void Mnacc::start_constraints(double time_s, double e1, double acceleration) {
+  start_s_ = time_s;
+  e1_bound_ = TimeVaryingConstraint(p_.e1, e1);
+  e2_bound_ = TimeVaryingConstraint(p_.e2, acceleration - alpha1(e1, 0.0));
+}
+
+ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
+  ControllerOutput out;
+  ControllerSignals& s = out.signals;
+  const double pitch = mean(in.pitch_rad);
+
+  // 1. Tracking error and the rotor acceleration (eq. 11).
+  const double acceleration = rotor_acceleration_.update(in.rotor_speed_rad_s);
+  const double pitch_acceleration = pitch_acceleration_.update(pitch);
+  double e1 = in.rotor_speed_rad_s - p_.rotor_speed_reference_rad_s;
+  if (warm_up_left_ > 0) {
+    s.rotor_acceleration_estimate_rad_s2 = acceleration;
+    s.e1_rad_s = e1;
+    const double hold = p_.output == MnaccOutput::incremental ? pitch : 0.0;
+    out.pitch_reference_rad = {hold, hold, hold};
+    if (--warm_up_left_ == 0) start_constraints(in.time_s, e1, acceleration);
+    return out;
+  }
+  const double t = in.time_s - start_s_;
+  const double e1_upper = e1_bound_.upper(t), e1_lower = e1_bound_.lower(t);
+  s.constraint_breached = e1 >= e1_upper || e1 <= e1_lower;
+  if (p_.guard) e1 = std::clamp(e1, p_.chi_max * e1_lower, p_.chi_max * e1_upper);
+
+  // 2. alpha_1 and, exactly, its time derivative along e1' = omega_r' (eq. 41).
+  const Dual a1 = alpha1(Dual(e1, acceleration), Dual(t, 1.0));
+
+  // 3. e2 and its constraint (eqs. 11, 40).
+  double e2 = acceleration - a1.v;
+  const double e2_upper = e2_bound_.upper(t), e2_lower = e2_bound_.lower(t);
+  s.constraint_breached = s.constraint_breached || e2 >= e2_upper || e2 <= e2_lower;
+  if (p_.guard) e2 = std::clamp(e2, p_.chi_max * e2_lower, p_.chi_max * e2_upper);
+  const double sec2_e2 = sec2_of_error(e2, e2_bound_.bound(e2, t));
+
+  // 4.-5. The core function (eq. 10) and alpha_2 (eq. 42).
+  const double phi = core_function(in, pitch_acceleration);
+  const double alpha2 = theta_ * e2 * sec2_e2 * phi * phi + p_.kappa2 * e2 - a1.d + e2_bound_.alpha_bar(e2, t);
+
+  // 7. The Nussbaum gain and the reference (eqs. 33, 18).
+  const double gain = nussbaum_gain(zeta1_);
+  const double unclamped = (p_.output == MnaccOutput::incremental ? pitch : 0.0) + gain * alpha2;
+  const double reference = std::clamp(unclamped, p_.min_reference_rad, p_.max_reference_rad);
+  s.output_saturated = reference != unclamped;
+  out.pitch_reference_rad = {reference, reference, reference};
+
+  // 6. The adaptive laws (eqs. 34, 21), integrated over the sample; theta_F's
+  // leak exactly, so a large sigma_F2 dt cannot make it overshoot.
+  if (!(p_.guard && s.output_saturated)) {
+    zeta1_ += dt * e2 * sec2_e2 * alpha2;
+    const double drive = p_.sigma_f1 * phi * phi * e2 * e2 * sec2_e2 * sec2_e2;
+    const double decay = std::exp(-p_.sigma_f2 * dt);
+    theta_ = theta_ * decay + drive / p_.sigma_f2 * (1 - decay);
+  }
+
+  s.e1_rad_s = in.rotor_speed_rad_s - p_.rotor_speed_reference_rad_s;
+  s.e1_upper_rad_s = e1_upper;
+  s.e1_lower_rad_s = e1_lower;
+  s.e2_rad_s2 = acceleration - a1.v;
+  s.e2_upper_rad_s2 = e2_upper;
+  s.e2_lower_rad_s2 = e2_lower;
+  s.alpha1_rad_s2 = a1.v;
+  s.alpha2_rad_s3 = alpha2;
+  s.nussbaum_argument = zeta1_;
+  s.nussbaum_gain = nussbaum_gain(zeta1_);
+  s.theta_f_estimate = theta_;
+  s.rotor_acceleration_estimate_rad_s2 = acceleration;
+  return out;
+}
+
+}  // namespace windpitch::control

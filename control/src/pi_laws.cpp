@@ -1,0 +1,99 @@
+#include "windpitch/control/pi_laws.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace windpitch::control {
+namespace {
+
+constexpr double kDeg = 0.017453292519943295;
+
+double mean(const std::array<double, 3>& v) { return (v[0] + v[1] + v[2]) / 3.0; }
+
+}  // namespace
+
+void BenchmarkPi::reset(const ControllerInput& first) {
+  // Bumpless start: the integrator holds the present pitch.
+  integral_deg_ = std::clamp(mean(first.pitch_rad) / kDeg, p_.min_pitch_deg, p_.max_pitch_deg);
+}
+
+ControllerOutput BenchmarkPi::step(const ControllerInput& in, double dt) {
+  const double e = in.generator_speed_rad_s - p_.nominal_generator_speed_rad_s;
+  integral_deg_ = std::clamp(integral_deg_ + p_.ki_deg_per_rad * e * dt, p_.min_pitch_deg, p_.max_pitch_deg);
+  const double unclamped = p_.kp_deg_per_rad_s * e + integral_deg_;
+  const double deg = std::clamp(unclamped, p_.min_pitch_deg, p_.max_pitch_deg);
+  ControllerOutput out;
+  out.pitch_reference_rad = {deg * kDeg, deg * kDeg, deg * kDeg};
+  out.signals.e1_rad_s = in.rotor_speed_rad_s - p_.nominal_generator_speed_rad_s / 95.0;
+  out.signals.integrator_state = integral_deg_ * kDeg;
+  out.signals.output_saturated = deg != unclamped;
+  return out;
+}
+
+std::vector<GainPoint> gain_schedule(const plant::AeroTable& table, const TurbineForSchedule& t, double w,
+                                     double zeta, double from, double to) {
+  const double j = t.rotor_inertia_kg_m2 + t.gear_ratio * t.gear_ratio * t.generator_inertia_kg_m2;
+  auto torque = [&](double speed, double wind, double pitch) {
+    return 3 * plant::blade_torque_nm(table, t.air_density_kg_m3, t.rotor_radius_m, 3, speed, wind, pitch);
+  };
+  std::vector<GainPoint> out;
+  for (double v = from; v <= to + 1e-9; v += 1.0) {
+    // The pitch that gives the nominal torque (T_a falls with pitch here).
+    double lo = -2 * kDeg, hi = 45 * kDeg;
+    if (torque(t.nominal_rotor_speed_rad_s, v, lo) < t.nominal_aerodynamic_torque_nm) continue;  // below rated
+    for (int i = 0; i < 80; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (torque(t.nominal_rotor_speed_rad_s, v, mid) > t.nominal_aerodynamic_torque_nm ? lo : hi) = mid;
+    }
+    const double beta = 0.5 * (lo + hi), wr = t.nominal_rotor_speed_rad_s;
+    const double a = (torque(wr + 1e-3, v, beta) - torque(wr - 1e-3, v, beta)) / 2e-3 / j;
+    const double b = (torque(wr, v, beta + 0.1 * kDeg) - torque(wr, v, beta - 0.1 * kDeg)) / (0.2 * kDeg) / j;
+    // Per rad/s of rotor speed, then per rad/s of generator speed.
+    const double kp = -(2 * zeta * w + a) / b, ki = -w * w / b;
+    out.push_back({v, beta, kp / t.gear_ratio, ki / t.gear_ratio});
+  }
+  if (out.size() < 2) throw std::invalid_argument("gain schedule: fewer than two above-rated operating points");
+  return out;
+}
+
+GainScheduledPi::GainScheduledPi(GainScheduledPiParameters p) : p_(std::move(p)) {
+  if (p_.schedule.size() < 2) throw std::invalid_argument("the gain-scheduled PI needs two points or more");
+  std::sort(p_.schedule.begin(), p_.schedule.end(),
+            [](const GainPoint& x, const GainPoint& y) { return x.pitch_rad < y.pitch_rad; });
+}
+
+GainPoint GainScheduledPi::gains_at(double pitch) const {
+  const auto& s = p_.schedule;
+  if (pitch <= s.front().pitch_rad) return s.front();
+  if (pitch >= s.back().pitch_rad) return s.back();
+  const auto hi = std::upper_bound(s.begin(), s.end(), pitch,
+                                   [](double x, const GainPoint& g) { return x < g.pitch_rad; });
+  const GainPoint& b = *hi;
+  const GainPoint& a = *(hi - 1);
+  const double u = (pitch - a.pitch_rad) / (b.pitch_rad - a.pitch_rad);
+  return {a.wind_m_s + u * (b.wind_m_s - a.wind_m_s), pitch, a.kp_rad_per_rad_s + u * (b.kp_rad_per_rad_s - a.kp_rad_per_rad_s),
+          a.ki_rad_per_rad + u * (b.ki_rad_per_rad - a.ki_rad_per_rad)};
+}
+
+void GainScheduledPi::reset(const ControllerInput& first) {
+  integral_rad_ = std::clamp(mean(first.pitch_rad), p_.min_pitch_rad, p_.max_pitch_rad);
+}
+
+ControllerOutput GainScheduledPi::step(const ControllerInput& in, double dt) {
+  const double e = in.generator_speed_rad_s - p_.nominal_generator_speed_rad_s;
+  // Scheduled on the previous output (ROSCO schedules on the pitch it commands,
+  // which is free of the pitch sensors' noise).
+  const GainPoint g = gains_at(integral_rad_);
+  integral_rad_ = std::clamp(integral_rad_ + g.ki_rad_per_rad * e * dt, p_.min_pitch_rad, p_.max_pitch_rad);
+  const double unclamped = g.kp_rad_per_rad_s * e + integral_rad_;
+  const double reference = std::clamp(unclamped, p_.min_pitch_rad, p_.max_pitch_rad);
+  ControllerOutput out;
+  out.pitch_reference_rad = {reference, reference, reference};
+  out.signals.e1_rad_s = in.rotor_speed_rad_s - p_.nominal_generator_speed_rad_s / 95.0;
+  out.signals.integrator_state = integral_rad_;
+  out.signals.output_saturated = reference != unclamped;
+  return out;
+}
+
+}  // namespace windpitch::control

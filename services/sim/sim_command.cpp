@@ -1,0 +1,131 @@
+// windpitch sim: the plant and a pitch law in one process, no DDS, as fast as
+// the machine allows. Writes the time series (CSV) and summary.json.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "../common/progress.hpp"
+#include "../common/subcommands.hpp"
+#include "windpitch/config/yaml_reader.hpp"
+#include "windpitch/config_path.hpp"
+#include "windpitch/control/closed_loop.hpp"
+#include "windpitch/control/law_config.hpp"
+
+namespace windpitch::services {
+namespace {
+
+struct SimOptions {
+  std::string scenario = "scenarios/single_fault.yaml";
+  std::string law = "mnacc";
+  std::string law_config;  // default: controller/<law>.yaml
+  std::int64_t seed = -1;
+  int noise_set = -1;
+  double duration_s = 0;
+  std::string out_dir;
+  int every = 1;
+  double rotor_speed_limit_rad_s = 1.736;
+};
+
+const char* kColumns =
+    "time_s,wind_m_s,rotor_speed_rad_s,generator_speed_rad_s,pitch0_rad,pitch1_rad,pitch2_rad,"
+    "pitch_reference_rad,generator_torque_nm,power_w,pm_percent,e1_rad_s,e1_upper_rad_s,e1_lower_rad_s,"
+    "e2_rad_s2,e2_upper_rad_s2,e2_lower_rad_s2,alpha1_rad_s2,alpha2_rad_s3,nussbaum_argument,nussbaum_gain,"
+    "theta_f_estimate,rotor_acceleration_rad_s2,rotor_acceleration_estimate_rad_s2,active_faults,mode\n";
+
+void write_row(std::FILE* f, const control::SampleRecord& r) {
+  const plant::TurbineTruth& t = *r.truth;
+  const control::ControllerSignals& s = r.output->signals;
+  std::fprintf(f, "%.2f,%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
+                  "%.9g,%.9g,%.6g,%.6g,%.6g,%u,%s\n",
+               r.time_s, t.hub_wind_m_s, t.drivetrain.rotor_speed_rad_s, t.drivetrain.generator_speed_rad_s,
+               t.blades[0].pitch_rad, t.blades[1].pitch_rad, t.blades[2].pitch_rad, r.output->pitch_reference_rad[0],
+               t.generator_torque_nm, t.electrical_power_w, r.pm_percent, s.e1_rad_s, s.e1_upper_rad_s,
+               s.e1_lower_rad_s, s.e2_rad_s2, s.e2_upper_rad_s2, s.e2_lower_rad_s2, s.alpha1_rad_s2, s.alpha2_rad_s3,
+               s.nussbaum_argument, s.nussbaum_gain, s.theta_f_estimate, t.rotor_acceleration_rad_s2,
+               s.rotor_acceleration_estimate_rad_s2, t.faults.active_mask, plant::to_string(r.mode));
+}
+
+int run(const SimOptions& o) {
+  plant::Scenario scenario = plant::load_scenario(config_file(o.scenario));
+  if (o.noise_set >= 0) scenario.noise_set = o.noise_set;
+  const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.noise_seed;
+  const std::string law_file =
+      config_file(o.law_config.empty() ? "controller/" + std::string(o.law == "mnacc_as_printed" ? "mnacc" : o.law) +
+                                             ".yaml"
+                                       : o.law_config);
+  auto law = control::make_law(o.law, law_file, scenario.turbine);
+  const double dt = scenario.turbine.turbine.sample_time_s;
+  const double duration = o.duration_s > 0 ? o.duration_s : scenario.duration_s;
+  const auto samples = static_cast<std::uint64_t>(std::llround(duration / dt));
+  plant::PlantRuntime plant(scenario, plant::make_wind(scenario, dt), seed);
+
+  std::FILE* csv = nullptr;
+  if (!o.out_dir.empty()) {
+    std::filesystem::create_directories(o.out_dir);
+    csv = std::fopen((o.out_dir + "/timeseries.csv").c_str(), "w");
+    if (csv == nullptr) throw std::runtime_error("cannot write " + o.out_dir + "/timeseries.csv");
+    std::fputs(kColumns, csv);
+  }
+  Progress progress("sim " + scenario.name + " " + o.law, samples);
+  const auto started = std::chrono::steady_clock::now();
+  const control::RunSummary s = control::run_closed_loop(
+      plant, *law, samples, o.rotor_speed_limit_rad_s, [&](const control::SampleRecord& r) {
+        if (csv != nullptr && r.sample % static_cast<std::uint64_t>(o.every) == 0) write_row(csv, r);
+        if (r.sample % 1000 == 0) progress.update(r.sample);
+      });
+  progress.update(samples);
+  progress.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (csv != nullptr) std::fclose(csv);
+
+  const nlohmann::json summary = {
+      {"scenario", scenario.name}, {"law", o.law}, {"noise_set", scenario.noise_set}, {"noise_seed", seed},
+      {"duration_s", static_cast<double>(s.samples) * dt}, {"samples", s.samples},
+      {"pm_max_percent", s.pm_max_percent}, {"pm_min_percent", s.pm_min_percent},
+      {"pm_mean_percent", s.pm_mean_percent}, {"pm_std_percent", s.pm_std_percent},
+      {"constraint_violation_samples", s.constraint_violation_samples},
+      {"rotor_speed_limit_rad_s", o.rotor_speed_limit_rad_s},
+      {"rotor_speed_over_limit_samples", s.rotor_speed_over_limit_samples},
+      {"peak_rotor_speed_rad_s", s.peak_rotor_speed_rad_s}, {"min_rotor_speed_rad_s", s.min_rotor_speed_rad_s},
+      {"pitch_travel_deg", s.pitch_travel_rad / 0.017453292519943295}, {"saturated_samples", s.saturated_samples},
+      {"finite", s.finite}, {"completed", s.samples == samples}, {"wall_time_s", wall}};
+  if (!o.out_dir.empty()) std::ofstream(o.out_dir + "/summary.json") << summary.dump(2) << "\n";
+  std::printf("%s %s seed %llu: PM max %.3f %% mean %.3f %% std %.3f %%, constraint violations %llu, "
+              "peak rotor speed %.4f rad/s, %.0f s in %.1f s%s\n",
+              scenario.name.c_str(), o.law.c_str(), static_cast<unsigned long long>(seed), s.pm_max_percent,
+              s.pm_mean_percent, s.pm_std_percent, static_cast<unsigned long long>(s.constraint_violation_samples),
+              s.peak_rotor_speed_rad_s, static_cast<double>(s.samples) * dt, wall,
+              s.finite ? "" : " (STOPPED: a signal stopped being finite)");
+  return s.finite && s.samples == samples ? 0 : 4;
+}
+
+}  // namespace
+
+void add_sim_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<SimOptions>();
+  CLI::App* cmd = app.add_subcommand("sim", "Plant and pitch law in one process, no DDS: time series and summary");
+  cmd->add_option("--scenario", o->scenario, "Scenario file (a path, or relative to config/)")->capture_default_str();
+  cmd->add_option("--law", o->law, "Pitch law")
+      ->check(CLI::IsMember({"mnacc", "mnacc_as_printed", "pi", "gspi"}))
+      ->capture_default_str();
+  cmd->add_option("--law-config", o->law_config, "The law's parameter file (default: controller/LAW.yaml)");
+  cmd->add_option("--seed", o->seed, "Noise seed (default: the scenario's)");
+  cmd->add_option("--noise-set", o->noise_set, "Table 4 noise set 0-3 (default: the scenario's)")->check(CLI::Range(0, 3));
+  cmd->add_option("--duration", o->duration_s, "Simulated seconds (default: the scenario's)");
+  cmd->add_option("--out", o->out_dir, "Write DIR/timeseries.csv and DIR/summary.json");
+  cmd->add_option("--every", o->every, "Write every Nth sample to the CSV")->check(CLI::Range(1, 100000));
+  cmd->callback([o, &exit_code] {
+    try {
+      exit_code = run(*o);
+    } catch (const config::ConfigError& e) {
+      std::cerr << "windpitch sim: " << e.what() << "\n";
+      exit_code = 2;
+    }
+  });
+}
+
+}  // namespace windpitch::services
