@@ -13,6 +13,7 @@ target_link_libraries(windpitch_services_common PUBLIC windpitch_bus CLI11::CLI1
 
 add_executable(windpitch
   main.cpp
+  controller/controller_service.cpp
   echo/echo.cpp
   plant/plant_messages.cpp
   plant/plant_service.cpp

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
   windpitch::services::add_plant_command(app, exit_code);
+  windpitch::services::add_controller_command(app, exit_code);
   windpitch::services::add_sim_command(app, exit_code);
   windpitch::services::add_echo_command(app, exit_code);
   windpitch::services::add_topics_command(app, exit_code);

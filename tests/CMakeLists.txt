@@ -17,3 +17,4 @@ add_test(NAME idlgen_rejects_what_breaks_interop
                  ${PROJECT_SOURCE_DIR}/tools/idlgen/windpitch_idlgen.py ${PROJECT_SOURCE_DIR}/idl/windpitch.idl)
 set_tests_properties(idlgen_rejects_what_breaks_interop PROPERTIES LABELS "unit")
 add_subdirectory(plant)
+add_subdirectory(control)

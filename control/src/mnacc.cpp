@@ -120,7 +120,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   // 6. The adaptive laws (eqs. 34, 21), integrated over the sample; theta_F's
   // leak exactly, so a large sigma_F2 dt cannot make it overshoot.
   if (!(p_.guard && s.output_saturated)) {
-    zeta1_ += dt * e2 * sec2_e2 * alpha2;
+    zeta1_ += dt * (e2 * sec2_e2 * alpha2 - p_.zeta1_leak_per_s * (zeta1_ - p_.zeta1_initial));
     const double drive = p_.sigma_f1 * phi * phi * e2 * e2 * sec2_e2 * sec2_e2;
     const double decay = std::exp(-p_.sigma_f2 * dt);
     theta_ = theta_ * decay + drive / p_.sigma_f2 * (1 - decay);

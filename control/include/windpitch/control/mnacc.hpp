@@ -59,6 +59,11 @@ struct MnaccParameters {
   // errors then (Algorithm 1, step 1.2, with a measured e2(0)).
   int warm_up_samples = 30;
   double theta_initial = 0.0;              // not given by the paper
+  // Leak of zeta_1 towards zeta1_initial [1/s]; 0 is eq. 34 as printed.
+  // Measurement noise makes e2 sec^2 alpha_2 positive on average, so without
+  // it zeta_1, and the loop gain N(zeta_1), drift up until the loop is
+  // unstable (docs/mnacc.md).
+  double zeta1_leak_per_s = 0.0;
   MnaccOutput output = MnaccOutput::incremental;
   bool guard = true;                       // hold chi below chi_max; no adaptation while saturated
   double chi_max = 0.99;

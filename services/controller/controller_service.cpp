@@ -1,0 +1,183 @@
+// windpitch controller: a pitch law as a DDS participant. Each Measurement is
+// answered with a PitchCommand (and a ControllerState with the law's signals)
+// for the same turbine and sample. One law instance per turbine key, made
+// when the turbine is first heard of; nothing allocates per sample after that.
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "../common/bus_options.hpp"
+#include "../common/service_status.hpp"
+#include "../common/shutdown.hpp"
+#include "../common/subcommands.hpp"
+#include "windpitch/config/yaml_reader.hpp"
+#include "windpitch/config_path.hpp"
+#include "windpitch/control/law_config.hpp"
+
+namespace windpitch::services {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct ControllerOptions {
+  BusOptions bus;
+  std::string law = "mnacc";
+  std::string law_config;
+  std::string turbine = "turbine/benchmark_4p8mw.yaml";
+  std::string name = "controller";
+  std::uint32_t max_turbines = 64;  // law instances made at most (each made once)
+  double duration_s = 0;            // wall time to run; 0: until stopped
+};
+
+msg::ControlLaw law_id(const std::string& law) {
+  if (law == "mnacc") return msg::ControlLaw::LAW_MNACC;
+  if (law == "mnacc_as_printed") return msg::ControlLaw::LAW_MNACC_AS_PRINTED;
+  if (law == "pi") return msg::ControlLaw::LAW_PI;
+  return msg::ControlLaw::LAW_GSPI;
+}
+
+struct Instance {
+  std::uint32_t turbine_id;
+  std::unique_ptr<control::PitchLaw> law;
+  std::uint64_t last_sequence = 0;
+  bool started = false;
+  std::uint64_t overruns = 0;  // measurements that came more than a period after the last
+};
+
+class ControllerService {
+ public:
+  explicit ControllerService(const ControllerOptions& o)
+      : options_(o),
+        turbine_(plant::load_turbine(config_file(o.turbine))),
+        law_file_(config_file(o.law_config.empty()
+                                  ? "controller/" + std::string(o.law == "mnacc_as_printed" ? "mnacc" : o.law) + ".yaml"
+                                  : o.law_config)),
+        participant_(bus::Participant::create(o.bus.participant(o.name))),
+        measurements_(participant_->create_reader<msg::Measurement>()),
+        commands_(participant_->create_writer<msg::PitchCommand>()),
+        states_(participant_->create_writer<msg::ControllerState>()),
+        status_(*participant_, o.name, msg::ServiceRole::ROLE_CONTROLLER, law_id(o.law), 0) {
+    control::make_law(o.law, law_file_, turbine_);  // fail at start, not at the first sample
+    instances_.reserve(o.max_turbines);
+    command_.law = state_.law = law_id(o.law);
+    command_.vendor = state_.vendor = to_msg(participant_->vendor());
+    command_.controller_name.assign(o.name);
+    state_.controller_name.assign(o.name);
+  }
+
+  int run() {
+    std::fprintf(stderr, "windpitch controller: law %s (%s) on %s domain %d\n", options_.law.c_str(),
+                 law_file_.c_str(), bus::to_string(participant_->vendor()), participant_->domain_id());
+    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(options_.duration_s));
+    while (!stop_requested() && (options_.duration_s <= 0 || Clock::now() < until)) {
+      status_.tick(answered_, 0);
+      if (!measurements_.wait(std::chrono::milliseconds(100))) continue;
+      while (measurements_.take(measurement_)) answer(measurement_);
+    }
+    std::fprintf(stderr, "windpitch controller: answered %llu measurements of %zu turbine(s)\n",
+                 static_cast<unsigned long long>(answered_), instances_.size());
+    return 0;
+  }
+
+ private:
+  Instance* instance_for(std::uint32_t turbine_id) {
+    for (Instance& i : instances_) {
+      if (i.turbine_id == turbine_id) return &i;
+    }
+    if (instances_.size() >= options_.max_turbines) return nullptr;
+    instances_.push_back({turbine_id, control::make_law(options_.law, law_file_, turbine_), 0, false, 0});
+    std::fprintf(stderr, "windpitch controller: serving turbine %u\n", turbine_id);
+    return &instances_.back();
+  }
+
+  void answer(const msg::Measurement& m) {
+    Instance* in = instance_for(m.turbine_id);
+    if (in == nullptr) return;
+    const control::ControllerInput input{m.sim_time_s, m.rotor_speed_rad_s, m.generator_speed_rad_s, m.pitch_rad,
+                                         m.generator_torque_nm, m.electrical_power_w};
+    // A plant that restarts counts its samples from 0 again: start afresh too.
+    if (!in->started || m.sample_sequence <= in->last_sequence) {
+      in->law->reset(input);
+      in->started = true;
+    }
+    in->last_sequence = m.sample_sequence;
+    const auto started = Clock::now();
+    const control::ControllerOutput out = in->law->step(input, turbine_.turbine.sample_time_s);
+    const auto compute_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - started).count();
+
+    command_.turbine_id = m.turbine_id;
+    command_.measurement_sequence = m.sample_sequence;
+    command_.sim_time_s = m.sim_time_s;
+    command_.pitch_reference_rad = out.pitch_reference_rad;
+    commands_.write(command_);
+
+    const control::ControllerSignals& s = out.signals;
+    state_.turbine_id = m.turbine_id;
+    state_.measurement_sequence = m.sample_sequence;
+    state_.sim_time_s = m.sim_time_s;
+    state_.e1_rad_s = s.e1_rad_s;
+    state_.e1_upper_rad_s = s.e1_upper_rad_s;
+    state_.e1_lower_rad_s = s.e1_lower_rad_s;
+    state_.e2_rad_s2 = s.e2_rad_s2;
+    state_.e2_upper_rad_s2 = s.e2_upper_rad_s2;
+    state_.e2_lower_rad_s2 = s.e2_lower_rad_s2;
+    state_.alpha1_rad_s2 = s.alpha1_rad_s2;
+    state_.alpha2_rad_s3 = s.alpha2_rad_s3;
+    state_.nussbaum_argument = s.nussbaum_argument;
+    state_.nussbaum_gain = s.nussbaum_gain;
+    state_.theta_f_estimate = s.theta_f_estimate;
+    state_.rotor_acceleration_estimate_rad_s2 = s.rotor_acceleration_estimate_rad_s2;
+    state_.integrator_state = s.integrator_state;
+    state_.pitch_reference_rad = out.pitch_reference_rad;
+    state_.output_saturated = s.output_saturated;
+    state_.compute_time_ns = compute_ns;
+    state_.deadline_overruns = 0;
+    states_.write(state_);
+    ++answered_;
+  }
+
+  ControllerOptions options_;
+  plant::TurbineSetup turbine_;
+  std::string law_file_;
+  std::unique_ptr<bus::Participant> participant_;
+  bus::Reader<msg::Measurement> measurements_;
+  bus::Writer<msg::PitchCommand> commands_;
+  bus::Writer<msg::ControllerState> states_;
+  StatusAnnouncer status_;
+  std::vector<Instance> instances_;
+  msg::Measurement measurement_{};
+  msg::PitchCommand command_{};
+  msg::ControllerState state_{};
+  std::uint64_t answered_ = 0;
+};
+
+}  // namespace
+
+void add_controller_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<ControllerOptions>();
+  CLI::App* cmd = app.add_subcommand("controller", "Answer every Measurement with a PitchCommand from a pitch law");
+  cmd->add_option("--law", o->law, "Pitch law")
+      ->check(CLI::IsMember({"mnacc", "mnacc_as_printed", "pi", "gspi"}))
+      ->capture_default_str();
+  cmd->add_option("--law-config", o->law_config, "The law's parameter file (default: controller/LAW.yaml)");
+  cmd->add_option("--turbine", o->turbine, "Turbine file the law's plant constants come from")->capture_default_str();
+  cmd->add_option("--max-turbines", o->max_turbines, "Most turbines served (a law instance each)")->capture_default_str();
+  cmd->add_option("--duration", o->duration_s, "Wall-clock seconds to run (0: until Ctrl-C)");
+  cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
+  o->bus.add_to(*cmd);
+  cmd->callback([o, &exit_code] {
+    try {
+      exit_code = ControllerService(*o).run();
+    } catch (const config::ConfigError& e) {
+      std::cerr << "windpitch controller: " << e.what() << "\n";
+      exit_code = 2;
+    }
+  });
+}
+
+}  // namespace windpitch::services
