@@ -10,16 +10,19 @@ e1_constraint:             # eq. 40, on e1 [rad/s]
   b_upper: 0.02
   b_lower: 0.02
   epsilon: 0.001           # Remark 2
+  start_margin: 0.04       # added to e1(0) in a_up/a_low: the rise the plant cannot avoid (docs/mnacc.md)
 e2_constraint:             # eq. 40, on e2 [rad/s^2]
   phi: 0.02
   b_upper: 0.05
   b_lower: 0.05
   epsilon: 0.001
+  start_margin: 0.1        # likewise for e2(0)
 rotor_speed_limit_rad_s: 1.736         # delta_omega_r (Algorithm 1; the monitor's limit)
 rotor_acceleration_limit_rad_s2: 0.07  # delta_domega_r
-zeta1_initial: 0.5         # not in the paper (mnacc-notes item 1)
-warm_up_samples: 30        # hold the pitch while the acceleration estimate fills its window
+zeta1_initial: 0.3         # not in the paper (mnacc-notes item 1): N(0.3) = 0.086 (docs/mnacc.md)
+warm_up_samples: 0         # samples of holding the pitch before the law starts (0: from the first sample)
 theta_initial: 0.0         # not in the paper
+zeta1_leak_per_s: 0.0      # 0: eq. 34 as printed
 output: incremental        # incremental: beta_ref = beta_s + N alpha_2; as_printed: N alpha_2
 guard: true                # hold |e_i / delta_i| below chi_max; no adaptation while saturated
 chi_max: 0.99
@@ -28,8 +31,8 @@ max_reference_deg: 90.0
 torque_pitch_bound_nm_per_rad: 5.0e7   # L of eq. 10: |dT_a/dbeta| <= L in full load
 max_generator_torque_nm: 3.3e4         # T_g,max of eq. 10
 rotor_speed_gp:            # the Gaussian-process derivative of omega_r,s
-  window: 30
-  length_scale_s: 0.2
+  window: 60              # 0.6 s: noise gain 0.0084 rad/s^2 for sigma 0.002, lag about 0.07 s
+  length_scale_s: 0.4
   signal_std: 0.01
   noise_std: 0.002         # Table 4, Set 1
   mean_degree: 1

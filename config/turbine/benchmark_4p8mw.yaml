@@ -28,6 +28,11 @@ generator:
   # constant_nominal: T_g,ref = T_g,N, the paper's full-load operation;
   # constant_power: T_g,ref = P_r / (eta_g omega_g), the benchmark controller's.
   torque_mode: constant_nominal
+  # The benchmark's region switch: partial load (T_g,ref = K_opt omega_g^2)
+  # below omega_g,N - 15 rad/s, full load again at omega_g,N or rated power.
+  region_switch: true
+  region_switch_hysteresis_rad_s: 15.0   # Omega_delta
+  partial_load_gain_nm_s2: 1.2171         # K_opt = 0.5 rho pi R^5 C_p,max eta_dt / N_g^3 / lambda_opt^3
 
 pitch_actuator:                   # second order (paper eq. 4); faults: eqs. 5, 6, 49
   normal:           {natural_frequency_rad_s: 11.11, damping_ratio: 0.6}
@@ -36,6 +41,10 @@ pitch_actuator:                   # second order (paper eq. 4); faults: eqs. 5, 
   min_pitch_deg: -2.0
   max_pitch_deg: 90.0
   max_rate_deg_s: 8.0             # the benchmark has none; NREL 5 MW's 8 deg/s; 0: no limit
+  # paper: eqs. 6 and 49 as printed (a dynamic change scales the bias and can
+  # reverse the sign of an effectiveness-lost actuator); benchmark: the
+  # benchmark's blend, steady pitch = beta_u. docs/plant.md shows both.
+  fault_model: paper
 
 # The allowed range of the pitch reference, apart from the blade's own range:
 # the paper's bias and effectiveness faults act on the reference (eq. 5), and

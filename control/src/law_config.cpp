@@ -15,7 +15,7 @@ constexpr double kRadPerDeg = 0.017453292519943295;
 
 ConstraintParameters read_constraint(const YamlMap& m) {
   ConstraintParameters c{m.number("phi", positive()), m.number("b_upper", positive()), m.number("b_lower", positive()),
-                         m.number("epsilon", positive())};
+                         m.number("epsilon", positive()), m.number_or("start_margin", 0.0, at_least(0))};
   m.finish();
   return c;
 }
@@ -49,7 +49,7 @@ MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& t
   p.e1 = read_constraint(top.map("e1_constraint"));
   p.e2 = read_constraint(top.map("e2_constraint"));
   top.number("rotor_speed_limit_rad_s", positive());          // used by tune and the monitor
-  top.number("rotor_acceleration_limit_rad_s2", positive());
+  p.alpha1_limit_rad_s2 = top.number("rotor_acceleration_limit_rad_s2", positive());
   p.zeta1_initial = top.number("zeta1_initial");
   p.warm_up_samples = static_cast<int>(top.integer("warm_up_samples", between(0, 100000)));
   p.theta_initial = top.number("theta_initial", at_least(0));

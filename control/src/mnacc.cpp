@@ -97,7 +97,8 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   if (p_.guard) e1 = std::clamp(e1, p_.chi_max * e1_lower, p_.chi_max * e1_upper);
 
   // 2. alpha_1 and, exactly, its time derivative along e1' = omega_r' (eq. 41).
-  const Dual a1 = alpha1(Dual(e1, acceleration), Dual(t, 1.0));
+  Dual a1 = alpha1(Dual(e1, acceleration), Dual(t, 1.0));
+  if (p_.guard && std::abs(a1.v) > p_.alpha1_limit_rad_s2) a1 = Dual(std::copysign(p_.alpha1_limit_rad_s2, a1.v), 0.0);
 
   // 3. e2 and its constraint (eqs. 11, 40).
   double e2 = acceleration - a1.v;
@@ -118,8 +119,11 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   out.pitch_reference_rad = {reference, reference, reference};
 
   // 6. The adaptive laws (eqs. 34, 21), integrated over the sample; theta_F's
-  // leak exactly, so a large sigma_F2 dt cannot make it overshoot.
-  if (!(p_.guard && s.output_saturated)) {
+  // leak exactly, so a large sigma_F2 dt cannot make it overshoot. With the
+  // guard, not while the output is saturated or an error is past its bound:
+  // there sec^2 means nothing (mnacc-notes item 4) and one sample would throw
+  // zeta_1 to a Nussbaum gain of the wrong sign.
+  if (!(p_.guard && (s.output_saturated || s.constraint_breached))) {
     zeta1_ += dt * (e2 * sec2_e2 * alpha2 - p_.zeta1_leak_per_s * (zeta1_ - p_.zeta1_initial));
     const double drive = p_.sigma_f1 * phi * phi * e2 * e2 * sec2_e2 * sec2_e2;
     const double decay = std::exp(-p_.sigma_f2 * dt);

@@ -12,8 +12,13 @@ ActuatorDynamics actuator_dynamics(const PitchActuatorParameters& p, const Actua
   ActuatorDynamics d;
   d.stiffness_rad2_s2 = wn * wn + f.alpha_f1 * d_w2;
   d.damping_rad_s = 2.0 * (wn * zn + f.alpha_f2 * d_wz);
-  d.input_gain_rad2_s2 = wn * wn;
-  d.reference_gain_rad2_s2 = f.alpha_f1 * d_w2;
+  if (p.fault_model == ActuatorFaultModel::paper) {
+    d.input_gain_rad2_s2 = wn * wn;
+    d.reference_gain_rad2_s2 = f.alpha_f1 * d_w2;
+  } else {
+    d.input_gain_rad2_s2 = d.stiffness_rad2_s2;
+    d.reference_gain_rad2_s2 = 0;
+  }
   return d;
 }
 

@@ -53,6 +53,9 @@ void read_turbine_body(const YamlMap& top, TurbineSetup& s) {
                         ? GeneratorTorqueMode::constant_power
                         : GeneratorTorqueMode::constant_nominal;
     s.sensors.generator_efficiency = g.efficiency;
+    t.region_switch.enabled = m.boolean_or("region_switch", true);
+    t.region_switch.hysteresis_rad_s = m.number_or("region_switch_hysteresis_rad_s", 15.0, positive());
+    t.region_switch.k_opt_nm_s2 = m.number_or("partial_load_gain_nm_s2", 1.2171, positive());
     m.finish();
   }
   {
@@ -65,6 +68,8 @@ void read_turbine_body(const YamlMap& top, TurbineSetup& s) {
     a.max_pitch_rad = m.number("max_pitch_deg", between(-90, 90)) * kRadPerDeg;
     if (a.max_pitch_rad <= a.min_pitch_rad) m.fail("max_pitch_deg", "must be above min_pitch_deg");
     a.max_rate_rad_s = m.number("max_rate_deg_s", at_least(0)) * kRadPerDeg;
+    a.fault_model = m.choice_or("fault_model", "paper", {"paper", "benchmark"}) == "paper" ? ActuatorFaultModel::paper
+                                                                                         : ActuatorFaultModel::benchmark;
     m.finish();
   }
   {

@@ -69,10 +69,7 @@ void Turbine::step(const std::array<double, 3>& reference) {
   active_ = faults_.at(t0, config_.drivetrain.efficiency);
   std::array<ActuatorDynamics, 3> dynamics;
   for (int i = 0; i < 3; ++i) dynamics[i] = actuator_dynamics(config_.actuator, active_.actuator[i]);
-  const GeneratorParameters& g = config_.generator;
-  const double torque_reference = config_.torque_mode == GeneratorTorqueMode::constant_nominal
-                                      ? nominal_generator_torque_nm(g)
-                                      : g.rated_power_w / (g.efficiency * std::max(x_[kWg], 1.0));
+  const double torque_reference = torque_reference_nm();
   const double h = config_.sample_time_s / config_.substeps;
   for (int k = 0; k < config_.substeps; ++k) {
     const double t = t0 + k * h;
@@ -88,6 +85,23 @@ void Turbine::step(const std::array<double, 3>& reference) {
   }
   truth_.time_s = t0 + config_.sample_time_s;
   update_truth(reference);
+}
+
+double Turbine::torque_reference_nm() {
+  const GeneratorParameters& g = config_.generator;
+  const RegionSwitch& r = config_.region_switch;
+  const double wg = x_[kWg];
+  if (r.enabled) {
+    if (truth_.partial_load && (wg >= g.nominal_speed_rad_s || truth_.electrical_power_w >= g.rated_power_w)) {
+      truth_.partial_load = false;
+    } else if (!truth_.partial_load && wg < g.nominal_speed_rad_s - r.hysteresis_rad_s) {
+      truth_.partial_load = true;
+    }
+    if (truth_.partial_load) return r.k_opt_nm_s2 * wg * std::abs(wg);
+  }
+  return config_.torque_mode == GeneratorTorqueMode::constant_nominal
+             ? nominal_generator_torque_nm(g)
+             : g.rated_power_w / (g.efficiency * std::max(wg, 1.0));
 }
 
 void Turbine::update_truth(const std::array<double, 3>& reference) {

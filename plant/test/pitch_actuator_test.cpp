@@ -95,3 +95,45 @@ TEST(PitchActuator, TheBladeStaysInsideItsRangeAndRate) {
 }
 
 }  // namespace
+
+namespace {
+
+// The steady pitch for a 1 deg reference under a fault.
+double steady_pitch(ActuatorFaultModel model, const ActuatorFaults& f) {
+  PitchActuatorParameters p;
+  p.max_rate_rad_s = 0;
+  p.min_pitch_rad = -1.0;  // room below zero, to see a reversed response
+  p.fault_model = model;
+  const ActuatorDynamics d = actuator_dynamics(p, f);
+  ActuatorState x;
+  for (int i = 0; i < 200000; ++i) {
+    const State<2> s = rk4_step(State<2>{x.pitch_rad, x.rate_rad_s}, 1e-4, [&](const State<2>& y) {
+      return actuator_derivative(d, f, {y[0], y[1]}, 1.0 * kDeg);
+    });
+    x = apply_limits(p, {s[0], s[1]});
+  }
+  return x.pitch_rad / kDeg;
+}
+
+TEST(ActuatorFaultModel, ThePapersEquationsScaleABiasUnderPumpWear) {
+  ActuatorFaults f;
+  f.bias_rad = 15 * kDeg;
+  f.alpha_f1 = 0.63;
+  f.alpha_f2 = 0.30;  // Table 3, first period
+  const double wn2 = 11.11 * 11.11, d = 0.63 * (3.42 * 3.42 - wn2);
+  EXPECT_NEAR(steady_pitch(ActuatorFaultModel::paper, f), 1.0 + 15.0 * wn2 / (wn2 + d), 1e-3);  // ~36 deg
+  EXPECT_NEAR(steady_pitch(ActuatorFaultModel::benchmark, f), 16.0, 1e-3);
+}
+
+TEST(ActuatorFaultModel, ThePapersEquationsReverseAHalfEffectiveActuatorWithHighAirContent) {
+  ActuatorFaults f;
+  f.effectiveness = 0.5;
+  f.alpha_f1 = 0.81;
+  f.alpha_f2 = 1.0;  // Table 3, second period
+  const double wn2 = 11.11 * 11.11, d = 0.81 * (3.42 * 3.42 - wn2);
+  EXPECT_NEAR(steady_pitch(ActuatorFaultModel::paper, f), (0.5 * wn2 + d) / (wn2 + d), 1e-3);  // negative
+  EXPECT_LT(steady_pitch(ActuatorFaultModel::paper, f), 0.0);
+  EXPECT_NEAR(steady_pitch(ActuatorFaultModel::benchmark, f), 0.5, 1e-3);
+}
+
+}  // namespace

@@ -23,6 +23,9 @@ struct ConstraintParameters {
   double b_upper = 0.02;  // final distance above the reference (positive)
   double b_lower = 0.02;  // final distance below the reference (positive)
   double epsilon = 0.001; // Remark 2's switch to the series term
+  // Added to |e(0)| in a_up or a_low (0: the paper's a = e(0)). Room for the
+  // transient the plant cannot avoid after t = 0 (docs/mnacc.md).
+  double start_margin = 0.0;
 };
 
 class TimeVaryingConstraint {
@@ -30,7 +33,9 @@ class TimeVaryingConstraint {
   TimeVaryingConstraint() = default;
   // a_up and a_low from the initial error (Algorithm 1, step 1.2).
   TimeVaryingConstraint(const ConstraintParameters& p, double initial_error)
-      : p_(p), a_upper_(initial_error >= 0 ? initial_error : 0.0), a_lower_(initial_error < 0 ? initial_error : 0.0) {}
+      : p_(p),
+        a_upper_(initial_error >= 0 ? initial_error + p.start_margin : 0.0),
+        a_lower_(initial_error < 0 ? initial_error - p.start_margin : 0.0) {}
 
   template <class T>
   T upper(T t) const {

@@ -67,6 +67,10 @@ struct MnaccParameters {
   MnaccOutput output = MnaccOutput::incremental;
   bool guard = true;                       // hold chi below chi_max; no adaptation while saturated
   double chi_max = 0.99;
+  // With the guard, |alpha_1| is held below this [rad/s^2]: the rotor must
+  // not be asked to accelerate faster than Section 7's limit delta_domega_r,
+  // which the barrier term alone cannot promise near the bound (docs/mnacc.md).
+  double alpha1_limit_rad_s2 = 0.07;
   double min_reference_rad = -45 * 0.017453292519943295;
   double max_reference_rad = 90 * 0.017453292519943295;
   GpSettings rotor_speed_gp{30, 0.2, 0.01, 0.002, 1};

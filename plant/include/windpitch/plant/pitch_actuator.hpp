@@ -10,6 +10,7 @@
 // the rate limit.
 
 #include <array>
+#include <cstdint>
 
 namespace windpitch::plant {
 
@@ -18,6 +19,14 @@ struct ActuatorCondition {
   double damping_ratio;
 };
 
+// How a dynamic change meets bias and effectiveness loss.
+//   paper:     eqs. 6 and 49 as printed: f_beta's input term uses beta_ref, so the
+//              steady pitch is (w^2 beta_u + a1 D beta_ref) / (w^2 + a1 D);
+//   benchmark: the benchmark's blend: the faulty w_n^2 multiplies beta_u, so the
+//              steady pitch is beta_u whatever the dynamics.
+// They agree when only one kind of actuator fault acts (docs/plant.md).
+enum class ActuatorFaultModel : std::uint8_t { paper, benchmark };
+
 struct PitchActuatorParameters {
   ActuatorCondition normal{11.11, 0.6};
   ActuatorCondition hydraulic_leak{3.42, 0.9};       // sets D(w^2) of eq. 49
@@ -25,6 +34,7 @@ struct PitchActuatorParameters {
   double min_pitch_rad = -2.0 * 0.017453292519943295;
   double max_pitch_rad = 90.0 * 0.017453292519943295;
   double max_rate_rad_s = 8.0 * 0.017453292519943295;  // NREL 5 MW's 8 deg/s; <= 0: no limit
+  ActuatorFaultModel fault_model = ActuatorFaultModel::paper;
 };
 
 struct ActuatorFaults {

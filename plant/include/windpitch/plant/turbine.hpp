@@ -21,6 +21,16 @@ enum class GeneratorTorqueMode : std::uint8_t {
   constant_power,    // T_g,ref = P_r / (eta_g omega_g): the benchmark's own controller
 };
 
+// The benchmark's region switch (benchmark.md): partial load, T_g,ref =
+// K_opt omega_g^2, when omega_g falls below omega_g,N - hysteresis; back to
+// full load when P_g >= P_r or omega_g >= omega_g,N. Without it a stalled
+// rotor would be braked to standstill and beyond by rated torque.
+struct RegionSwitch {
+  bool enabled = true;
+  double hysteresis_rad_s = 15.0;  // Omega_delta
+  double k_opt_nm_s2 = 1.2171;     // 0.5 rho pi R^5 C_p,max eta_dt / N_g^3 / lambda_opt^3 [N m s^2/rad^2]
+};
+
 struct TurbineConfig {
   DriveTrainParameters drivetrain;
   RotorParameters rotor;
@@ -28,6 +38,7 @@ struct TurbineConfig {
   PitchActuatorParameters actuator;
   RotorWindParameters wind_geometry;
   GeneratorTorqueMode torque_mode = GeneratorTorqueMode::constant_nominal;
+  RegionSwitch region_switch;
   double sample_time_s = 0.01;
   int substeps = 10;  // 1 ms RK4 steps
 };
@@ -50,6 +61,7 @@ struct TurbineTruth {
   double generator_torque_nm = 0;
   double aerodynamic_torque_nm = 0;
   double electrical_power_w = 0;
+  bool partial_load = false;     // the generator follows K_opt omega_g^2
   double hub_wind_m_s = 0;
   std::array<double, 3> blade_wind_m_s{};
   FaultState faults;
@@ -73,6 +85,7 @@ class Turbine {
                     const std::array<ActuatorDynamics, 3>& dynamics, double torque_reference_nm) const;
   double aerodynamic_torque(const Vector& x, double hub_wind_m_s, std::array<double, 3>* blade_wind) const;
   void update_truth(const std::array<double, 3>& reference);
+  double torque_reference_nm();
 
   TurbineConfig config_;
   std::shared_ptr<const AeroTable> aero_;
