@@ -54,6 +54,7 @@ MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& t
   p.warm_up_samples = static_cast<int>(top.integer("warm_up_samples", between(0, 100000)));
   p.theta_initial = top.number("theta_initial", at_least(0));
   p.zeta1_leak_per_s = top.number_or("zeta1_leak_per_s", 0.0, at_least(0));
+  p.zeta1_rate_limit_per_s = top.number_or("zeta1_rate_limit_per_s", 1.0, positive());
   p.output = top.choice("output", {"incremental", "as_printed"}) == "incremental" ? MnaccOutput::incremental
                                                                                  : MnaccOutput::as_printed;
   p.guard = top.boolean_or("guard", true);

@@ -120,15 +120,18 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
 
   // 6. The adaptive laws (eqs. 34, 21), integrated over the sample; theta_F's
   // leak exactly, so a large sigma_F2 dt cannot make it overshoot. With the
-  // guard, not while the output is saturated or an error is past its bound:
-  // there sec^2 means nothing (mnacc-notes item 4) and one sample would throw
-  // zeta_1 to a Nussbaum gain of the wrong sign.
-  if (!(p_.guard && (s.output_saturated || s.constraint_breached))) {
-    zeta1_ += dt * (e2 * sec2_e2 * alpha2 - p_.zeta1_leak_per_s * (zeta1_ - p_.zeta1_initial));
-    const double drive = p_.sigma_f1 * phi * phi * e2 * e2 * sec2_e2 * sec2_e2;
-    const double decay = std::exp(-p_.sigma_f2 * dt);
-    theta_ = theta_ * decay + drive / p_.sigma_f2 * (1 - decay);
-  }
+  // guard: zeta_1 moves at most zeta1_rate_limit per second, so that one
+  // sample near a bound (sec^2 ~ 1e3) cannot throw the Nussbaum gain to the
+  // wrong sign, yet the sign search of a wrong start goes on; theta_F does not
+  // grow while the output is saturated or an error is past its bound, where
+  // sec^2 means nothing (mnacc-notes item 4).
+  double zeta_rate = e2 * sec2_e2 * alpha2 - p_.zeta1_leak_per_s * (zeta1_ - p_.zeta1_initial);
+  if (p_.guard) zeta_rate = std::clamp(zeta_rate, -p_.zeta1_rate_limit_per_s, p_.zeta1_rate_limit_per_s);
+  zeta1_ += dt * zeta_rate;
+  const double decay = std::exp(-p_.sigma_f2 * dt);
+  const bool adapt_theta = !(p_.guard && (s.output_saturated || s.constraint_breached));
+  const double drive = adapt_theta ? p_.sigma_f1 * phi * phi * e2 * e2 * sec2_e2 * sec2_e2 : 0.0;
+  theta_ = theta_ * decay + drive / p_.sigma_f2 * (1 - decay);
 
   s.e1_rad_s = in.rotor_speed_rad_s - p_.rotor_speed_reference_rad_s;
   s.e1_upper_rad_s = e1_upper;

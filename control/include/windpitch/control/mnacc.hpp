@@ -64,6 +64,8 @@ struct MnaccParameters {
   // it zeta_1, and the loop gain N(zeta_1), drift up until the loop is
   // unstable (docs/mnacc.md).
   double zeta1_leak_per_s = 0.0;
+  // With the guard, |d zeta_1 / dt| is held below this [1/s].
+  double zeta1_rate_limit_per_s = 1.0;
   MnaccOutput output = MnaccOutput::incremental;
   bool guard = true;                       // hold chi below chi_max; no adaptation while saturated
   double chi_max = 0.99;

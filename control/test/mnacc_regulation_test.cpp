@@ -1,0 +1,72 @@
+// MNACC on the benchmark plant, in process: what it achieves today (see
+// docs/mnacc.md for what it does not yet).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "windpitch/control/closed_loop.hpp"
+#include "windpitch/control/law_config.hpp"
+#include "windpitch/control/nussbaum.hpp"
+
+namespace {
+
+using namespace windpitch;
+
+struct Outcome {
+  control::RunSummary summary;
+  double pm_mean_after_100_s = 0;
+  double max_abs_e1_after_10_s = 0;
+  double final_nussbaum_gain = 0;
+};
+
+Outcome simulate(const std::string& law, const control::MnaccParameters* mnacc, std::uint64_t samples) {
+  const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/fault_free.yaml");
+  plant::PlantRuntime p(s, plant::make_wind(s, 0.01), s.noise_seed);
+  std::unique_ptr<control::PitchLaw> l =
+      mnacc ? std::make_unique<control::Mnacc>(*mnacc, 0.01)
+            : control::make_law(law, WINDPITCH_CONFIG_DIR "/controller/" + law + ".yaml", s.turbine);
+  Outcome r;
+  double pm_sum = 0;
+  int pm_count = 0;
+  r.summary = control::run_closed_loop(p, *l, samples, 1.736, [&](const control::SampleRecord& x) {
+    const double e1 = x.truth->drivetrain.rotor_speed_rad_s - 162.0 / 95.0;
+    if (x.time_s > 10) r.max_abs_e1_after_10_s = std::max(r.max_abs_e1_after_10_s, std::abs(e1));
+    if (x.time_s > 100) {
+      pm_sum += x.pm_percent;
+      ++pm_count;
+    }
+    r.final_nussbaum_gain = x.output->signals.nussbaum_gain;
+  });
+  r.pm_mean_after_100_s = pm_count ? pm_sum / pm_count : 0;
+  return r;
+}
+
+control::MnaccParameters shipped() {
+  const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/fault_free.yaml");
+  return control::load_mnacc(WINDPITCH_CONFIG_DIR "/controller/mnacc.yaml", s.turbine);
+}
+
+TEST(MnaccOnTheBenchmark, RegulatesTheFaultFreeRunWithNoiseSet1BetterThanBothBaselines) {
+  const control::MnaccParameters p = shipped();
+  const Outcome mnacc = simulate("mnacc", &p, 100000);
+  const Outcome pi = simulate("pi", nullptr, 100000);
+  const Outcome gspi = simulate("gspi", nullptr, 100000);
+  ASSERT_TRUE(mnacc.summary.finite);
+  EXPECT_EQ(mnacc.summary.samples, 100000u);
+  EXPECT_LT(mnacc.max_abs_e1_after_10_s, 0.02);  // inside the paper's final e1 bounds
+  EXPECT_LT(mnacc.summary.pm_mean_percent, pi.summary.pm_mean_percent);
+  EXPECT_LT(mnacc.summary.pm_mean_percent, gspi.summary.pm_mean_percent);
+}
+
+TEST(MnaccOnTheBenchmark, StartingWithTheWrongSignOfTheGainStillRegulates) {
+  control::MnaccParameters p = shipped();
+  p.zeta1_initial = 2.0;  // N(2) = 4 cos 2 = -1.66: the pitch first moves the wrong way
+  ASSERT_LT(control::nussbaum_gain(p.zeta1_initial), 0.0);
+  const Outcome r = simulate("mnacc", &p, 30000);
+  ASSERT_TRUE(r.summary.finite);
+  EXPECT_GT(r.final_nussbaum_gain, 0.0);  // the Nussbaum gain found the right sign
+  EXPECT_LT(r.pm_mean_after_100_s, 0.5);
+}
+
+}  // namespace
