@@ -55,8 +55,11 @@ MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& t
   p.theta_initial = top.number("theta_initial", at_least(0));
   p.zeta1_leak_per_s = top.number_or("zeta1_leak_per_s", 0.0, at_least(0));
   p.zeta1_rate_limit_per_s = top.number_or("zeta1_rate_limit_per_s", 1.0, positive());
-  p.output = top.choice("output", {"incremental", "as_printed"}) == "incremental" ? MnaccOutput::incremental
-                                                                                 : MnaccOutput::as_printed;
+  const std::string output = top.choice("output", {"incremental", "as_printed", "integrating"});
+  p.output = output == "incremental"  ? MnaccOutput::incremental
+             : output == "as_printed" ? MnaccOutput::as_printed
+                                      : MnaccOutput::integrating;
+  p.integrating_rate_per_s = top.number_or("integrating_rate_per_s", 0.0, at_least(0));
   p.guard = top.boolean_or("guard", true);
   p.chi_max = top.number("chi_max", {0.0, 1.0, true});
   p.min_reference_rad = top.number("min_reference_deg", between(-180, 180)) * kRadPerDeg;

@@ -62,6 +62,7 @@ void Mnacc::reset(const ControllerInput& first) {
   pitch_acceleration_.reset(mean(first.pitch_rad));
   zeta1_ = p_.zeta1_initial;
   theta_ = p_.theta_initial;
+  reference_ = mean(first.pitch_rad);  // bumpless: start from the blades' pitch
   warm_up_left_ = p_.warm_up_samples;
   if (warm_up_left_ <= 0) start_constraints(first.time_s, first.rotor_speed_rad_s - p_.rotor_speed_reference_rad_s, 0.0);
 }
@@ -113,8 +114,16 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
 
   // 7. The Nussbaum gain and the reference (eqs. 33, 18).
   const double gain = nussbaum_gain(zeta1_);
-  const double unclamped = (p_.output == MnaccOutput::incremental ? pitch : 0.0) + gain * alpha2;
+  double unclamped = gain * alpha2;
+  if (p_.output == MnaccOutput::incremental) unclamped += pitch;
+  if (p_.output == MnaccOutput::integrating) {
+    const MnaccPlantConstants& c = p_.plant;
+    const double rate = p_.integrating_rate_per_s > 0 ? p_.integrating_rate_per_s
+                                                      : c.actuator_natural_frequency_rad_s / (2 * c.actuator_damping_ratio);
+    unclamped = reference_ + dt * rate * gain * alpha2;
+  }
   const double reference = std::clamp(unclamped, p_.min_reference_rad, p_.max_reference_rad);
+  reference_ = reference;  // the integrator stops at the limits (anti-windup)
   s.output_saturated = reference != unclamped;
   out.pitch_reference_rad = {reference, reference, reference};
 

@@ -10,10 +10,15 @@
 //   6. the adaptive laws for zeta_1 and theta_F                             (eqs. 34, 21)
 //   7. N(zeta_1) and the reference                                          (eqs. 33, 18)
 //
-// Two readings of the output, selectable (docs/mnacc.md says why):
+// Three readings of the output, selectable (docs/mnacc.md says why):
 //   as_printed:  beta_ref = N(zeta_1) alpha_2                              (eq. 18)
 //   incremental: beta_ref = beta_s + N(zeta_1) alpha_2, which takes eq. 8's
 //                -G beta out of F (mnacc-notes item 5)
+//   integrating: d beta_ref / dt = (w_n / 2 zeta) N(zeta_1) alpha_2: the same
+//                at low frequency (the actuator's first-order approximation
+//                moves the blade at (w_n / 2 zeta)(beta_ref - beta)), but the
+//                reference no longer follows a biased blade, and a constant
+//                bias or effectiveness loss is integrated away
 // and a guard, on by default: the normalised errors chi_i are held below 1
 // (sec^2 means nothing past the bound; mnacc-notes item 4) and adaptation
 // stops while the output is saturated. Both can be turned off to measure the
@@ -45,7 +50,7 @@ MnaccPlantConstants mnacc_plant_constants(double rotor_inertia_kg_m2, double gen
                                           double generator_friction_nm_s_per_rad, double gear_ratio,
                                           double drivetrain_efficiency);
 
-enum class MnaccOutput { incremental, as_printed };
+enum class MnaccOutput { incremental, as_printed, integrating };
 
 struct MnaccParameters {
   double kappa1 = 0.1, kappa2 = 4.0;       // design gains (Section 8.1)
@@ -67,6 +72,7 @@ struct MnaccParameters {
   // With the guard, |d zeta_1 / dt| is held below this [1/s].
   double zeta1_rate_limit_per_s = 1.0;
   MnaccOutput output = MnaccOutput::incremental;
+  double integrating_rate_per_s = 0;       // integrating reading's gain; 0: w_n / (2 zeta) of the actuator
   bool guard = true;                       // hold chi below chi_max; no adaptation while saturated
   double chi_max = 0.99;
   // With the guard, |alpha_1| is held below this [rad/s^2]: the rotor must
@@ -104,6 +110,7 @@ class Mnacc final : public PitchLaw {
   MnaccParameters p_;
   GpDerivative rotor_acceleration_;
   GpDerivative pitch_acceleration_;
+  double reference_ = 0;  // the integrating reading's state [rad]
   TimeVaryingConstraint e1_bound_, e2_bound_;
   double start_s_ = 0;
   double zeta1_ = 0, theta_ = 0;
