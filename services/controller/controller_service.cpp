@@ -79,6 +79,8 @@ class ControllerService {
       if (!measurements_.wait(std::chrono::milliseconds(100))) continue;
       while (measurements_.take(measurement_)) answer(measurement_);
     }
+    commands_.wait_for_acknowledgments(std::chrono::seconds(2));
+    states_.wait_for_acknowledgments(std::chrono::seconds(2));
     std::fprintf(stderr, "windpitch controller: answered %llu measurements of %zu turbine(s)\n",
                  static_cast<unsigned long long>(answered_), instances_.size());
     return 0;

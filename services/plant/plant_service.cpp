@@ -42,6 +42,7 @@ struct PlantOptions {
   double speed = 1.0;                // real time: this many times faster
   double duration_s = 0;             // 0: the scenario's
   double wait_for_peers_s = 30.0;    // lockstep: how long to wait for a controller at start
+  std::int32_t truth_readers = 0;    // lockstep: also wait for this many PlantTruth readers (a monitor)
 };
 
 // One turbine served by this process.
@@ -103,6 +104,9 @@ class PlantService {
       status_.tick(k + 1, schedule.overruns());
     }
     report(k, schedule.overruns());
+    // Let reliable readers (a monitor, a recorder) receive the last samples.
+    measurements_.wait_for_acknowledgments(std::chrono::seconds(2));
+    truths_.wait_for_acknowledgments(std::chrono::seconds(2));
     return 0;
   }
 
@@ -111,7 +115,8 @@ class PlantService {
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                           std::chrono::duration<double>(options_.wait_for_peers_s));
     while (!stop_requested() && Clock::now() < until &&
-           (commands_.status().matched_writers < 1 || measurements_.status().matched_readers < 1)) {
+           (commands_.status().matched_writers < 1 || measurements_.status().matched_readers < 1 ||
+            truths_.status().matched_readers < options_.truth_readers)) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
@@ -234,6 +239,9 @@ void add_plant_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "Simulated seconds to run (default: the scenario's)");
   cmd->add_option("--wait-for-controller", o->wait_for_peers_s, "Lockstep: how long to wait for a controller [s]")
+      ->capture_default_str();
+  cmd->add_option("--wait-for-truth-readers", o->truth_readers,
+                  "Lockstep: also wait for this many PlantTruth readers (monitors) before the first sample")
       ->capture_default_str();
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
   o->bus.add_to(*cmd);

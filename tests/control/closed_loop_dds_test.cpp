@@ -43,9 +43,10 @@ TEST_P(ClosedLoopOverDds, EqualsTheInProcessLoop) {
   auto truths = participant->create_reader<msg::PlantTruth>();
   test::ChildProcess controller({WINDPITCH_PATH, "controller", "--law", "pi", "--duration", "60", "--dds",
                                  bus::to_string(controller_vendor), "--domain", std::to_string(domain)});
-  std::this_thread::sleep_for(1s);  // let this reader be discovered before the plant's first sample
-  test::ChildProcess plant({WINDPITCH_PATH, "plant", "--lockstep", "--scenario", "scenarios/single_fault.yaml",
-                            "--duration", std::to_string(kDuration), "--dds", bus::to_string(plant_vendor),
+  // The plant starts once this reader and the controller are matched.
+  test::ChildProcess plant({WINDPITCH_PATH, "plant", "--lockstep", "--wait-for-truth-readers", "1", "--scenario",
+                            "scenarios/single_fault.yaml", "--duration", std::to_string(kDuration), "--dds",
+                            bus::to_string(plant_vendor),
                             "--domain", std::to_string(domain)});
   std::map<std::uint64_t, double> over_dds;
   msg::PlantTruth t{};
@@ -56,9 +57,8 @@ TEST_P(ClosedLoopOverDds, EqualsTheInProcessLoop) {
   }
   EXPECT_EQ(plant.wait(30s), 0);
   const std::vector<double> expected = in_process_rotor_speeds();
-  ASSERT_GT(over_dds.size(), kSamples * 9 / 10) << "too few PlantTruth samples arrived";
-  const std::uint64_t first = over_dds.begin()->first;
-  for (std::uint64_t k = first; k < kSamples; ++k) {
+  ASSERT_EQ(over_dds.size(), kSamples) << "PlantTruth samples were lost";
+  for (std::uint64_t k = 0; k < kSamples; ++k) {
     ASSERT_TRUE(over_dds.count(k)) << "sample " << k << " is missing";
     ASSERT_EQ(over_dds[k], expected[k]) << "sample " << k;
   }

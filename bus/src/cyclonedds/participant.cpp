@@ -95,6 +95,10 @@ class CycloneddsWriter final : public RawWriter {
 
   bool write(const void* sample) override { return dds_write(writer_, sample) == DDS_RETCODE_OK; }
 
+  bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) override {
+    return dds_wait_for_acks(writer_, duration(timeout)) == DDS_RETCODE_OK;
+  }
+
   WriterStatus status() override {
     WriterStatus s;
     dds_publication_matched_status_t matched;

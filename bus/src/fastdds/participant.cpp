@@ -158,6 +158,10 @@ class FastddsWriter final : public RawWriter {
     return writer_->write(sample_.get());
   }
 
+  bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) override {
+    return writer_->wait_for_acknowledgments(duration(timeout)) == ReturnCode_t::RETCODE_OK;
+  }
+
   WriterStatus status() override {
     WriterStatus s;
     dds::PublicationMatchedStatus matched;

@@ -60,6 +60,9 @@ class RawWriter {
   virtual ~RawWriter() = default;
   virtual bool write(const void* sample) = 0;
   virtual WriterStatus status() = 0;
+  // Blocks until every reliable reader has acknowledged every sample written,
+  // or the timeout passes (for a clean exit: not for per-sample paths).
+  virtual bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) = 0;
 };
 
 class RawReader {
@@ -78,6 +81,7 @@ class Writer {
   explicit Writer(std::unique_ptr<RawWriter> raw) : raw_(std::move(raw)) {}
   bool write(const T& sample) { return raw_->write(&sample); }
   WriterStatus status() { return raw_->status(); }
+  bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) { return raw_->wait_for_acknowledgments(timeout); }
   // Waits (polling, not for per-sample paths) until `count` readers match.
   bool wait_for_readers(std::int32_t count, std::chrono::nanoseconds timeout);
 
