@@ -8,6 +8,7 @@
 #include "common/shutdown.hpp"
 #include "common/subcommands.hpp"
 #include "windpitch/bus/participant.hpp"
+#include "windpitch/config/yaml_reader.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -28,6 +29,9 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::Error& e) {
     return app.exit(e);
+  } catch (const windpitch::config::ConfigError& e) {
+    std::cerr << "windpitch: configuration: " << e.what() << "\n";
+    return 2;
   } catch (const windpitch::bus::BusError& e) {
     std::cerr << "windpitch: " << e.what() << "\n";
     return 3;

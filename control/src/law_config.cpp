@@ -38,6 +38,10 @@ void check_law(const YamlMap& top, const std::string& expected) {
 
 }  // namespace
 
+std::string default_law_file(const std::string& law) {
+  return "controller/" + std::string(law == "mnacc_as_printed" ? "mnacc" : law) + ".yaml";
+}
+
 MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& turbine) {
   const YamlMap top = YamlMap::load_file(path);
   check_law(top, "mnacc");

@@ -53,9 +53,7 @@ class ControllerService {
   explicit ControllerService(const ControllerOptions& o)
       : options_(o),
         turbine_(plant::load_turbine(config_file(o.turbine))),
-        law_file_(config_file(o.law_config.empty()
-                                  ? "controller/" + std::string(o.law == "mnacc_as_printed" ? "mnacc" : o.law) + ".yaml"
-                                  : o.law_config)),
+        law_file_(config_file(o.law_config.empty() ? control::default_law_file(o.law) : o.law_config)),
         participant_(bus::Participant::create(o.bus.participant(o.name))),
         measurements_(participant_->create_reader<msg::Measurement>()),
         commands_(participant_->create_writer<msg::PitchCommand>()),
@@ -172,14 +170,7 @@ void add_controller_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--duration", o->duration_s, "Wall-clock seconds to run (0: until Ctrl-C)");
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
   o->bus.add_to(*cmd);
-  cmd->callback([o, &exit_code] {
-    try {
-      exit_code = ControllerService(*o).run();
-    } catch (const config::ConfigError& e) {
-      std::cerr << "windpitch controller: " << e.what() << "\n";
-      exit_code = 2;
-    }
-  });
+  cmd->callback([o, &exit_code] { exit_code = ControllerService(*o).run(); });
 }
 
 }  // namespace windpitch::services

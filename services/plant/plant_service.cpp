@@ -245,14 +245,7 @@ void add_plant_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
   o->bus.add_to(*cmd);
-  cmd->callback([o, &exit_code] {
-    try {
-      exit_code = PlantService(*o).run();
-    } catch (const config::ConfigError& e) {
-      std::cerr << "windpitch plant: " << e.what() << "\n";
-      exit_code = 2;
-    }
-  });
+  cmd->callback([o, &exit_code] { exit_code = PlantService(*o).run(); });
 }
 
 }  // namespace windpitch::services

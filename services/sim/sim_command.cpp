@@ -53,10 +53,7 @@ int run(const SimOptions& o) {
   plant::Scenario scenario = plant::load_scenario(config_file(o.scenario));
   if (o.noise_set >= 0) scenario.noise_set = o.noise_set;
   const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.noise_seed;
-  const std::string law_file =
-      config_file(o.law_config.empty() ? "controller/" + std::string(o.law == "mnacc_as_printed" ? "mnacc" : o.law) +
-                                             ".yaml"
-                                       : o.law_config);
+  const std::string law_file = config_file(o.law_config.empty() ? control::default_law_file(o.law) : o.law_config);
   auto law = control::make_law(o.law, law_file, scenario.turbine);
   const double dt = scenario.turbine.turbine.sample_time_s;
   const double duration = o.duration_s > 0 ? o.duration_s : scenario.duration_s;
@@ -118,14 +115,7 @@ void add_sim_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--duration", o->duration_s, "Simulated seconds (default: the scenario's)");
   cmd->add_option("--out", o->out_dir, "Write DIR/timeseries.csv and DIR/summary.json");
   cmd->add_option("--every", o->every, "Write every Nth sample to the CSV")->check(CLI::Range(1, 100000));
-  cmd->callback([o, &exit_code] {
-    try {
-      exit_code = run(*o);
-    } catch (const config::ConfigError& e) {
-      std::cerr << "windpitch sim: " << e.what() << "\n";
-      exit_code = 2;
-    }
-  });
+  cmd->callback([o, &exit_code] { exit_code = run(*o); });
 }
 
 }  // namespace windpitch::services

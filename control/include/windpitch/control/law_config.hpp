@@ -17,6 +17,10 @@ namespace windpitch::control {
 std::unique_ptr<PitchLaw> make_law(const std::string& law, const std::string& config_file,
                                    const plant::TurbineSetup& turbine);
 
+// Where a law's parameters are, relative to config/: "controller/LAW.yaml"
+// (mnacc_as_printed reads mnacc's).
+std::string default_law_file(const std::string& law);
+
 MnaccParameters load_mnacc(const std::string& config_file, const plant::TurbineSetup& turbine);
 
 }  // namespace windpitch::control
