@@ -23,7 +23,11 @@ zeta1_initial: 0.3         # not in the paper (mnacc-notes item 1): N(0.3) = 0.0
 warm_up_samples: 0         # samples of holding the pitch before the law starts (0: from the first sample)
 theta_initial: 0.0         # not in the paper
 zeta1_leak_per_s: 0.0      # 0: eq. 34 as printed
-output: incremental        # incremental: beta_ref = beta_s + N alpha_2; as_printed: N alpha_2
+zeta1_rate_limit_per_s: 0.1  # with the guard: |d zeta_1/dt| at most this (docs/mnacc.md)
+# model_incremental: beta_ref = beta_hat + N alpha_2, beta_hat the pitch of a
+# healthy actuator model; incremental: beta_s + N alpha_2; as_printed: N alpha_2;
+# integrating: d beta_ref/dt = (w_n / 2 zeta) N alpha_2 (docs/mnacc.md)
+output: model_incremental
 guard: true                # hold |e_i / delta_i| below chi_max; no adaptation while saturated
 chi_max: 0.99
 min_reference_deg: -45.0

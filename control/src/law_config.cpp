@@ -58,11 +58,12 @@ MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& t
   p.warm_up_samples = static_cast<int>(top.integer("warm_up_samples", between(0, 100000)));
   p.theta_initial = top.number("theta_initial", at_least(0));
   p.zeta1_leak_per_s = top.number_or("zeta1_leak_per_s", 0.0, at_least(0));
-  p.zeta1_rate_limit_per_s = top.number_or("zeta1_rate_limit_per_s", 1.0, positive());
-  const std::string output = top.choice("output", {"incremental", "as_printed", "integrating"});
-  p.output = output == "incremental"  ? MnaccOutput::incremental
-             : output == "as_printed" ? MnaccOutput::as_printed
-                                      : MnaccOutput::integrating;
+  p.zeta1_rate_limit_per_s = top.number_or("zeta1_rate_limit_per_s", 0.1, positive());
+  const std::string output = top.choice("output", {"incremental", "as_printed", "integrating", "model_incremental"});
+  p.output = output == "incremental"    ? MnaccOutput::incremental
+             : output == "as_printed"   ? MnaccOutput::as_printed
+             : output == "integrating"  ? MnaccOutput::integrating
+                                        : MnaccOutput::model_incremental;
   p.integrating_rate_per_s = top.number_or("integrating_rate_per_s", 0.0, at_least(0));
   p.guard = top.boolean_or("guard", true);
   p.chi_max = top.number("chi_max", {0.0, 1.0, true});
@@ -79,6 +80,9 @@ MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& t
   p.plant.max_generator_torque_nm = top.number("max_generator_torque_nm", positive());
   p.plant.actuator_natural_frequency_rad_s = turbine.turbine.actuator.normal.natural_frequency_rad_s;
   p.plant.actuator_damping_ratio = turbine.turbine.actuator.normal.damping_ratio;
+  p.plant.min_pitch_rad = turbine.turbine.actuator.min_pitch_rad;
+  p.plant.max_pitch_rad = turbine.turbine.actuator.max_pitch_rad;
+  p.plant.max_pitch_rate_rad_s = turbine.turbine.actuator.max_rate_rad_s;
   p.rotor_speed_reference_rad_s = plant::nominal_rotor_speed_rad_s(d, turbine.turbine.generator);
   top.finish();
   return p;

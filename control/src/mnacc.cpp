@@ -63,6 +63,8 @@ void Mnacc::reset(const ControllerInput& first) {
   zeta1_ = p_.zeta1_initial;
   theta_ = p_.theta_initial;
   reference_ = mean(first.pitch_rad);  // bumpless: start from the blades' pitch
+  model_pitch_ = reference_;
+  model_rate_ = 0;
   warm_up_left_ = p_.warm_up_samples;
   if (warm_up_left_ <= 0) start_constraints(first.time_s, first.rotor_speed_rad_s - p_.rotor_speed_reference_rad_s, 0.0);
 }
@@ -73,6 +75,23 @@ void Mnacc::start_constraints(double time_s, double e1, double acceleration) {
   start_s_ = time_s;
   e1_bound_ = TimeVaryingConstraint(p_.e1, e1);
   e2_bound_ = TimeVaryingConstraint(p_.e2, acceleration - alpha1(e1, 0.0));
+}
+
+// The nominal actuator (eq. 4, healthy) driven by the reference, over one
+// sample in ten semi-implicit Euler sub-steps, with the blade's limits.
+void Mnacc::advance_actuator_model(double reference, double dt) {
+  const MnaccPlantConstants& c = p_.plant;
+  const double wn = c.actuator_natural_frequency_rad_s, z = c.actuator_damping_ratio;
+  const double h = dt / 10;
+  for (int i = 0; i < 10; ++i) {
+    model_rate_ += h * (wn * wn * (reference - model_pitch_) - 2 * z * wn * model_rate_);
+    if (c.max_pitch_rate_rad_s > 0) model_rate_ = std::clamp(model_rate_, -c.max_pitch_rate_rad_s, c.max_pitch_rate_rad_s);
+    model_pitch_ += h * model_rate_;
+    if (model_pitch_ <= c.min_pitch_rad || model_pitch_ >= c.max_pitch_rad) {
+      model_pitch_ = std::clamp(model_pitch_, c.min_pitch_rad, c.max_pitch_rad);
+      model_rate_ = 0;
+    }
+  }
 }
 
 ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
@@ -122,8 +141,10 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
                                                       : c.actuator_natural_frequency_rad_s / (2 * c.actuator_damping_ratio);
     unclamped = reference_ + dt * rate * gain * alpha2;
   }
+  if (p_.output == MnaccOutput::model_incremental) unclamped = model_pitch_ + gain * alpha2;
   const double reference = std::clamp(unclamped, p_.min_reference_rad, p_.max_reference_rad);
   reference_ = reference;  // the integrator stops at the limits (anti-windup)
+  if (p_.output == MnaccOutput::model_incremental) advance_actuator_model(reference, dt);
   s.output_saturated = reference != unclamped;
   out.pitch_reference_rad = {reference, reference, reference};
 

@@ -15,13 +15,16 @@ using namespace windpitch;
 
 struct Outcome {
   control::RunSummary summary;
+  double pm_max_after_10_s = 0;
+  double peak_rotor_speed_after_10_s = 0;
   double pm_mean_after_100_s = 0;
   double max_abs_e1_after_10_s = 0;
   double final_nussbaum_gain = 0;
 };
 
-Outcome simulate(const std::string& law, const control::MnaccParameters* mnacc, std::uint64_t samples) {
-  const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/fault_free.yaml");
+Outcome simulate(const std::string& law, const control::MnaccParameters* mnacc, std::uint64_t samples,
+                 const std::string& scenario = "fault_free") {
+  const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/" + scenario + ".yaml");
   plant::PlantRuntime p(s, plant::make_wind(s, 0.01), s.noise_seed);
   std::unique_ptr<control::PitchLaw> l =
       mnacc ? std::make_unique<control::Mnacc>(*mnacc, 0.01)
@@ -31,7 +34,11 @@ Outcome simulate(const std::string& law, const control::MnaccParameters* mnacc, 
   int pm_count = 0;
   r.summary = control::run_closed_loop(p, *l, samples, 1.736, [&](const control::SampleRecord& x) {
     const double e1 = x.truth->drivetrain.rotor_speed_rad_s - 162.0 / 95.0;
-    if (x.time_s > 10) r.max_abs_e1_after_10_s = std::max(r.max_abs_e1_after_10_s, std::abs(e1));
+    if (x.time_s > 10) {
+      r.max_abs_e1_after_10_s = std::max(r.max_abs_e1_after_10_s, std::abs(e1));
+      r.pm_max_after_10_s = std::max(r.pm_max_after_10_s, x.pm_percent);
+      r.peak_rotor_speed_after_10_s = std::max(r.peak_rotor_speed_after_10_s, x.truth->drivetrain.rotor_speed_rad_s);
+    }
     if (x.time_s > 100) {
       pm_sum += x.pm_percent;
       ++pm_count;
@@ -57,6 +64,23 @@ TEST(MnaccOnTheBenchmark, RegulatesTheFaultFreeRunWithNoiseSet1BetterThanBothBas
   EXPECT_LT(mnacc.max_abs_e1_after_10_s, 0.02);  // inside the paper's final e1 bounds
   EXPECT_LT(mnacc.summary.pm_mean_percent, pi.summary.pm_mean_percent);
   EXPECT_LT(mnacc.summary.pm_mean_percent, gspi.summary.pm_mean_percent);
+}
+
+// Table 2's faults one at a time, noise Set 1: after the start (where no law
+// can keep the rotor below 1.736 rad/s from the paper's x(0): docs/mnacc.md)
+// the rotor stays below its limit and the power within 1.5 % of rated through
+// every fault, better than the benchmark's PI on both counts. (The paper's
+// e1/e2 constraints are still breached for a few samples at the bias's onset
+// and end: docs/mnacc.md.)
+TEST(MnaccOnTheBenchmark, RegulatesThroughEachSingleFaultBetterThanThePi) {
+  const control::MnaccParameters p = shipped();
+  const Outcome mnacc = simulate("mnacc", &p, 100000, "single_fault");
+  const Outcome pi = simulate("pi", nullptr, 100000, "single_fault");
+  ASSERT_TRUE(mnacc.summary.finite);
+  EXPECT_LT(mnacc.peak_rotor_speed_after_10_s, 1.736);
+  EXPECT_LT(mnacc.pm_max_after_10_s, 1.5);
+  EXPECT_LT(mnacc.pm_max_after_10_s, pi.pm_max_after_10_s);
+  EXPECT_LT(mnacc.summary.pm_mean_percent, pi.summary.pm_mean_percent);
 }
 
 TEST(MnaccOnTheBenchmark, StartingWithTheWrongSignOfTheGainStillRegulates) {

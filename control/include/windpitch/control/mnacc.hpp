@@ -19,6 +19,12 @@
 //                moves the blade at (w_n / 2 zeta)(beta_ref - beta)), but the
 //                reference no longer follows a biased blade, and a constant
 //                bias or effectiveness loss is integrated away
+//   model_incremental: beta_ref = beta_hat + N(zeta_1) alpha_2, with beta_hat
+//                the pitch a healthy actuator would have after the references
+//                sent so far (the nominal eq. 4, with the blade's limits):
+//                the incremental reading without the measured pitch, so a
+//                biased blade is not followed and the sensors' noise is not
+//                passed on
 // and a guard, on by default: the normalised errors chi_i are held below 1
 // (sec^2 means nothing past the bound; mnacc-notes item 4) and adaptation
 // stops while the output is saturated. Both can be turned off to measure the
@@ -41,6 +47,9 @@ struct MnaccPlantConstants {
   double gear_ratio = 95;
   double drivetrain_efficiency = 0.97;
   double max_generator_torque_nm = 0;
+  double min_pitch_rad = -2 * 0.017453292519943295;   // the blade's range, for model_incremental
+  double max_pitch_rad = 90 * 0.017453292519943295;
+  double max_pitch_rate_rad_s = 8 * 0.017453292519943295;  // <= 0: none
 };
 
 // c1..c4 and a3 from the drive train's parameters (the paper's definitions
@@ -50,7 +59,7 @@ MnaccPlantConstants mnacc_plant_constants(double rotor_inertia_kg_m2, double gen
                                           double generator_friction_nm_s_per_rad, double gear_ratio,
                                           double drivetrain_efficiency);
 
-enum class MnaccOutput { incremental, as_printed, integrating };
+enum class MnaccOutput { incremental, as_printed, integrating, model_incremental };
 
 struct MnaccParameters {
   double kappa1 = 0.1, kappa2 = 4.0;       // design gains (Section 8.1)
@@ -70,8 +79,8 @@ struct MnaccParameters {
   // unstable (docs/mnacc.md).
   double zeta1_leak_per_s = 0.0;
   // With the guard, |d zeta_1 / dt| is held below this [1/s].
-  double zeta1_rate_limit_per_s = 1.0;
-  MnaccOutput output = MnaccOutput::incremental;
+  double zeta1_rate_limit_per_s = 0.1;
+  MnaccOutput output = MnaccOutput::model_incremental;
   double integrating_rate_per_s = 0;       // integrating reading's gain; 0: w_n / (2 zeta) of the actuator
   bool guard = true;                       // hold chi below chi_max; no adaptation while saturated
   double chi_max = 0.99;
@@ -106,11 +115,13 @@ class Mnacc final : public PitchLaw {
   template <class T>
   T sec2_of_error(T e, T delta) const;
   void start_constraints(double time_s, double e1, double acceleration);
+  void advance_actuator_model(double reference, double dt);
 
   MnaccParameters p_;
   GpDerivative rotor_acceleration_;
   GpDerivative pitch_acceleration_;
   double reference_ = 0;  // the integrating reading's state [rad]
+  double model_pitch_ = 0, model_rate_ = 0;  // model_incremental: the nominal actuator [rad, rad/s]
   TimeVaryingConstraint e1_bound_, e2_bound_;
   double start_s_ = 0;
   double zeta1_ = 0, theta_ = 0;
