@@ -44,8 +44,8 @@ struct Instance {
   std::uint32_t turbine_id;
   std::unique_ptr<control::PitchLaw> law;
   std::uint64_t last_sequence = 0;
+  msg::PitchCommand last_command{};
   bool started = false;
-  std::uint64_t overruns = 0;  // measurements that came more than a period after the last
 };
 
 class ControllerService {
@@ -90,7 +90,7 @@ class ControllerService {
       if (i.turbine_id == turbine_id) return &i;
     }
     if (instances_.size() >= options_.max_turbines) return nullptr;
-    instances_.push_back({turbine_id, control::make_law(options_.law, law_file_, turbine_), 0, false, 0});
+    instances_.push_back({turbine_id, control::make_law(options_.law, law_file_, turbine_), 0, {}, false});
     std::fprintf(stderr, "windpitch controller: serving turbine %u\n", turbine_id);
     return &instances_.back();
   }
@@ -100,8 +100,14 @@ class ControllerService {
     if (in == nullptr) return;
     const control::ControllerInput input{m.sim_time_s, m.rotor_speed_rad_s, m.generator_speed_rad_s, m.pitch_rad,
                                          m.generator_torque_nm, m.electrical_power_w};
-    // A plant that restarts counts its samples from 0 again: start afresh too.
-    if (!in->started || m.sample_sequence <= in->last_sequence) {
+    // A repeat of the last measurement (a lockstep plant that did not hear
+    // the answer) is answered again without stepping the law; a plant that
+    // restarts counts from 0 again, and the law starts afresh.
+    if (in->started && m.sample_sequence == in->last_sequence) {
+      commands_.write(in->last_command);
+      return;
+    }
+    if (!in->started || m.sample_sequence < in->last_sequence) {
       in->law->reset(input);
       in->started = true;
     }
@@ -115,6 +121,7 @@ class ControllerService {
     command_.sim_time_s = m.sim_time_s;
     command_.pitch_reference_rad = out.pitch_reference_rad;
     commands_.write(command_);
+    in->last_command = command_;
 
     const control::ControllerSignals& s = out.signals;
     state_.turbine_id = m.turbine_id;

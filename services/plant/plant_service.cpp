@@ -51,6 +51,7 @@ struct Served {
   std::unique_ptr<plant::PlantRuntime> runtime;
   CommandCounters counters;
   Clock::time_point measured_at;
+  plant::MeasuredSignals last_measured;  // what was published for the present sample
   bool answered = false;
 };
 
@@ -69,7 +70,7 @@ class PlantService {
     const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario_.noise_seed;
     for (std::uint32_t i = 0; i < o.turbines; ++i) {
       served_.push_back({o.first_turbine_id + i, std::make_unique<plant::PlantRuntime>(scenario_, wind, seed + i), {},
-                         {}, false});
+                         {}, {}, false});
     }
   }
 
@@ -123,7 +124,8 @@ class PlantService {
 
   void publish_sample() {
     for (Served& s : served_) {
-      fill_measurement(*s.runtime, s.runtime->measure(), s.id, measurement_);
+      s.last_measured = s.runtime->measure();
+      fill_measurement(*s.runtime, s.last_measured, s.id, measurement_);
       fill_truth(*s.runtime, s.id, s.counters, truth_);
       s.answered = false;
       s.measured_at = Clock::now();
@@ -137,8 +139,9 @@ class PlantService {
     while (commands_.take(command_)) {
       for (Served& s : served_) {
         if (s.id != command_.turbine_id) continue;
-        if (command_.measurement_sequence != s.runtime->sample() || s.answered) {
-          ++s.counters.late;  // answers an older sample (or a second answer): not applied
+        if (s.answered) continue;  // a second answer to a measurement written twice
+        if (command_.measurement_sequence != s.runtime->sample()) {
+          ++s.counters.late;  // answers an older sample: not applied
           continue;
         }
         s.runtime->command(command_.pitch_reference_rad);
@@ -152,13 +155,31 @@ class PlantService {
     return true;
   }
 
+  // Lockstep: waits for every turbine's answer. A measurement still
+  // unanswered after 100 ms is written again (same sequence number): a
+  // reliable reader that matched an instant after the first write (at start
+  // up) would otherwise never see it. Controllers answer a repeat again
+  // without stepping.
   void await_answers() {
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                           std::chrono::duration<double>(options_.command_timeout_s));
+    auto resend_at = Clock::now() + std::chrono::milliseconds(100);
     while (!take_commands()) {
-      const Clock::duration left = until - Clock::now();
-      if (left <= Clock::duration::zero() || stop_requested()) return;  // counted as missed by the runtime
-      commands_.wait(std::min<Clock::duration>(left, std::chrono::milliseconds(100)));
+      const auto now = Clock::now();
+      if (now >= until || stop_requested()) return;  // counted as missed by the runtime
+      if (now >= resend_at) {
+        resend_unanswered();
+        resend_at = now + std::chrono::milliseconds(100);
+      }
+      commands_.wait(std::min<Clock::duration>(until - now, std::chrono::milliseconds(20)));
+    }
+  }
+
+  void resend_unanswered() {
+    for (Served& s : served_) {
+      if (s.answered) continue;
+      fill_measurement(*s.runtime, s.last_measured, s.id, measurement_);
+      measurements_.write(measurement_);
     }
   }
 

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   c.vendor = *vendor == bus::Vendor::fastdds ? msg::DdsVendor::VENDOR_FASTDDS : msg::DdsVendor::VENDOR_CYCLONEDDS;
   c.controller_name.assign("scripted");
   long received = 0;
+  std::map<std::uint32_t, std::uint64_t> last_sequence;  // a repeated measurement is answered, not recorded again
   while (received < turbines * samples && !services::stop_requested()) {
     if (!measurements.wait(std::chrono::milliseconds(100))) continue;
     while (measurements.take(m)) {
@@ -41,6 +42,9 @@ int main(int argc, char** argv) {
       c.sim_time_s = m.sim_time_s;
       c.pitch_reference_rad = test::scripted_reference(m.rotor_speed_rad_s);
       commands.write(c);
+      const auto seen = last_sequence.find(m.turbine_id);
+      if (seen != last_sequence.end() && seen->second == m.sample_sequence && received > 0) continue;
+      last_sequence[m.turbine_id] = m.sample_sequence;
       std::fprintf(out, "%u %llu %a %a %a %a %a %a %a %a %a\n", m.turbine_id,
                    static_cast<unsigned long long>(m.sample_sequence), m.sim_time_s, m.rotor_speed_rad_s,
                    m.generator_speed_rad_s, m.pitch_rad[0], m.pitch_rad[1], m.pitch_rad[2], m.generator_torque_nm,
