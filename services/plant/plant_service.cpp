@@ -95,7 +95,10 @@ class PlantService {
     for (; k < samples && !stop_requested(); ++k) {
       publish_sample();
       if (options_.lockstep) {
-        await_answers();
+        // The first answer is the handshake: discovery may still be one-sided
+        // for a moment after both ends match locally, so wait for it as long
+        // as for the controller itself.
+        await_answers(k == 0 ? options_.wait_for_peers_s : options_.command_timeout_s);
       } else {
         schedule.wait_for_next_cycle();
         take_commands();
@@ -160,9 +163,9 @@ class PlantService {
   // reliable reader that matched an instant after the first write (at start
   // up) would otherwise never see it. Controllers answer a repeat again
   // without stepping.
-  void await_answers() {
-    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                          std::chrono::duration<double>(options_.command_timeout_s));
+  void await_answers(double timeout_s) {
+    const auto until =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
     auto resend_at = Clock::now() + std::chrono::milliseconds(100);
     while (!take_commands()) {
       const auto now = Clock::now();
