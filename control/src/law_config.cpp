@@ -80,8 +80,6 @@ MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& t
   p.plant.max_generator_torque_nm = top.number("max_generator_torque_nm", positive());
   p.plant.actuator_natural_frequency_rad_s = turbine.turbine.actuator.normal.natural_frequency_rad_s;
   p.plant.actuator_damping_ratio = turbine.turbine.actuator.normal.damping_ratio;
-  p.plant.min_pitch_rad = turbine.turbine.actuator.min_pitch_rad;
-  p.plant.max_pitch_rad = turbine.turbine.actuator.max_pitch_rad;
   p.plant.max_pitch_rate_rad_s = turbine.turbine.actuator.max_rate_rad_s;
   p.rotor_speed_reference_rad_s = plant::nominal_rotor_speed_rad_s(d, turbine.turbine.generator);
   top.finish();

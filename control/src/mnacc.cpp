@@ -78,7 +78,7 @@ void Mnacc::start_constraints(double time_s, double e1, double acceleration) {
 }
 
 // The nominal actuator (eq. 4, healthy) driven by the reference, over one
-// sample in ten semi-implicit Euler sub-steps, with the blade's limits.
+// sample in ten semi-implicit Euler sub-steps, with its rate limit.
 void Mnacc::advance_actuator_model(double reference, double dt) {
   const MnaccPlantConstants& c = p_.plant;
   const double wn = c.actuator_natural_frequency_rad_s, z = c.actuator_damping_ratio;
@@ -87,8 +87,10 @@ void Mnacc::advance_actuator_model(double reference, double dt) {
     model_rate_ += h * (wn * wn * (reference - model_pitch_) - 2 * z * wn * model_rate_);
     if (c.max_pitch_rate_rad_s > 0) model_rate_ = std::clamp(model_rate_, -c.max_pitch_rate_rad_s, c.max_pitch_rate_rad_s);
     model_pitch_ += h * model_rate_;
-    if (model_pitch_ <= c.min_pitch_rad || model_pitch_ >= c.max_pitch_rad) {
-      model_pitch_ = std::clamp(model_pitch_, c.min_pitch_rad, c.max_pitch_rad);
+    // Held to the reference's range, not the blade's: compensating a bias
+    // needs a reference, hence a modelled pitch, below the blade's -2 deg.
+    if (model_pitch_ <= p_.min_reference_rad || model_pitch_ >= p_.max_reference_rad) {
+      model_pitch_ = std::clamp(model_pitch_, p_.min_reference_rad, p_.max_reference_rad);
       model_rate_ = 0;
     }
   }
@@ -156,7 +158,13 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   // grow while the output is saturated or an error is past its bound, where
   // sec^2 means nothing (mnacc-notes item 4).
   double zeta_rate = e2 * sec2_e2 * alpha2 - p_.zeta1_leak_per_s * (zeta1_ - p_.zeta1_initial);
-  if (p_.guard) zeta_rate = std::clamp(zeta_rate, -p_.zeta1_rate_limit_per_s, p_.zeta1_rate_limit_per_s);
+  if (p_.guard) {
+    zeta_rate = std::clamp(zeta_rate, -p_.zeta1_rate_limit_per_s, p_.zeta1_rate_limit_per_s);
+    // Past a bound or saturated, search for the gain's sign only while the
+    // rotor speed error grows: if it shrinks, the sign is right already.
+    const bool recovering = (in.rotor_speed_rad_s - p_.rotor_speed_reference_rad_s) * acceleration < 0;
+    if ((s.output_saturated || s.constraint_breached) && recovering) zeta_rate = 0;
+  }
   zeta1_ += dt * zeta_rate;
   const double decay = std::exp(-p_.sigma_f2 * dt);
   const bool adapt_theta = !(p_.guard && (s.output_saturated || s.constraint_breached));

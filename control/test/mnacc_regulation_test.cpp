@@ -23,8 +23,9 @@ struct Outcome {
 };
 
 Outcome simulate(const std::string& law, const control::MnaccParameters* mnacc, std::uint64_t samples,
-                 const std::string& scenario = "fault_free") {
-  const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/" + scenario + ".yaml");
+                 const std::string& scenario = "fault_free", const std::string& fault_model = "") {
+  plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/" + scenario + ".yaml");
+  if (!fault_model.empty()) plant::set_actuator_fault_model(s, fault_model);
   plant::PlantRuntime p(s, plant::make_wind(s, 0.01), s.noise_seed);
   std::unique_ptr<control::PitchLaw> l =
       mnacc ? std::make_unique<control::Mnacc>(*mnacc, 0.01)
@@ -76,6 +77,21 @@ TEST(MnaccOnTheBenchmark, RegulatesThroughEachSingleFaultBetterThanThePi) {
   const control::MnaccParameters p = shipped();
   const Outcome mnacc = simulate("mnacc", &p, 100000, "single_fault");
   const Outcome pi = simulate("pi", nullptr, 100000, "single_fault");
+  ASSERT_TRUE(mnacc.summary.finite);
+  EXPECT_LT(mnacc.peak_rotor_speed_after_10_s, 1.736);
+  EXPECT_LT(mnacc.pm_max_after_10_s, 1.5);
+  EXPECT_LT(mnacc.pm_max_after_10_s, pi.pm_max_after_10_s);
+  EXPECT_LT(mnacc.summary.pm_mean_percent, pi.summary.pm_mean_percent);
+}
+
+// Table 3's overlapping faults, with the benchmark's actuator fault model
+// (with the paper's eq. 49 as printed, the half-effective actuator with high
+// air content answers with the opposite sign and MNACC loses the rotor at
+// 500 s: docs/mnacc.md).
+TEST(MnaccOnTheBenchmark, RegulatesThroughTheSimultaneousFaultsBetterThanThePi) {
+  const control::MnaccParameters p = shipped();
+  const Outcome mnacc = simulate("mnacc", &p, 100000, "simultaneous_fault", "benchmark");
+  const Outcome pi = simulate("pi", nullptr, 100000, "simultaneous_fault", "benchmark");
   ASSERT_TRUE(mnacc.summary.finite);
   EXPECT_LT(mnacc.peak_rotor_speed_after_10_s, 1.736);
   EXPECT_LT(mnacc.pm_max_after_10_s, 1.5);

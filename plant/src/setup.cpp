@@ -222,9 +222,18 @@ Scenario load_scenario(const std::string& path) {
     }
   }
   const std::string turbine = top.resolve_path(top.text_or("turbine", "../turbine/benchmark_4p8mw.yaml"));
+  const std::string fault_model = top.choice_or("actuator_fault_model", "", {"paper", "benchmark"});
   top.finish();
   s.turbine = load_turbine(turbine);
+  if (!fault_model.empty()) set_actuator_fault_model(s, fault_model);
   return s;
+}
+
+void set_actuator_fault_model(Scenario& s, const std::string& model) {
+  if (model != "paper" && model != "benchmark") {
+    throw config::ConfigError("actuator fault model '" + model + "': use paper or benchmark");
+  }
+  s.turbine.turbine.actuator.fault_model = model == "paper" ? ActuatorFaultModel::paper : ActuatorFaultModel::benchmark;
 }
 
 std::shared_ptr<const WindSeries> make_wind(const Scenario& s, double sample_time_s) {

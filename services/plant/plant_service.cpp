@@ -37,6 +37,7 @@ struct PlantOptions {
   std::uint32_t first_turbine_id = 1;
   std::int64_t seed = -1;            // noise seed of the first turbine; -1: the scenario's
   int noise_set = -1;                // Table 4 set; -1: the scenario's
+  std::string actuator_fault_model;  // empty: the scenario's
   bool lockstep = false;
   double command_timeout_s = 1.0;    // lockstep: longest wait for an answer
   double speed = 1.0;                // real time: this many times faster
@@ -77,6 +78,7 @@ class PlantService {
   static plant::Scenario load(const PlantOptions& o) {
     plant::Scenario s = plant::load_scenario(config_file(o.scenario));
     if (o.noise_set >= 0) s.noise_set = o.noise_set;
+    if (!o.actuator_fault_model.empty()) plant::set_actuator_fault_model(s, o.actuator_fault_model);
     return s;
   }
 
@@ -254,6 +256,9 @@ void add_plant_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--noise-set", o->noise_set, "Sensor noise of the paper's Table 4: 0 (none), 1, 2 or 3; default: "
                                                "the scenario's")
       ->check(CLI::Range(0, 3));
+  cmd->add_option("--actuator-fault-model", o->actuator_fault_model,
+                  "paper (eqs. 6, 49 as printed) or benchmark (the benchmark's blend); default: the scenario's")
+      ->check(CLI::IsMember({"paper", "benchmark"}));
   cmd->add_flag("--lockstep", o->lockstep, "Wait for the answer to each measurement before stepping (deterministic)");
   cmd->add_option("--command-timeout", o->command_timeout_s, "Lockstep: longest wait for an answer [s]")
       ->check(CLI::PositiveNumber)

@@ -24,6 +24,7 @@ struct SimOptions {
   std::string law_config;  // default: controller/<law>.yaml
   std::int64_t seed = -1;
   int noise_set = -1;
+  std::string actuator_fault_model;  // empty: the scenario's
   double duration_s = 0;
   std::string out_dir;
   int every = 1;
@@ -52,6 +53,7 @@ void write_row(std::FILE* f, const control::SampleRecord& r) {
 int run(const SimOptions& o) {
   plant::Scenario scenario = plant::load_scenario(config_file(o.scenario));
   if (o.noise_set >= 0) scenario.noise_set = o.noise_set;
+  if (!o.actuator_fault_model.empty()) plant::set_actuator_fault_model(scenario, o.actuator_fault_model);
   const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.noise_seed;
   const std::string law_file = config_file(o.law_config.empty() ? control::default_law_file(o.law) : o.law_config);
   auto law = control::make_law(o.law, law_file, scenario.turbine);
@@ -112,6 +114,9 @@ void add_sim_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--law-config", o->law_config, "The law's parameter file (default: controller/LAW.yaml)");
   cmd->add_option("--seed", o->seed, "Noise seed (default: the scenario's)");
   cmd->add_option("--noise-set", o->noise_set, "Table 4 noise set 0-3 (default: the scenario's)")->check(CLI::Range(0, 3));
+  cmd->add_option("--actuator-fault-model", o->actuator_fault_model,
+                  "paper (eqs. 6, 49 as printed) or benchmark (the benchmark's blend); default: the scenario's")
+      ->check(CLI::IsMember({"paper", "benchmark"}));
   cmd->add_option("--duration", o->duration_s, "Simulated seconds (default: the scenario's)");
   cmd->add_option("--out", o->out_dir, "Write DIR/timeseries.csv and DIR/summary.json");
   cmd->add_option("--every", o->every, "Write every Nth sample to the CSV")->check(CLI::Range(1, 100000));

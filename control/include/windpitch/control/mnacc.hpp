@@ -21,7 +21,8 @@
 //                bias or effectiveness loss is integrated away
 //   model_incremental: beta_ref = beta_hat + N(zeta_1) alpha_2, with beta_hat
 //                the pitch a healthy actuator would have after the references
-//                sent so far (the nominal eq. 4, with the blade's limits):
+//                sent so far (the nominal eq. 4 with its rate limit, held to
+//                the reference's range):
 //                the incremental reading without the measured pitch, so a
 //                biased blade is not followed and the sensors' noise is not
 //                passed on
@@ -47,8 +48,6 @@ struct MnaccPlantConstants {
   double gear_ratio = 95;
   double drivetrain_efficiency = 0.97;
   double max_generator_torque_nm = 0;
-  double min_pitch_rad = -2 * 0.017453292519943295;   // the blade's range, for model_incremental
-  double max_pitch_rad = 90 * 0.017453292519943295;
   double max_pitch_rate_rad_s = 8 * 0.017453292519943295;  // <= 0: none
 };
 

@@ -65,6 +65,10 @@ struct Scenario {
 TurbineSetup load_turbine(const std::string& path);
 Scenario load_scenario(const std::string& path);
 
+// "paper" or "benchmark" (pitch_actuator.hpp); a scenario may also say it
+// with the key actuator_fault_model.
+void set_actuator_fault_model(Scenario& scenario, const std::string& model);
+
 // The scenario's wind over its whole duration, sampled every dt [s].
 std::shared_ptr<const WindSeries> make_wind(const Scenario& scenario, double sample_time_s);
 
