@@ -2,6 +2,7 @@
 
 #include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/control/pi_laws.hpp"
+#include "windpitch/units.hpp"
 
 namespace windpitch::control {
 namespace {
@@ -11,7 +12,6 @@ using config::between;
 using config::positive;
 using config::YamlMap;
 
-constexpr double kRadPerDeg = 0.017453292519943295;
 
 ConstraintParameters read_constraint(const YamlMap& m) {
   ConstraintParameters c{m.number("phi", positive()), m.number("b_upper", positive()), m.number("b_lower", positive()),

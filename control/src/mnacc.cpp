@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "windpitch/control/nussbaum.hpp"
+#include "windpitch/units.hpp"
 
 namespace windpitch::control {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double mean(const std::array<double, 3>& v) { return (v[0] + v[1] + v[2]) / 3.0; }
 
@@ -108,7 +108,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   if (warm_up_left_ > 0) {
     s.rotor_acceleration_estimate_rad_s2 = acceleration;
     s.e1_rad_s = e1;
-    const double hold = p_.output == MnaccOutput::incremental ? pitch : 0.0;
+    const double hold = p_.output == MnaccOutput::as_printed ? 0.0 : pitch;
     out.pitch_reference_rad = {hold, hold, hold};
     if (--warm_up_left_ == 0) start_constraints(in.time_s, e1, acceleration);
     return out;

@@ -4,10 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "windpitch/units.hpp"
+
 namespace windpitch::control {
 namespace {
 
-constexpr double kDeg = 0.017453292519943295;
 
 double mean(const std::array<double, 3>& v) { return (v[0] + v[1] + v[2]) / 3.0; }
 
@@ -15,7 +16,7 @@ double mean(const std::array<double, 3>& v) { return (v[0] + v[1] + v[2]) / 3.0;
 
 void BenchmarkPi::reset(const ControllerInput& first) {
   // Bumpless start: the integrator holds the present pitch.
-  integral_deg_ = std::clamp(mean(first.pitch_rad) / kDeg, p_.min_pitch_deg, p_.max_pitch_deg);
+  integral_deg_ = std::clamp(mean(first.pitch_rad) / kRadPerDeg, p_.min_pitch_deg, p_.max_pitch_deg);
 }
 
 ControllerOutput BenchmarkPi::step(const ControllerInput& in, double dt) {
@@ -24,9 +25,9 @@ ControllerOutput BenchmarkPi::step(const ControllerInput& in, double dt) {
   const double unclamped = p_.kp_deg_per_rad_s * e + integral_deg_;
   const double deg = std::clamp(unclamped, p_.min_pitch_deg, p_.max_pitch_deg);
   ControllerOutput out;
-  out.pitch_reference_rad = {deg * kDeg, deg * kDeg, deg * kDeg};
+  out.pitch_reference_rad = {deg * kRadPerDeg, deg * kRadPerDeg, deg * kRadPerDeg};
   out.signals.e1_rad_s = in.rotor_speed_rad_s - p_.nominal_generator_speed_rad_s / 95.0;
-  out.signals.integrator_state = integral_deg_ * kDeg;
+  out.signals.integrator_state = integral_deg_ * kRadPerDeg;
   out.signals.output_saturated = deg != unclamped;
   return out;
 }
@@ -40,7 +41,7 @@ std::vector<GainPoint> gain_schedule(const plant::AeroTable& table, const Turbin
   std::vector<GainPoint> out;
   for (double v = from; v <= to + 1e-9; v += 1.0) {
     // The pitch that gives the nominal torque (T_a falls with pitch here).
-    double lo = -2 * kDeg, hi = 45 * kDeg;
+    double lo = -2 * kRadPerDeg, hi = 45 * kRadPerDeg;
     if (torque(t.nominal_rotor_speed_rad_s, v, lo) < t.nominal_aerodynamic_torque_nm) continue;  // below rated
     for (int i = 0; i < 80; ++i) {
       const double mid = 0.5 * (lo + hi);
@@ -48,7 +49,7 @@ std::vector<GainPoint> gain_schedule(const plant::AeroTable& table, const Turbin
     }
     const double beta = 0.5 * (lo + hi), wr = t.nominal_rotor_speed_rad_s;
     const double a = (torque(wr + 1e-3, v, beta) - torque(wr - 1e-3, v, beta)) / 2e-3 / j;
-    const double b = (torque(wr, v, beta + 0.1 * kDeg) - torque(wr, v, beta - 0.1 * kDeg)) / (0.2 * kDeg) / j;
+    const double b = (torque(wr, v, beta + 0.1 * kRadPerDeg) - torque(wr, v, beta - 0.1 * kRadPerDeg)) / (0.2 * kRadPerDeg) / j;
     // Per rad/s of rotor speed, then per rad/s of generator speed.
     const double kp = -(2 * zeta * w + a) / b, ki = -w * w / b;
     out.push_back({v, beta, kp / t.gear_ratio, ki / t.gear_ratio});

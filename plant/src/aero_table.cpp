@@ -6,11 +6,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "windpitch/units.hpp"
+
 namespace windpitch::plant {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadPerDeg = kPi / 180.0;
 
 std::vector<double> parse_numbers(const std::string& line, const std::string& where) {
   std::vector<double> numbers;

@@ -3,10 +3,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "windpitch/units.hpp"
+
 namespace windpitch::plant {
 
 NoiseStandardDeviations paper_noise_set(int set) {
-  constexpr double kRadPerDeg = 0.017453292519943295;
   NoiseStandardDeviations n;
   switch (set) {
     case 0:

@@ -1,6 +1,7 @@
 #include "windpitch/plant/setup.hpp"
 
 #include "windpitch/config/yaml_reader.hpp"
+#include "windpitch/units.hpp"
 
 namespace windpitch::plant {
 namespace {
@@ -10,7 +11,6 @@ using config::between;
 using config::positive;
 using config::YamlMap;
 
-constexpr double kRadPerDeg = 0.017453292519943295;
 
 ActuatorCondition read_condition(const YamlMap& m) {
   ActuatorCondition c{m.number("natural_frequency_rad_s", positive()), m.number("damping_ratio", positive())};

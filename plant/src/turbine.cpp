@@ -3,10 +3,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "windpitch/units.hpp"
+
 namespace windpitch::plant {
 namespace {
 
-constexpr double kTwoPi = 6.28318530717958647692;
 enum Index : std::size_t { kWr, kWg, kTh, kTg, kPsi, kBeta0 };  // blade i: kBeta0 + 2i (pitch), + 1 (rate)
 
 }  // namespace

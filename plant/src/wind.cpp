@@ -9,11 +9,11 @@
 
 #include "windpitch/plant/random.hpp"
 #include "windpitch/plant/rk4.hpp"
+#include "windpitch/units.hpp"
 
 namespace windpitch::plant {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // y = (b1 s + b0) / (a2 s^2 + a1 s + 1) u, or with a direct term d when the
 // numerator is second order too: y = d u + (...). Observable canonical form,

@@ -1,6 +1,7 @@
 // windpitch sim: the plant and a pitch law in one process, no DDS, as fast as
 // the machine allows. Writes the time series (CSV) and summary.json.
 
+#include "windpitch/units.hpp"
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -90,7 +91,7 @@ int run(const SimOptions& o) {
       {"rotor_speed_limit_rad_s", o.rotor_speed_limit_rad_s},
       {"rotor_speed_over_limit_samples", s.rotor_speed_over_limit_samples},
       {"peak_rotor_speed_rad_s", s.peak_rotor_speed_rad_s}, {"min_rotor_speed_rad_s", s.min_rotor_speed_rad_s},
-      {"pitch_travel_deg", s.pitch_travel_rad / 0.017453292519943295}, {"saturated_samples", s.saturated_samples},
+      {"pitch_travel_deg", rad_to_deg(s.pitch_travel_rad)}, {"saturated_samples", s.saturated_samples},
       {"finite", s.finite}, {"completed", s.samples == samples}, {"wall_time_s", wall}};
   if (!o.out_dir.empty()) std::ofstream(o.out_dir + "/summary.json") << summary.dump(2) << "\n";
   std::printf("%s %s seed %llu: PM max %.3f %% mean %.3f %% std %.3f %%, constraint violations %llu, "

@@ -12,6 +12,7 @@
 // (so alpha_bar = 0 there). Templated on the number type so that the law can
 // take exact time derivatives through Dual.
 
+#include "windpitch/units.hpp"
 #include <cmath>
 
 #include "windpitch/control/dual.hpp"
@@ -66,7 +67,6 @@ class TimeVaryingConstraint {
 
 template <class T>
 T TimeVaryingConstraint::alpha_bar(T e, T t) const {
-  constexpr double kPi = 3.14159265358979323846;
   // delta and its time derivative, as numbers of type T in e's direction of
   // differentiation: delta' = -a phi exp(-phi t) (b is constant here).
   const double a = value(e) >= 0 ? a_upper_ : a_lower_;

@@ -31,6 +31,7 @@
 // stops while the output is saturated. Both can be turned off to measure the
 // law as printed.
 
+#include "windpitch/units.hpp"
 #include <array>
 
 #include "windpitch/control/constraints.hpp"
@@ -48,7 +49,7 @@ struct MnaccPlantConstants {
   double gear_ratio = 95;
   double drivetrain_efficiency = 0.97;
   double max_generator_torque_nm = 0;
-  double max_pitch_rate_rad_s = 8 * 0.017453292519943295;  // <= 0: none
+  double max_pitch_rate_rad_s = deg_to_rad(8);  // <= 0: none
 };
 
 // c1..c4 and a3 from the drive train's parameters (the paper's definitions
@@ -87,8 +88,8 @@ struct MnaccParameters {
   // not be asked to accelerate faster than Section 7's limit delta_domega_r,
   // which the barrier term alone cannot promise near the bound (docs/mnacc.md).
   double alpha1_limit_rad_s2 = 0.07;
-  double min_reference_rad = -45 * 0.017453292519943295;
-  double max_reference_rad = 90 * 0.017453292519943295;
+  double min_reference_rad = deg_to_rad(-45);
+  double max_reference_rad = deg_to_rad(90);
   GpSettings rotor_speed_gp{30, 0.2, 0.01, 0.002, 1};
   GpSettings pitch_gp{20, 0.2, 0.02, 0.0035, 2};
   MnaccPlantConstants plant;

@@ -14,6 +14,7 @@
 //   K_p = -(2 zeta w + A) / B,   K_i = -w^2 / B   (per rad/s of rotor speed).
 // Saturation and integrator clamping as the benchmark's.
 
+#include "windpitch/units.hpp"
 #include <vector>
 
 #include "windpitch/control/pitch_law.hpp"
@@ -61,7 +62,7 @@ std::vector<GainPoint> gain_schedule(const plant::AeroTable& table, const Turbin
 struct GainScheduledPiParameters {
   std::vector<GainPoint> schedule;  // ordered by pitch
   double nominal_generator_speed_rad_s = 162.0;
-  double min_pitch_rad = -2 * 0.017453292519943295, max_pitch_rad = 90 * 0.017453292519943295;
+  double min_pitch_rad = deg_to_rad(-2), max_pitch_rad = deg_to_rad(90);
 };
 
 class GainScheduledPi final : public PitchLaw {

@@ -7,6 +7,7 @@
 // compensating them can need a reference outside the blade's range
 // (docs/plant.md).
 
+#include "windpitch/units.hpp"
 #include <array>
 #include <cstdint>
 
@@ -15,8 +16,8 @@ namespace windpitch::plant {
 enum class CommandVerdict : std::uint8_t { applied, clamped, rejected };
 
 struct ReferenceLimits {
-  double min_rad = -2.0 * 0.017453292519943295;
-  double max_rad = 90.0 * 0.017453292519943295;
+  double min_rad = deg_to_rad(-2.0);
+  double max_rad = deg_to_rad(90.0);
 };
 
 class CommandGuard {

@@ -9,6 +9,7 @@
 // Angles in rad. The blade never leaves [min, max]; its rate never exceeds
 // the rate limit.
 
+#include "windpitch/units.hpp"
 #include <array>
 #include <cstdint>
 
@@ -31,9 +32,9 @@ struct PitchActuatorParameters {
   ActuatorCondition normal{11.11, 0.6};
   ActuatorCondition hydraulic_leak{3.42, 0.9};       // sets D(w^2) of eq. 49
   ActuatorCondition high_air_content{5.73, 0.45};    // sets D(w zeta) of eq. 49
-  double min_pitch_rad = -2.0 * 0.017453292519943295;
-  double max_pitch_rad = 90.0 * 0.017453292519943295;
-  double max_rate_rad_s = 8.0 * 0.017453292519943295;  // NREL 5 MW's 8 deg/s; <= 0: no limit
+  double min_pitch_rad = deg_to_rad(-2.0);
+  double max_pitch_rad = deg_to_rad(90.0);
+  double max_rate_rad_s = deg_to_rad(8.0);  // NREL 5 MW's 8 deg/s; <= 0: no limit
   ActuatorFaultModel fault_model = ActuatorFaultModel::paper;
 };
 

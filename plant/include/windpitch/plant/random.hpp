@@ -4,6 +4,7 @@
 // be reproduced from its seed on another toolchain. Box-Muller on the
 // mt19937_64 engine, whose output the standard fixes.
 
+#include "windpitch/units.hpp"
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -23,7 +24,6 @@ class GaussianSource {
     const double u1 = uniform_open();
     const double u2 = uniform_open();
     const double r = std::sqrt(-2.0 * std::log(u1));
-    constexpr double kTwoPi = 6.28318530717958647692;
     spare_ = r * std::sin(kTwoPi * u2);
     has_spare_ = true;
     return r * std::cos(kTwoPi * u2);

@@ -7,6 +7,7 @@
 //                           set and seed, faults (and the turbine file it uses)
 // Both are validated as a whole at load, each problem reported with file and key.
 
+#include "windpitch/units.hpp"
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -25,8 +26,8 @@ namespace windpitch::plant {
 struct SupervisionSettings {
   double hold_after_s = 0.02;         // no fresh command this long: hold the last one
   double feather_after_s = 1.0;       // this long: ramp the pitch towards feather
-  double feather_rate_rad_s = 5.0 * 0.017453292519943295;  // ramp rate
-  double feather_pitch_rad = 90.0 * 0.017453292519943295;
+  double feather_rate_rad_s = deg_to_rad(5.0);  // ramp rate
+  double feather_pitch_rad = deg_to_rad(90.0);
   double resume_after_s = 0.1;        // fresh commands this long end the safe mode
 };
 

@@ -4,6 +4,7 @@
 // sample period with the pitch reference held (zero-order hold), in
 // `substeps` RK4 steps (rk4.hpp says why). No allocation, no I/O in step().
 
+#include "windpitch/units.hpp"
 #include <array>
 #include <memory>
 
@@ -47,7 +48,7 @@ struct TurbineConfig {
 struct InitialCondition {
   double rotor_speed_rad_s = 1.7355;
   double generator_speed_rad_s = 164.87;
-  double pitch_rad = 3.0 * 0.017453292519943295;
+  double pitch_rad = deg_to_rad(3.0);
   double generator_torque_nm = 32107.0;
 };
 
