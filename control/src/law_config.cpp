@@ -12,7 +12,6 @@ using config::between;
 using config::positive;
 using config::YamlMap;
 
-
 ConstraintParameters read_constraint(const YamlMap& m) {
   ConstraintParameters c{m.number("phi", positive()), m.number("b_upper", positive()), m.number("b_lower", positive()),
                          m.number("epsilon", positive()), m.number_or("start_margin", 0.0, at_least(0))};

@@ -9,7 +9,6 @@
 namespace windpitch::control {
 namespace {
 
-
 double mean(const std::array<double, 3>& v) { return (v[0] + v[1] + v[2]) / 3.0; }
 
 }  // namespace

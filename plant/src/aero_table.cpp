@@ -11,7 +11,6 @@
 namespace windpitch::plant {
 namespace {
 
-
 std::vector<double> parse_numbers(const std::string& line, const std::string& where) {
   std::vector<double> numbers;
   std::stringstream cells(line);

@@ -11,7 +11,6 @@ using config::between;
 using config::positive;
 using config::YamlMap;
 
-
 ActuatorCondition read_condition(const YamlMap& m) {
   ActuatorCondition c{m.number("natural_frequency_rad_s", positive()), m.number("damping_ratio", positive())};
   m.finish();

@@ -14,7 +14,6 @@
 namespace windpitch::plant {
 namespace {
 
-
 // y = (b1 s + b0) / (a2 s^2 + a1 s + 1) u, or with a direct term d when the
 // numerator is second order too: y = d u + (...). Observable canonical form,
 // normalised by a2.
