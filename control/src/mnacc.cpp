@@ -95,6 +95,27 @@ void Mnacc::advance_actuator_model(double reference, double dt) {
   }
 }
 
+// The reference for the law's output u = N(zeta_1) alpha_2, by the selected
+// reading of eq. 18 (mnacc.hpp).
+double Mnacc::unclamped_reference(double measured_pitch, double u, double dt) const {
+  const MnaccPlantConstants& c = p_.plant;
+  switch (p_.output) {
+    case MnaccOutput::as_printed:
+      return u;
+    case MnaccOutput::incremental:
+      return measured_pitch + u;
+    case MnaccOutput::integrating: {
+      const double rate = p_.integrating_rate_per_s > 0
+                              ? p_.integrating_rate_per_s
+                              : c.actuator_natural_frequency_rad_s / (2 * c.actuator_damping_ratio);
+      return reference_ + dt * rate * u;
+    }
+    case MnaccOutput::model_incremental:
+      return model_pitch_ + u;
+  }
+  return u;
+}
+
 ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   ControllerOutput out;
   ControllerSignals& s = out.signals;
@@ -133,16 +154,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   const double alpha2 = theta_ * e2 * sec2_e2 * phi * phi + p_.kappa2 * e2 - a1.d + e2_bound_.alpha_bar(e2, t);
 
   // 7. The Nussbaum gain and the reference (eqs. 33, 18).
-  const double gain = nussbaum_gain(zeta1_);
-  double unclamped = gain * alpha2;
-  if (p_.output == MnaccOutput::incremental) unclamped += pitch;
-  if (p_.output == MnaccOutput::integrating) {
-    const MnaccPlantConstants& c = p_.plant;
-    const double rate = p_.integrating_rate_per_s > 0 ? p_.integrating_rate_per_s
-                                                      : c.actuator_natural_frequency_rad_s / (2 * c.actuator_damping_ratio);
-    unclamped = reference_ + dt * rate * gain * alpha2;
-  }
-  if (p_.output == MnaccOutput::model_incremental) unclamped = model_pitch_ + gain * alpha2;
+  const double unclamped = unclamped_reference(pitch, nussbaum_gain(zeta1_) * alpha2, dt);
   const double reference = std::clamp(unclamped, p_.min_reference_rad, p_.max_reference_rad);
   reference_ = reference;  // the integrator stops at the limits (anti-windup)
   if (p_.output == MnaccOutput::model_incremental) advance_actuator_model(reference, dt);

@@ -26,10 +26,10 @@
 //                the incremental reading without the measured pitch, so a
 //                biased blade is not followed and the sensors' noise is not
 //                passed on
-// and a guard, on by default: the normalised errors chi_i are held below 1
-// (sec^2 means nothing past the bound; mnacc-notes item 4) and adaptation
-// stops while the output is saturated. Both can be turned off to measure the
-// law as printed.
+// and a guard, on by default (docs/mnacc.md): the normalised errors chi_i are
+// held below 1 (sec^2 means nothing past the bound; mnacc-notes item 4),
+// |alpha_1| below the rotor acceleration limit, theta_F frozen and zeta_1
+// slowed past a bound. mnacc_as_printed turns both off.
 
 #include "windpitch/units.hpp"
 #include <array>
@@ -82,7 +82,7 @@ struct MnaccParameters {
   double zeta1_rate_limit_per_s = 0.1;
   MnaccOutput output = MnaccOutput::model_incremental;
   double integrating_rate_per_s = 0;       // integrating reading's gain; 0: w_n / (2 zeta) of the actuator
-  bool guard = true;                       // hold chi below chi_max; no adaptation while saturated
+  bool guard = true;                       // the guard of docs/mnacc.md (chi, alpha_1 and zeta_1 limits)
   double chi_max = 0.99;
   // With the guard, |alpha_1| is held below this [rad/s^2]: the rotor must
   // not be asked to accelerate faster than Section 7's limit delta_domega_r,
@@ -116,6 +116,7 @@ class Mnacc final : public PitchLaw {
   T sec2_of_error(T e, T delta) const;
   void start_constraints(double time_s, double e1, double acceleration);
   void advance_actuator_model(double reference, double dt);
+  double unclamped_reference(double measured_pitch, double u, double dt) const;
 
   MnaccParameters p_;
   GpDerivative rotor_acceleration_;
