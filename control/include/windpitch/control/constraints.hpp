@@ -12,10 +12,10 @@
 // (so alpha_bar = 0 there). Templated on the number type so that the law can
 // take exact time derivatives through Dual.
 
-#include "windpitch/units.hpp"
 #include <cmath>
 
 #include "windpitch/control/dual.hpp"
+#include "windpitch/units.hpp"
 
 namespace windpitch::control {
 

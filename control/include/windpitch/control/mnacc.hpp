@@ -10,7 +10,8 @@
 //   6. the adaptive laws for zeta_1 and theta_F                             (eqs. 34, 21)
 //   7. N(zeta_1) and the reference                                          (eqs. 33, 18)
 //
-// Three readings of the output, selectable (docs/mnacc.md says why):
+// Four readings of the output, selectable (docs/mnacc.md says why; the
+// default is model_incremental):
 //   as_printed:  beta_ref = N(zeta_1) alpha_2                              (eq. 18)
 //   incremental: beta_ref = beta_s + N(zeta_1) alpha_2, which takes eq. 8's
 //                -G beta out of F (mnacc-notes item 5)
@@ -31,12 +32,12 @@
 // |alpha_1| below the rotor acceleration limit, theta_F frozen and zeta_1
 // slowed past a bound. mnacc_as_printed turns both off.
 
-#include "windpitch/units.hpp"
 #include <array>
 
 #include "windpitch/control/constraints.hpp"
 #include "windpitch/control/gp_derivative.hpp"
 #include "windpitch/control/pitch_law.hpp"
+#include "windpitch/units.hpp"
 
 namespace windpitch::control {
 

@@ -14,11 +14,11 @@
 //   K_p = -(2 zeta w + A) / B,   K_i = -w^2 / B   (per rad/s of rotor speed).
 // Saturation and integrator clamping as the benchmark's.
 
-#include "windpitch/units.hpp"
 #include <vector>
 
 #include "windpitch/control/pitch_law.hpp"
 #include "windpitch/plant/aero_table.hpp"
+#include "windpitch/units.hpp"
 
 namespace windpitch::control {
 

@@ -7,9 +7,10 @@
 // compensating them can need a reference outside the blade's range
 // (docs/plant.md).
 
-#include "windpitch/units.hpp"
 #include <array>
 #include <cstdint>
+
+#include "windpitch/units.hpp"
 
 namespace windpitch::plant {
 

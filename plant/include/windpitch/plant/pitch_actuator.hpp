@@ -9,9 +9,10 @@
 // Angles in rad. The blade never leaves [min, max]; its rate never exceeds
 // the rate limit.
 
-#include "windpitch/units.hpp"
 #include <array>
 #include <cstdint>
+
+#include "windpitch/units.hpp"
 
 namespace windpitch::plant {
 

@@ -4,10 +4,11 @@
 // be reproduced from its seed on another toolchain. Box-Muller on the
 // mt19937_64 engine, whose output the standard fixes.
 
-#include "windpitch/units.hpp"
 #include <cmath>
 #include <cstdint>
 #include <random>
+
+#include "windpitch/units.hpp"
 
 namespace windpitch::plant {
 

@@ -7,7 +7,6 @@
 //                           set and seed, faults (and the turbine file it uses)
 // Both are validated as a whole at load, each problem reported with file and key.
 
-#include "windpitch/units.hpp"
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -18,6 +17,7 @@
 #include "windpitch/plant/sensors.hpp"
 #include "windpitch/plant/turbine.hpp"
 #include "windpitch/plant/wind.hpp"
+#include "windpitch/units.hpp"
 
 namespace windpitch::plant {
 

@@ -4,7 +4,6 @@
 // sample period with the pitch reference held (zero-order hold), in
 // `substeps` RK4 steps (rk4.hpp says why). No allocation, no I/O in step().
 
-#include "windpitch/units.hpp"
 #include <array>
 #include <memory>
 
@@ -14,6 +13,7 @@
 #include "windpitch/plant/parameters.hpp"
 #include "windpitch/plant/pitch_actuator.hpp"
 #include "windpitch/plant/wind.hpp"
+#include "windpitch/units.hpp"
 
 namespace windpitch::plant {
 
