@@ -13,7 +13,7 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint6
   double mean = 0, m2 = 0;  // Welford
   std::array<double, 3> last_pitch{};
   for (std::uint64_t k = 0; k < samples; ++k) {
-    const plant::TurbineTruth truth = plant.truth();
+    const plant::TurbineTruth& truth = plant.truth();  // unchanged until plant.step() below
     const plant::MeasuredSignals m = plant.measure();
     const ControllerInput in{plant.time_s(), m.rotor_speed_rad_s, m.generator_speed_rad_s, m.pitch_rad,
                              m.generator_torque_nm, m.electrical_power_w};

@@ -9,8 +9,6 @@
 namespace windpitch::control {
 namespace {
 
-double mean(const std::array<double, 3>& v) { return (v[0] + v[1] + v[2]) / 3.0; }
-
 }  // namespace
 
 MnaccPlantConstants mnacc_plant_constants(double jr, double jg, double bdt, double br, double bg, double n,
@@ -50,7 +48,7 @@ template Dual Mnacc::alpha1<Dual>(Dual, Dual) const;
 double Mnacc::core_function(const ControllerInput& in, double pitch_acceleration) const {
   const MnaccPlantConstants& c = p_.plant;
   const double wn = c.actuator_natural_frequency_rad_s, z = c.actuator_damping_ratio;
-  const double f1 = c.a3 * wn * mean(in.pitch_rad) / (2 * z) + c.a3 * pitch_acceleration / (2 * wn * z);
+  const double f1 = c.a3 * wn * collective_pitch(in.pitch_rad) / (2 * z) + c.a3 * pitch_acceleration / (2 * wn * z);
   return std::abs(c.c1 * in.rotor_speed_rad_s) + std::abs(c.c2 * in.generator_speed_rad_s) +
          std::abs(c.c3 * c.gear_ratio * c.max_generator_torque_nm / c.drivetrain_efficiency) +
          std::abs(c.c4 * in.generator_torque_nm) + c.torque_pitch_bound_nm_per_rad * std::abs(f1) + 1.0;
@@ -58,10 +56,10 @@ double Mnacc::core_function(const ControllerInput& in, double pitch_acceleration
 
 void Mnacc::reset(const ControllerInput& first) {
   rotor_acceleration_.reset(first.rotor_speed_rad_s);
-  pitch_acceleration_.reset(mean(first.pitch_rad));
+  pitch_acceleration_.reset(collective_pitch(first.pitch_rad));
   zeta1_ = p_.zeta1_initial;
   theta_ = p_.theta_initial;
-  reference_ = mean(first.pitch_rad);  // bumpless: start from the blades' pitch
+  reference_ = collective_pitch(first.pitch_rad);  // bumpless: start from the blades' pitch
   model_pitch_ = reference_;
   model_rate_ = 0;
   warm_up_left_ = p_.warm_up_samples;
@@ -119,7 +117,7 @@ double Mnacc::unclamped_reference(double measured_pitch, double u, double dt) co
 ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   ControllerOutput out;
   ControllerSignals& s = out.signals;
-  const double pitch = mean(in.pitch_rad);
+  const double pitch = collective_pitch(in.pitch_rad);
 
   // 1. Tracking error and the rotor acceleration (eq. 11).
   const double acceleration = rotor_acceleration_.update(in.rotor_speed_rad_s);
@@ -168,18 +166,18 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   // wrong sign, yet the sign search of a wrong start goes on; theta_F does not
   // grow while the output is saturated or an error is past its bound, where
   // sec^2 means nothing (mnacc-notes item 4).
+  const bool outside = p_.guard && (s.output_saturated || s.constraint_breached);
   double zeta_rate = e2 * sec2_e2 * alpha2 - p_.zeta1_leak_per_s * (zeta1_ - p_.zeta1_initial);
   if (p_.guard) {
     zeta_rate = std::clamp(zeta_rate, -p_.zeta1_rate_limit_per_s, p_.zeta1_rate_limit_per_s);
     // Past a bound or saturated, search for the gain's sign only while the
     // rotor speed error grows: if it shrinks, the sign is right already.
     const bool recovering = (in.rotor_speed_rad_s - p_.rotor_speed_reference_rad_s) * acceleration < 0;
-    if ((s.output_saturated || s.constraint_breached) && recovering) zeta_rate = 0;
+    if (outside && recovering) zeta_rate = 0;
   }
   zeta1_ += dt * zeta_rate;
   const double decay = std::exp(-p_.sigma_f2 * dt);
-  const bool adapt_theta = !(p_.guard && (s.output_saturated || s.constraint_breached));
-  const double drive = adapt_theta ? p_.sigma_f1 * phi * phi * e2 * e2 * sec2_e2 * sec2_e2 : 0.0;
+  const double drive = !outside ? p_.sigma_f1 * phi * phi * e2 * e2 * sec2_e2 * sec2_e2 : 0.0;
   theta_ = theta_ * decay + drive / p_.sigma_f2 * (1 - decay);
 
   s.e1_rad_s = in.rotor_speed_rad_s - p_.rotor_speed_reference_rad_s;

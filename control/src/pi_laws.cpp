@@ -9,13 +9,11 @@
 namespace windpitch::control {
 namespace {
 
-double mean(const std::array<double, 3>& v) { return (v[0] + v[1] + v[2]) / 3.0; }
-
 }  // namespace
 
 void BenchmarkPi::reset(const ControllerInput& first) {
   // Bumpless start: the integrator holds the present pitch.
-  integral_deg_ = std::clamp(mean(first.pitch_rad) / kRadPerDeg, p_.min_pitch_deg, p_.max_pitch_deg);
+  integral_deg_ = std::clamp(collective_pitch(first.pitch_rad) / kRadPerDeg, p_.min_pitch_deg, p_.max_pitch_deg);
 }
 
 ControllerOutput BenchmarkPi::step(const ControllerInput& in, double dt) {
@@ -77,7 +75,7 @@ GainPoint GainScheduledPi::gains_at(double pitch) const {
 }
 
 void GainScheduledPi::reset(const ControllerInput& first) {
-  integral_rad_ = std::clamp(mean(first.pitch_rad), p_.min_pitch_rad, p_.max_pitch_rad);
+  integral_rad_ = std::clamp(collective_pitch(first.pitch_rad), p_.min_pitch_rad, p_.max_pitch_rad);
 }
 
 ControllerOutput GainScheduledPi::step(const ControllerInput& in, double dt) {

@@ -73,10 +73,10 @@ TEST(MnaccOnTheBenchmark, RegulatesTheFaultFreeRunWithNoiseSet1BetterThanBothBas
 // every fault, better than the benchmark's PI on both counts. (The paper's
 // e1/e2 constraints are still breached for a few samples at the bias's onset
 // and end: docs/mnacc.md.)
-TEST(MnaccOnTheBenchmark, RegulatesThroughEachSingleFaultBetterThanThePi) {
+void expect_regulated_better_than_the_pi(const std::string& scenario, const std::string& fault_model) {
   const control::MnaccParameters p = shipped();
-  const Outcome mnacc = simulate("mnacc", &p, 100000, "single_fault");
-  const Outcome pi = simulate("pi", nullptr, 100000, "single_fault");
+  const Outcome mnacc = simulate("mnacc", &p, 100000, scenario, fault_model);
+  const Outcome pi = simulate("pi", nullptr, 100000, scenario, fault_model);
   ASSERT_TRUE(mnacc.summary.finite);
   EXPECT_LT(mnacc.peak_rotor_speed_after_10_s, 1.736);
   EXPECT_LT(mnacc.pm_max_after_10_s, 1.5);
@@ -84,19 +84,16 @@ TEST(MnaccOnTheBenchmark, RegulatesThroughEachSingleFaultBetterThanThePi) {
   EXPECT_LT(mnacc.summary.pm_mean_percent, pi.summary.pm_mean_percent);
 }
 
+TEST(MnaccOnTheBenchmark, RegulatesThroughEachSingleFaultBetterThanThePi) {
+  expect_regulated_better_than_the_pi("single_fault", "");
+}
+
 // Table 3's overlapping faults, with the benchmark's actuator fault model
 // (with the paper's eq. 49 as printed, the half-effective actuator with high
 // air content answers with the opposite sign and MNACC loses the rotor at
 // 500 s: docs/mnacc.md).
 TEST(MnaccOnTheBenchmark, RegulatesThroughTheSimultaneousFaultsBetterThanThePi) {
-  const control::MnaccParameters p = shipped();
-  const Outcome mnacc = simulate("mnacc", &p, 100000, "simultaneous_fault", "benchmark");
-  const Outcome pi = simulate("pi", nullptr, 100000, "simultaneous_fault", "benchmark");
-  ASSERT_TRUE(mnacc.summary.finite);
-  EXPECT_LT(mnacc.peak_rotor_speed_after_10_s, 1.736);
-  EXPECT_LT(mnacc.pm_max_after_10_s, 1.5);
-  EXPECT_LT(mnacc.pm_max_after_10_s, pi.pm_max_after_10_s);
-  EXPECT_LT(mnacc.summary.pm_mean_percent, pi.summary.pm_mean_percent);
+  expect_regulated_better_than_the_pi("simultaneous_fault", "benchmark");
 }
 
 TEST(MnaccOnTheBenchmark, StartingWithTheWrongSignOfTheGainStillRegulates) {

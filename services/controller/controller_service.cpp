@@ -169,7 +169,7 @@ void add_controller_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<ControllerOptions>();
   CLI::App* cmd = app.add_subcommand("controller", "Answer every Measurement with a PitchCommand from a pitch law");
   cmd->add_option("--law", o->law, "Pitch law")
-      ->check(CLI::IsMember({"mnacc", "mnacc_as_printed", "pi", "gspi"}))
+      ->check(CLI::IsMember(control::law_names()))
       ->capture_default_str();
   cmd->add_option("--law-config", o->law_config, "The law's parameter file (default: controller/LAW.yaml)");
   cmd->add_option("--turbine", o->turbine, "Turbine file the law's plant constants come from")->capture_default_str();

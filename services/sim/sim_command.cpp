@@ -110,7 +110,7 @@ void add_sim_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("sim", "Plant and pitch law in one process, no DDS: time series and summary");
   cmd->add_option("--scenario", o->scenario, "Scenario file (a path, or relative to config/)")->capture_default_str();
   cmd->add_option("--law", o->law, "Pitch law")
-      ->check(CLI::IsMember({"mnacc", "mnacc_as_printed", "pi", "gspi"}))
+      ->check(CLI::IsMember(control::law_names()))
       ->capture_default_str();
   cmd->add_option("--law-config", o->law_config, "The law's parameter file (default: controller/LAW.yaml)");
   cmd->add_option("--seed", o->seed, "Noise seed (default: the scenario's)");

@@ -4,12 +4,19 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "windpitch/control/mnacc.hpp"
 #include "windpitch/control/pitch_law.hpp"
 #include "windpitch/plant/setup.hpp"
 
 namespace windpitch::control {
+
+// Every law make_law knows, for command lines.
+inline const std::vector<std::string>& law_names() {
+  static const std::vector<std::string> names{"mnacc", "mnacc_as_printed", "pi", "gspi"};
+  return names;
+}
 
 // "mnacc", "mnacc_as_printed", "pi" or "gspi"; the law's file is read from
 // `config_file` (its `law:` must agree, except that mnacc_as_printed reads

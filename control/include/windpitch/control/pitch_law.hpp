@@ -35,6 +35,11 @@ struct ControllerOutput {
   ControllerSignals signals;
 };
 
+// The mean of the three blades' pitch [rad]: the laws are collective.
+inline double collective_pitch(const std::array<double, 3>& pitch_rad) {
+  return (pitch_rad[0] + pitch_rad[1] + pitch_rad[2]) / 3.0;
+}
+
 class PitchLaw {
  public:
   virtual ~PitchLaw() = default;
