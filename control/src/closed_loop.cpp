@@ -9,6 +9,8 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint6
                            const std::function<void(const SampleRecord&)>& observe) {
   const double dt = plant.turbine().config().sample_time_s;
   const double rated = plant.turbine().config().generator.rated_power_w;
+  const double speed_reference = plant::nominal_rotor_speed_rad_s(plant.turbine().config().drivetrain,
+                                                                  plant.turbine().config().generator);
   RunSummary s;
   double mean = 0, m2 = 0;  // Welford
   std::array<double, 3> last_pitch{};
@@ -38,9 +40,14 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint6
     if (wr > speed_limit) ++s.rotor_speed_over_limit_samples;
     const ControllerSignals& c = out.signals;
     const bool has_bounds = c.e1_upper_rad_s != 0 || c.e1_lower_rad_s != 0;
-    if (has_bounds && (c.e1_rad_s >= c.e1_upper_rad_s || c.e1_rad_s <= c.e1_lower_rad_s ||
-                       c.e2_rad_s2 >= c.e2_upper_rad_s2 || c.e2_rad_s2 <= c.e2_lower_rad_s2)) {
-      ++s.constraint_violation_samples;
+    if (has_bounds) {
+      const auto outside = [&c](double e1, double e2) {
+        return e1 >= c.e1_upper_rad_s || e1 <= c.e1_lower_rad_s || e2 >= c.e2_upper_rad_s2 || e2 <= c.e2_lower_rad_s2;
+      };
+      if (outside(wr - speed_reference, truth.rotor_acceleration_rad_s2 - c.alpha1_rad_s2)) {
+        ++s.constraint_violation_samples;
+      }
+      if (outside(c.e1_rad_s, c.e2_rad_s2)) ++s.estimated_constraint_violation_samples;
     }
     if (c.output_saturated) ++s.saturated_samples;
     for (int i = 0; i < 3; ++i) {

@@ -8,9 +8,9 @@ namespace windpitch::control {
 
 std::vector<double> gp_derivative_weights(const GpSettings& s, double dt, int order) {
   if (s.window < 3 || !(s.length_scale_s > 0) || !(s.signal_std > 0) || !(s.noise_std > 0) || !(dt > 0) ||
-      s.mean_degree < 0 || s.mean_degree > 2 || s.mean_degree + 1 >= s.window || (order != 1 && order != 2)) {
+      s.mean_degree < 0 || s.mean_degree > 2 || s.mean_degree + 1 >= s.window || order < 0 || order > 2) {
     throw std::invalid_argument("Gaussian-process derivative: window >= 3 (more than the mean's degree + 1), "
-                                "positive length scale, signal and noise deviations, mean degree 0 to 2, order 1 or 2");
+                                "positive length scale, signal and noise deviations, mean degree 0 to 2, order 0 to 2");
   }
   const int n = s.window, p = s.mean_degree + 1;
   const double l2 = s.length_scale_s * s.length_scale_s, sf2 = s.signal_std * s.signal_std;
@@ -21,11 +21,11 @@ std::vector<double> gp_derivative_weights(const GpSettings& s, double dt, int or
     for (int j = 0; j < n; ++j) ky(i, j) = sf2 * std::exp(-(t(i) - t(j)) * (t(i) - t(j)) / (2 * l2));
   }
   ky.diagonal().array() += s.noise_std * s.noise_std;
-  // d^order/dt*^order k(t*, t_i) at t* = 0.
+  // d^order/dt*^order k(t*, t_i) at t* = 0 (order 0: the value itself).
   Eigen::VectorXd kd(n);
   for (int i = 0; i < n; ++i) {
     const double d = -t(i), k = sf2 * std::exp(-d * d / (2 * l2));
-    kd(i) = order == 1 ? -d / l2 * k : (d * d / (l2 * l2) - 1 / l2) * k;
+    kd(i) = order == 0 ? k : order == 1 ? -d / l2 * k : (d * d / (l2 * l2) - 1 / l2) * k;
   }
   // Basis h(t) = [1, t, t^2]: H is p x n; its derivative at t* = 0.
   Eigen::MatrixXd h(p, n);
@@ -33,7 +33,7 @@ std::vector<double> gp_derivative_weights(const GpSettings& s, double dt, int or
     for (int i = 0; i < n; ++i) h(r, i) = std::pow(t(i), r);
   }
   Eigen::VectorXd hd = Eigen::VectorXd::Zero(p);
-  if (order < p) hd(order) = order == 1 ? 1.0 : 2.0;
+  if (order < p) hd(order) = order == 2 ? 2.0 : 1.0;
   const Eigen::LDLT<Eigen::MatrixXd> ky_solver(ky);
   const Eigen::VectorXd ky_kd = ky_solver.solve(kd);          // K_y^-1 k*'
   const Eigen::MatrixXd ky_ht = ky_solver.solve(h.transpose());  // K_y^-1 H^T
@@ -44,11 +44,12 @@ std::vector<double> gp_derivative_weights(const GpSettings& s, double dt, int or
 }
 
 GpDerivative::GpDerivative(const GpSettings& s, double dt, int order)
-    : weights_(gp_derivative_weights(s, dt, order)), ring_(weights_.size(), 0.0), noise_std_(s.noise_std) {}
+    : weights_(gp_derivative_weights(s, dt, order)), ring_(weights_.size(), 0.0), noise_std_(s.noise_std),
+      order_(order) {}
 
 void GpDerivative::reset(double value) {
   std::fill(ring_.begin(), ring_.end(), value);
-  estimate_ = 0;
+  estimate_ = order_ == 0 ? value : 0.0;
 }
 
 double GpDerivative::update(double value) {

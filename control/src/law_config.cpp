@@ -64,12 +64,15 @@ MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& t
              : output == "integrating"  ? MnaccOutput::integrating
                                         : MnaccOutput::model_incremental;
   p.integrating_rate_per_s = top.number_or("integrating_rate_per_s", 0.0, at_least(0));
+  p.actuator_observer_pole_rad_s = top.number_or("actuator_observer_pole_rad_s", 0.0, at_least(0));
+  p.actuator_offset_limit_rad = top.number_or("actuator_offset_limit_deg", 20.0, positive()) * kRadPerDeg;
   p.guard = top.boolean_or("guard", true);
   p.chi_max = top.number("chi_max", {0.0, 1.0, true});
   p.min_reference_rad = top.number("min_reference_deg", between(-180, 180)) * kRadPerDeg;
   p.max_reference_rad = top.number("max_reference_deg", between(-180, 180)) * kRadPerDeg;
   if (p.max_reference_rad <= p.min_reference_rad) top.fail("max_reference_deg", "must be above min_reference_deg");
   p.rotor_speed_gp = read_gp(top.map("rotor_speed_gp"));
+  p.regressed_rotor_speed = top.boolean_or("regressed_rotor_speed", false);
   p.pitch_gp = read_gp(top.map("pitch_gp"));
   const plant::DriveTrainParameters& d = turbine.turbine.drivetrain;
   p.plant = mnacc_plant_constants(d.rotor_inertia_kg_m2, d.generator_inertia_kg_m2, d.torsion_damping_nm_s_per_rad,
@@ -80,6 +83,8 @@ MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& t
   p.plant.actuator_natural_frequency_rad_s = turbine.turbine.actuator.normal.natural_frequency_rad_s;
   p.plant.actuator_damping_ratio = turbine.turbine.actuator.normal.damping_ratio;
   p.plant.max_pitch_rate_rad_s = turbine.turbine.actuator.max_rate_rad_s;
+  p.plant.min_pitch_rad = turbine.turbine.actuator.min_pitch_rad;
+  p.plant.max_pitch_rad = turbine.turbine.actuator.max_pitch_rad;
   p.rotor_speed_reference_rad_s = plant::nominal_rotor_speed_rad_s(d, turbine.turbine.generator);
   top.finish();
   return p;

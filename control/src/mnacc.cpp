@@ -7,9 +7,6 @@
 #include "windpitch/units.hpp"
 
 namespace windpitch::control {
-namespace {
-
-}  // namespace
 
 MnaccPlantConstants mnacc_plant_constants(double jr, double jg, double bdt, double br, double bg, double n,
                                           double eta) {
@@ -27,7 +24,20 @@ MnaccPlantConstants mnacc_plant_constants(double jr, double jg, double bdt, doub
 }
 
 Mnacc::Mnacc(const MnaccParameters& p, double sample_time_s)
-    : p_(p), rotor_acceleration_(p.rotor_speed_gp, sample_time_s, 1), pitch_acceleration_(p.pitch_gp, sample_time_s, 2) {}
+    : p_(p),
+      rotor_speed_(p.rotor_speed_gp, sample_time_s, 0),
+      rotor_acceleration_(p.rotor_speed_gp, sample_time_s, 1), pitch_acceleration_(p.pitch_gp, sample_time_s, 2) {
+  // The observer of (beta, beta', input offset) with the measured pitch:
+  // det(sI - A + LC) = s^3 + (2 z w + l1) s^2 + (w^2 + 2 z w l1 + l2) s +
+  // w^2 l3, set to (s + p)^3.
+  const double pole = p.actuator_observer_pole_rad_s;
+  if (pole > 0) {
+    const double wn = p.plant.actuator_natural_frequency_rad_s, z = p.plant.actuator_damping_ratio;
+    observer_gain_[0] = 3 * pole - 2 * z * wn;
+    observer_gain_[1] = 3 * pole * pole - wn * wn - 2 * z * wn * observer_gain_[0];
+    observer_gain_[2] = pole * pole * pole / (wn * wn);
+  }
+}
 
 template <class T>
 T Mnacc::sec2_of_error(T e, T delta) const {
@@ -55,6 +65,7 @@ double Mnacc::core_function(const ControllerInput& in, double pitch_acceleration
 }
 
 void Mnacc::reset(const ControllerInput& first) {
+  rotor_speed_.reset(first.rotor_speed_rad_s);
   rotor_acceleration_.reset(first.rotor_speed_rad_s);
   pitch_acceleration_.reset(collective_pitch(first.pitch_rad));
   zeta1_ = p_.zeta1_initial;
@@ -62,6 +73,9 @@ void Mnacc::reset(const ControllerInput& first) {
   reference_ = collective_pitch(first.pitch_rad);  // bumpless: start from the blades' pitch
   model_pitch_ = reference_;
   model_rate_ = 0;
+  observed_pitch_ = model_pitch_;
+  observed_rate_ = 0;
+  input_offset_ = 0;
   warm_up_left_ = p_.warm_up_samples;
   if (warm_up_left_ <= 0) start_constraints(first.time_s, first.rotor_speed_rad_s - p_.rotor_speed_reference_rad_s, 0.0);
 }
@@ -74,23 +88,47 @@ void Mnacc::start_constraints(double time_s, double e1, double acceleration) {
   e2_bound_ = TimeVaryingConstraint(p_.e2, acceleration - alpha1(e1, 0.0));
 }
 
-// The nominal actuator (eq. 4, healthy) driven by the reference, over one
-// sample in ten semi-implicit Euler sub-steps, with its rate limit.
-void Mnacc::advance_actuator_model(double reference, double dt) {
-  const MnaccPlantConstants& c = p_.plant;
+namespace {
+
+// One sample of the actuator (eq. 4) from pitch b [rad] and rate v [rad/s]
+// towards input u [rad], in ten semi-implicit Euler sub-steps, with the rate
+// limit and the range [low, high]; corrections [rad/s, rad/s^2] added to the
+// derivatives, for the observer.
+void advance_actuator(const MnaccPlantConstants& c, double u, double low, double high, double pitch_correction,
+                      double rate_correction, double dt, double& b, double& v) {
   const double wn = c.actuator_natural_frequency_rad_s, z = c.actuator_damping_ratio;
   const double h = dt / 10;
   for (int i = 0; i < 10; ++i) {
-    model_rate_ += h * (wn * wn * (reference - model_pitch_) - 2 * z * wn * model_rate_);
-    if (c.max_pitch_rate_rad_s > 0) model_rate_ = std::clamp(model_rate_, -c.max_pitch_rate_rad_s, c.max_pitch_rate_rad_s);
-    model_pitch_ += h * model_rate_;
-    // Held to the reference's range, not the blade's: compensating a bias
-    // needs a reference, hence a modelled pitch, below the blade's -2 deg.
-    if (model_pitch_ <= p_.min_reference_rad || model_pitch_ >= p_.max_reference_rad) {
-      model_pitch_ = std::clamp(model_pitch_, p_.min_reference_rad, p_.max_reference_rad);
-      model_rate_ = 0;
+    v += h * (wn * wn * (u - b) - 2 * z * wn * v + rate_correction);
+    if (c.max_pitch_rate_rad_s > 0) v = std::clamp(v, -c.max_pitch_rate_rad_s, c.max_pitch_rate_rad_s);
+    b += h * (v + pitch_correction);
+    if (b <= low || b >= high) {
+      b = std::clamp(b, low, high);
+      v = 0;
     }
   }
+}
+
+}  // namespace
+
+// The nominal actuator (eq. 4, healthy), driven by the pitch the law asks of
+// the blade. It is held to the reference's range, not the blade's: without
+// the observer, compensating a bias needs a reference, hence a modelled
+// pitch, below the blade's -2 deg. With it, the observer (the same model
+// driven by the same input, corrected by the measured pitch's innovation,
+// held over the sample) estimates the actuator's input offset, which the
+// reference subtracts.
+void Mnacc::advance_actuator_model(double reference, double measured_pitch, bool saturated, double dt) {
+  const MnaccPlantConstants& c = p_.plant;
+  const double asked = reference + input_offset_;
+  advance_actuator(c, asked, p_.min_reference_rad, p_.max_reference_rad, 0, 0, dt, model_pitch_, model_rate_);
+  if (p_.actuator_observer_pole_rad_s <= 0) return;
+  const double innovation = measured_pitch - observed_pitch_;
+  advance_actuator(c, asked, c.min_pitch_rad, c.max_pitch_rad, observer_gain_[0] * innovation,
+                   observer_gain_[1] * innovation, dt, observed_pitch_, observed_rate_);
+  if (saturated) return;
+  input_offset_ = std::clamp(input_offset_ + dt * observer_gain_[2] * innovation, -p_.actuator_offset_limit_rad,
+                             p_.actuator_offset_limit_rad);
 }
 
 // The reference for the law's output u = N(zeta_1) alpha_2, by the selected
@@ -109,7 +147,7 @@ double Mnacc::unclamped_reference(double measured_pitch, double u, double dt) co
       return reference_ + dt * rate * u;
     }
     case MnaccOutput::model_incremental:
-      return model_pitch_ + u;
+      return model_pitch_ + u - input_offset_;
   }
   return u;
 }
@@ -121,8 +159,10 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
 
   // 1. Tracking error and the rotor acceleration (eq. 11).
   const double acceleration = rotor_acceleration_.update(in.rotor_speed_rad_s);
+  const double regressed_speed = rotor_speed_.update(in.rotor_speed_rad_s);
+  const double rotor_speed = p_.regressed_rotor_speed ? regressed_speed : in.rotor_speed_rad_s;
   const double pitch_acceleration = pitch_acceleration_.update(pitch);
-  double e1 = in.rotor_speed_rad_s - p_.rotor_speed_reference_rad_s;
+  double e1 = rotor_speed - p_.rotor_speed_reference_rad_s;
   if (warm_up_left_ > 0) {
     s.rotor_acceleration_estimate_rad_s2 = acceleration;
     s.e1_rad_s = e1;
@@ -155,8 +195,8 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   const double unclamped = unclamped_reference(pitch, nussbaum_gain(zeta1_) * alpha2, dt);
   const double reference = std::clamp(unclamped, p_.min_reference_rad, p_.max_reference_rad);
   reference_ = reference;  // the integrator stops at the limits (anti-windup)
-  if (p_.output == MnaccOutput::model_incremental) advance_actuator_model(reference, dt);
   s.output_saturated = reference != unclamped;
+  if (p_.output == MnaccOutput::model_incremental) advance_actuator_model(reference, pitch, s.output_saturated, dt);
   out.pitch_reference_rad = {reference, reference, reference};
 
   // 6. The adaptive laws (eqs. 34, 21), integrated over the sample; theta_F's
@@ -172,7 +212,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
     zeta_rate = std::clamp(zeta_rate, -p_.zeta1_rate_limit_per_s, p_.zeta1_rate_limit_per_s);
     // Past a bound or saturated, search for the gain's sign only while the
     // rotor speed error grows: if it shrinks, the sign is right already.
-    const bool recovering = (in.rotor_speed_rad_s - p_.rotor_speed_reference_rad_s) * acceleration < 0;
+    const bool recovering = (rotor_speed - p_.rotor_speed_reference_rad_s) * acceleration < 0;
     if (outside && recovering) zeta_rate = 0;
   }
   zeta1_ += dt * zeta_rate;
@@ -180,7 +220,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   const double drive = !outside ? p_.sigma_f1 * phi * phi * e2 * e2 * sec2_e2 * sec2_e2 : 0.0;
   theta_ = theta_ * decay + drive / p_.sigma_f2 * (1 - decay);
 
-  s.e1_rad_s = in.rotor_speed_rad_s - p_.rotor_speed_reference_rad_s;
+  s.e1_rad_s = rotor_speed - p_.rotor_speed_reference_rad_s;
   s.e1_upper_rad_s = e1_upper;
   s.e1_lower_rad_s = e1_lower;
   s.e2_rad_s2 = acceleration - a1.v;
@@ -191,6 +231,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   s.nussbaum_argument = zeta1_;
   s.nussbaum_gain = nussbaum_gain(zeta1_);
   s.theta_f_estimate = theta_;
+  s.actuator_offset_estimate_rad = input_offset_;
   s.rotor_acceleration_estimate_rad_s2 = acceleration;
   return out;
 }

@@ -28,6 +28,21 @@ TEST(GpDerivative, SecondDerivativeIsExactOnAParabola) {
   EXPECT_NEAR(d.estimate(), 0.6, 1e-7);
 }
 
+// Order 0, the smoothed value MNACC takes e1 from: exact on a ramp (no lag),
+// and with the shipped settings (60 samples, l = 0.4 s) the noise of
+// Set 1 (0.002 rad/s) falls to under 45 % (0.4 measured).
+TEST(GpDerivative, SmoothedValueIsExactOnARampAndQuieterThanTheSamples) {
+  const GpSettings shipped{60, 0.4, 0.01, 0.002, 1};
+  GpDerivative v(shipped, kDt, 0);
+  v.reset(1.7);
+  EXPECT_DOUBLE_EQ(v.estimate(), 1.7);
+  for (int i = 1; i <= 80; ++i) v.update(1.7 + 0.05 * i * kDt);
+  EXPECT_NEAR(v.estimate(), 1.7 + 0.05 * 80 * kDt, 1e-9);
+  const auto& w = v.weights();
+  EXPECT_NEAR(std::accumulate(w.begin(), w.end(), 0.0), 1.0, 1e-9);  // a constant is kept
+  EXPECT_LT(v.noise_gain(), 0.45 * 0.002);
+}
+
 // The error bound on a sine, for the default settings (30 samples, l = 0.2 s):
 // the error on the derivative of A sin(w t) stays below 0.042 w A w, that of a
 // delay of about 0.04 s (measured: 4.0 % at 1 rad/s, 19.8 % at 5 rad/s).
@@ -68,6 +83,7 @@ TEST(GpDerivative, RefusesSettingsThatMakeNoSense) {
   EXPECT_THROW(GpDerivative(GpSettings{2, 0.2, 0.01, 0.002, 1}, kDt, 1), std::invalid_argument);
   EXPECT_THROW(GpDerivative(GpSettings{30, -1, 0.01, 0.002, 1}, kDt, 1), std::invalid_argument);
   EXPECT_THROW(GpDerivative(GpSettings{30, 0.2, 0.01, 0.002, 1}, kDt, 3), std::invalid_argument);
+  EXPECT_THROW(GpDerivative(GpSettings{30, 0.2, 0.01, 0.002, 1}, kDt, -1), std::invalid_argument);
 }
 
 }  // namespace

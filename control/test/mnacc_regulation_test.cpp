@@ -8,15 +8,21 @@
 #include "windpitch/control/closed_loop.hpp"
 #include "windpitch/control/law_config.hpp"
 #include "windpitch/control/nussbaum.hpp"
+#include "windpitch/units.hpp"
 
 namespace {
 
 using namespace windpitch;
 
+constexpr double kRotorSpeedLimit = 1.736;  // delta_omega_r [rad/s]
+
 struct Outcome {
   control::RunSummary summary;
   double pm_max_after_10_s = 0;
   double peak_rotor_speed_after_10_s = 0;
+  double start_end_s = -1;                   // when the rotor first fell below its limit
+  double peak_rotor_speed_after_start = 0;   // [rad/s], from then on
+  double actuator_offset_at_250_s = 0;       // [rad]
   double pm_mean_after_100_s = 0;
   double max_abs_e1_after_10_s = 0;
   double final_nussbaum_gain = 0;
@@ -31,10 +37,16 @@ Outcome simulate(const std::string& law, const control::MnaccParameters* mnacc, 
       mnacc ? std::make_unique<control::Mnacc>(*mnacc, 0.01)
             : control::make_law(law, WINDPITCH_CONFIG_DIR "/controller/" + law + ".yaml", s.turbine);
   Outcome r;
+  bool above_once = false;
   double pm_sum = 0;
   int pm_count = 0;
-  r.summary = control::run_closed_loop(p, *l, samples, 1.736, [&](const control::SampleRecord& x) {
-    const double e1 = x.truth->drivetrain.rotor_speed_rad_s - 162.0 / 95.0;
+  r.summary = control::run_closed_loop(p, *l, samples, kRotorSpeedLimit, [&](const control::SampleRecord& x) {
+    const double speed = x.truth->drivetrain.rotor_speed_rad_s;
+    const double e1 = speed - 162.0 / 95.0;
+    if (speed > kRotorSpeedLimit) above_once = true;
+    if (r.start_end_s < 0 && above_once && speed < kRotorSpeedLimit) r.start_end_s = x.time_s;
+    if (r.start_end_s >= 0) r.peak_rotor_speed_after_start = std::max(r.peak_rotor_speed_after_start, speed);
+    if (x.sample == 25000) r.actuator_offset_at_250_s = x.output->signals.actuator_offset_estimate_rad;
     if (x.time_s > 10) {
       r.max_abs_e1_after_10_s = std::max(r.max_abs_e1_after_10_s, std::abs(e1));
       r.pm_max_after_10_s = std::max(r.pm_max_after_10_s, x.pm_percent);
@@ -67,33 +79,58 @@ TEST(MnaccOnTheBenchmark, RegulatesTheFaultFreeRunWithNoiseSet1BetterThanBothBas
   EXPECT_LT(mnacc.summary.pm_mean_percent, gspi.summary.pm_mean_percent);
 }
 
-// Table 2's faults one at a time, noise Set 1: after the start (where no law
-// can keep the rotor below 1.736 rad/s from the paper's x(0): docs/mnacc.md)
-// the rotor stays below its limit and the power within 1.5 % of rated through
-// every fault, better than the benchmark's PI on both counts. (The paper's
-// e1/e2 constraints are still breached for a few samples at the bias's onset
-// and end: docs/mnacc.md.)
-void expect_regulated_better_than_the_pi(const std::string& scenario, const std::string& fault_model) {
+// From the paper's x(0) the rotor accelerates at 0.052 rad/s^2 from 1.7355
+// rad/s: it passes its 1.736 rad/s limit within the first sample, before any
+// command can act, even one asking for the blades' full range at once. No law
+// can meet "never above 1.736 rad/s" from there; the tests below ask it of
+// everything after this start, which ends when the rotor first falls back
+// below the limit.
+TEST(MnaccOnTheBenchmark, NoLawKeepsTheRotorBelowItsLimitInThePapersFirstSample) {
+  const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/single_fault.yaml");
+  plant::PlantRuntime p(s, plant::make_wind(s, 0.01), s.noise_seed);
+  ASSERT_LT(p.truth().drivetrain.rotor_speed_rad_s, kRotorSpeedLimit);
+  p.command({deg_to_rad(90), deg_to_rad(90), deg_to_rad(90)});
+  p.step();
+  EXPECT_GT(p.truth().drivetrain.rotor_speed_rad_s, kRotorSpeedLimit);
+}
+
+// Table 2's faults one at a time, noise Set 1: e1 and e2 (of the true state)
+// stay inside their constraints for the whole run; after the start the rotor
+// stays below its limit and the power within 1.5 % of rated through every
+// fault, better than the benchmark's PI on both counts.
+void expect_constrained_and_better_than_the_pi(const std::string& scenario, const std::string& fault_model) {
   const control::MnaccParameters p = shipped();
   const Outcome mnacc = simulate("mnacc", &p, 100000, scenario, fault_model);
   const Outcome pi = simulate("pi", nullptr, 100000, scenario, fault_model);
   ASSERT_TRUE(mnacc.summary.finite);
-  EXPECT_LT(mnacc.peak_rotor_speed_after_10_s, 1.736);
+  EXPECT_EQ(mnacc.summary.samples, 100000u);
+  EXPECT_EQ(mnacc.summary.constraint_violation_samples, 0u);
+  EXPECT_GT(mnacc.start_end_s, 0.0);
+  EXPECT_LT(mnacc.start_end_s, 5.0);
+  EXPECT_LT(mnacc.peak_rotor_speed_after_start, kRotorSpeedLimit);
   EXPECT_LT(mnacc.pm_max_after_10_s, 1.5);
   EXPECT_LT(mnacc.pm_max_after_10_s, pi.pm_max_after_10_s);
   EXPECT_LT(mnacc.summary.pm_mean_percent, pi.summary.pm_mean_percent);
 }
 
-TEST(MnaccOnTheBenchmark, RegulatesThroughEachSingleFaultBetterThanThePi) {
-  expect_regulated_better_than_the_pi("single_fault", "");
+TEST(MnaccOnTheBenchmark, HoldsItsConstraintsThroughEachSingleFaultBetterThanThePi) {
+  expect_constrained_and_better_than_the_pi("single_fault", "");
 }
 
 // Table 3's overlapping faults, with the benchmark's actuator fault model
 // (with the paper's eq. 49 as printed, the half-effective actuator with high
-// air content answers with the opposite sign and MNACC loses the rotor at
-// 500 s: docs/mnacc.md).
-TEST(MnaccOnTheBenchmark, RegulatesThroughTheSimultaneousFaultsBetterThanThePi) {
-  expect_regulated_better_than_the_pi("simultaneous_fault", "benchmark");
+// air content answers with the opposite sign at 500 s and the rotor overspeeds
+// while the Nussbaum gain turns: docs/mnacc.md).
+TEST(MnaccOnTheBenchmark, HoldsItsConstraintsThroughTheSimultaneousFaultsBetterThanThePi) {
+  expect_constrained_and_better_than_the_pi("simultaneous_fault", "benchmark");
+}
+
+// The actuator observer finds Table 2's 10 deg bias (200 to 300 s).
+TEST(MnaccOnTheBenchmark, TheActuatorObserverEstimatesTheBias) {
+  const control::MnaccParameters p = shipped();
+  ASSERT_GT(p.actuator_observer_pole_rad_s, 0.0);
+  const Outcome r = simulate("mnacc", &p, 26000, "single_fault");
+  EXPECT_NEAR(r.actuator_offset_at_250_s, deg_to_rad(10), deg_to_rad(1.5));
 }
 
 TEST(MnaccOnTheBenchmark, StartingWithTheWrongSignOfTheGainStillRegulates) {

@@ -138,6 +138,7 @@ class ControllerService {
     state_.nussbaum_argument = s.nussbaum_argument;
     state_.nussbaum_gain = s.nussbaum_gain;
     state_.theta_f_estimate = s.theta_f_estimate;
+    state_.actuator_offset_estimate_rad = s.actuator_offset_estimate_rad;
     state_.rotor_acceleration_estimate_rad_s2 = s.rotor_acceleration_estimate_rad_s2;
     state_.integrator_state = s.integrator_state;
     state_.pitch_reference_rad = out.pitch_reference_rad;

@@ -36,19 +36,20 @@ const char* kColumns =
     "time_s,wind_m_s,rotor_speed_rad_s,generator_speed_rad_s,pitch0_rad,pitch1_rad,pitch2_rad,"
     "pitch_reference_rad,generator_torque_nm,power_w,pm_percent,e1_rad_s,e1_upper_rad_s,e1_lower_rad_s,"
     "e2_rad_s2,e2_upper_rad_s2,e2_lower_rad_s2,alpha1_rad_s2,alpha2_rad_s3,nussbaum_argument,nussbaum_gain,"
-    "theta_f_estimate,rotor_acceleration_rad_s2,rotor_acceleration_estimate_rad_s2,active_faults,mode\n";
+    "theta_f_estimate,rotor_acceleration_rad_s2,rotor_acceleration_estimate_rad_s2,actuator_offset_estimate_rad,"
+    "active_faults,mode\n";
 
 void write_row(std::FILE* f, const control::SampleRecord& r) {
   const plant::TurbineTruth& t = *r.truth;
   const control::ControllerSignals& s = r.output->signals;
   std::fprintf(f, "%.2f,%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
-                  "%.9g,%.9g,%.6g,%.6g,%.6g,%u,%s\n",
+                  "%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%u,%s\n",
                r.time_s, t.hub_wind_m_s, t.drivetrain.rotor_speed_rad_s, t.drivetrain.generator_speed_rad_s,
                t.blades[0].pitch_rad, t.blades[1].pitch_rad, t.blades[2].pitch_rad, r.output->pitch_reference_rad[0],
                t.generator_torque_nm, t.electrical_power_w, r.pm_percent, s.e1_rad_s, s.e1_upper_rad_s,
                s.e1_lower_rad_s, s.e2_rad_s2, s.e2_upper_rad_s2, s.e2_lower_rad_s2, s.alpha1_rad_s2, s.alpha2_rad_s3,
                s.nussbaum_argument, s.nussbaum_gain, s.theta_f_estimate, t.rotor_acceleration_rad_s2,
-               s.rotor_acceleration_estimate_rad_s2, t.faults.active_mask, plant::to_string(r.mode));
+               s.rotor_acceleration_estimate_rad_s2, s.actuator_offset_estimate_rad, t.faults.active_mask, plant::to_string(r.mode));
 }
 
 int run(const SimOptions& o) {
@@ -88,17 +89,18 @@ int run(const SimOptions& o) {
       {"pm_max_percent", s.pm_max_percent}, {"pm_min_percent", s.pm_min_percent},
       {"pm_mean_percent", s.pm_mean_percent}, {"pm_std_percent", s.pm_std_percent},
       {"constraint_violation_samples", s.constraint_violation_samples},
+      {"estimated_constraint_violation_samples", s.estimated_constraint_violation_samples},
       {"rotor_speed_limit_rad_s", o.rotor_speed_limit_rad_s},
       {"rotor_speed_over_limit_samples", s.rotor_speed_over_limit_samples},
       {"peak_rotor_speed_rad_s", s.peak_rotor_speed_rad_s}, {"min_rotor_speed_rad_s", s.min_rotor_speed_rad_s},
       {"pitch_travel_deg", rad_to_deg(s.pitch_travel_rad)}, {"saturated_samples", s.saturated_samples},
       {"finite", s.finite}, {"completed", s.samples == samples}, {"wall_time_s", wall}};
   if (!o.out_dir.empty()) std::ofstream(o.out_dir + "/summary.json") << summary.dump(2) << "\n";
-  std::printf("%s %s seed %llu: PM max %.3f %% mean %.3f %% std %.3f %%, constraint violations %llu, "
+  std::printf("%s %s seed %llu: PM max %.3f %% mean %.3f %% std %.3f %%, constraint violations %llu (estimated %llu), "
               "peak rotor speed %.4f rad/s, %.0f s in %.1f s%s\n",
               scenario.name.c_str(), o.law.c_str(), static_cast<unsigned long long>(seed), s.pm_max_percent,
               s.pm_mean_percent, s.pm_std_percent, static_cast<unsigned long long>(s.constraint_violation_samples),
-              s.peak_rotor_speed_rad_s, static_cast<double>(s.samples) * dt, wall,
+              static_cast<unsigned long long>(s.estimated_constraint_violation_samples), s.peak_rotor_speed_rad_s, static_cast<double>(s.samples) * dt, wall,
               s.finite ? "" : " (STOPPED: a signal stopped being finite)");
   return s.finite && s.samples == samples ? 0 : 4;
 }

@@ -25,7 +25,13 @@ struct SampleRecord {
 struct RunSummary {
   std::uint64_t samples = 0;
   double pm_max_percent = 0, pm_min_percent = 0, pm_mean_percent = 0, pm_std_percent = 0;
-  std::uint64_t constraint_violation_samples = 0;  // e1 or e2 on or past its bound (laws with bounds)
+  // Laws with bounds: samples with e1 or e2 on or past its bound, of the true
+  // state (e1 = omega_r - omega_r,d, e2 = omega_r' - alpha_1: the constraint
+  // the paper proves) and as the law estimated them from the noisy
+  // measurements (the acceleration estimate's noise alone is about a sixth of
+  // e2's bound; docs/mnacc.md).
+  std::uint64_t constraint_violation_samples = 0;
+  std::uint64_t estimated_constraint_violation_samples = 0;
   std::uint64_t rotor_speed_over_limit_samples = 0;
   double peak_rotor_speed_rad_s = 0;
   double min_rotor_speed_rad_s = 0;

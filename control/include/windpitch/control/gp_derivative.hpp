@@ -27,7 +27,7 @@ struct GpSettings {
 };
 
 // Weights w such that sum_i w_i y_i is the posterior mean of the order-th
-// derivative (1 or 2) at the newest of `window` samples dt apart (oldest
+// derivative (0: the smoothed value, 1 or 2) at the newest of `window` samples dt apart (oldest
 // first). Throws std::invalid_argument on settings that make no sense.
 std::vector<double> gp_derivative_weights(const GpSettings& settings, double dt_s, int order);
 
@@ -37,7 +37,7 @@ class GpDerivative {
 
   // Fills the whole window with one value (a signal at rest).
   void reset(double value);
-  // Adds the newest sample and returns the derivative estimate. No allocation.
+  // Adds the newest sample and returns the estimate. No allocation.
   double update(double value);
   double estimate() const { return estimate_; }
   // Standard deviation of the estimate for white noise of sigma_n alone.
@@ -50,6 +50,7 @@ class GpDerivative {
   std::size_t newest_ = 0;
   double estimate_ = 0;
   double noise_std_;
+  int order_;
 };
 
 }  // namespace windpitch::control

@@ -25,8 +25,9 @@
 //                sent so far (the nominal eq. 4 with its rate limit, held to
 //                the reference's range):
 //                the incremental reading without the measured pitch, so a
-//                biased blade is not followed and the sensors' noise is not
-//                passed on
+//                biased blade is not followed; with the actuator observer,
+//                minus its estimate of the actuator's input offset, which
+//                catches a bias in the pitch sensors before the rotor shows it
 // and a guard, on by default (docs/mnacc.md): the normalised errors chi_i are
 // held below 1 (sec^2 means nothing past the bound; mnacc-notes item 4),
 // |alpha_1| below the rotor acceleration limit, theta_F frozen and zeta_1
@@ -51,6 +52,7 @@ struct MnaccPlantConstants {
   double drivetrain_efficiency = 0.97;
   double max_generator_torque_nm = 0;
   double max_pitch_rate_rad_s = deg_to_rad(8);  // <= 0: none
+  double min_pitch_rad = deg_to_rad(-2), max_pitch_rad = deg_to_rad(90);  // the blade's range
 };
 
 // c1..c4 and a3 from the drive train's parameters (the paper's definitions
@@ -89,9 +91,24 @@ struct MnaccParameters {
   // not be asked to accelerate faster than Section 7's limit delta_domega_r,
   // which the barrier term alone cannot promise near the bound (docs/mnacc.md).
   double alpha1_limit_rad_s2 = 0.07;
+  // model_incremental: the triple pole [rad/s] of an observer that corrects
+  // the actuator model with the measured pitch and estimates the actuator's
+  // input offset (eq. 5's bias, and an effectiveness loss as the offset it
+  // makes), which the reference then cancels. 0: no observer, the model runs
+  // open loop on the references.
+  double actuator_observer_pole_rad_s = 0;
+  // |input offset| at most this [rad], and frozen while the reference is
+  // saturated: an actuator whose gain has reversed (eq. 49 under Table 3)
+  // would otherwise drive the estimate, and the reference, away without end.
+  double actuator_offset_limit_rad = deg_to_rad(20);
   double min_reference_rad = deg_to_rad(-45);
   double max_reference_rad = deg_to_rad(90);
   GpSettings rotor_speed_gp{30, 0.2, 0.01, 0.002, 1};
+  // e1 from the same regression's posterior mean of omega_r at the newest
+  // sample instead of the raw measurement: near e1's bound the barrier term
+  // amplifies the measurement noise (sec^2), and one noisy sample throws
+  // alpha_1 to its limit and the reference across its range.
+  bool regressed_rotor_speed = false;
   GpSettings pitch_gp{20, 0.2, 0.02, 0.0035, 2};
   MnaccPlantConstants plant;
 };
@@ -116,14 +133,19 @@ class Mnacc final : public PitchLaw {
   template <class T>
   T sec2_of_error(T e, T delta) const;
   void start_constraints(double time_s, double e1, double acceleration);
-  void advance_actuator_model(double reference, double dt);
+  void advance_actuator_model(double reference, double measured_pitch, bool saturated, double dt);
   double unclamped_reference(double measured_pitch, double u, double dt) const;
 
   MnaccParameters p_;
-  GpDerivative rotor_acceleration_;
+  GpDerivative rotor_speed_, rotor_acceleration_;
   GpDerivative pitch_acceleration_;
   double reference_ = 0;  // the integrating reading's state [rad]
   double model_pitch_ = 0, model_rate_ = 0;  // model_incremental: the nominal actuator [rad, rad/s]
+  // The observer: the blade's pitch and rate as measured [rad, rad/s], and the
+  // actuator's input offset [rad]; its gains on pitch [1/s], rate [1/s^2],
+  // offset [1/s].
+  double observed_pitch_ = 0, observed_rate_ = 0, input_offset_ = 0;
+  double observer_gain_[3] = {0, 0, 0};
   TimeVaryingConstraint e1_bound_, e2_bound_;
   double start_s_ = 0;
   double zeta1_ = 0, theta_ = 0;

@@ -25,6 +25,7 @@ struct ControllerSignals {
   double alpha1_rad_s2 = 0, alpha2_rad_s3 = 0;
   double nussbaum_argument = 0, nussbaum_gain = 0, theta_f_estimate = 0;
   double rotor_acceleration_estimate_rad_s2 = 0;
+  double actuator_offset_estimate_rad = 0;  // MNACC's observer of the actuator's input offset
   double integrator_state = 0;
   bool output_saturated = false;
   bool constraint_breached = false;  // e1 or e2 reached its bound this step
