@@ -17,6 +17,9 @@ add_executable(windpitch
   echo/echo.cpp
   plant/plant_messages.cpp
   plant/plant_service.cpp
+  sim/montecarlo_command.cpp
+  sim/montecarlo_report.cpp
+  sim/run_files.cpp
   sim/sim_command.cpp
   topics/topics.cpp)
 target_link_libraries(windpitch PRIVATE windpitch_services_common windpitch_plant windpitch_control windpitch_warnings)

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   windpitch::services::add_plant_command(app, exit_code);
   windpitch::services::add_controller_command(app, exit_code);
   windpitch::services::add_sim_command(app, exit_code);
+  windpitch::services::add_montecarlo_command(app, exit_code);
   windpitch::services::add_echo_command(app, exit_code);
   windpitch::services::add_topics_command(app, exit_code);
 

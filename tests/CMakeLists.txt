@@ -18,3 +18,8 @@ add_test(NAME idlgen_rejects_what_breaks_interop
 set_tests_properties(idlgen_rejects_what_breaks_interop PROPERTIES LABELS "unit")
 add_subdirectory(plant)
 add_subdirectory(control)
+
+add_test(NAME montecarlo_reduced_study
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/montecarlo_test.py $<TARGET_FILE:windpitch>
+                 ${CMAKE_CURRENT_BINARY_DIR}/montecarlo_test)
+set_tests_properties(montecarlo_reduced_study PROPERTIES LABELS "unit")

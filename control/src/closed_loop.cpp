@@ -5,7 +5,7 @@
 
 namespace windpitch::control {
 
-RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint64_t samples, double speed_limit,
+RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint64_t samples, const RunLimits& limits,
                            const std::function<void(const SampleRecord&)>& observe) {
   const double dt = plant.turbine().config().sample_time_s;
   const double rated = plant.turbine().config().generator.rated_power_w;
@@ -13,6 +13,7 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint6
                                                                   plant.turbine().config().generator);
   RunSummary s;
   double mean = 0, m2 = 0;  // Welford
+  std::uint64_t pm_samples = 0;
   std::array<double, 3> last_pitch{};
   for (std::uint64_t k = 0; k < samples; ++k) {
     const plant::TurbineTruth& truth = plant.truth();  // unchanged until plant.step() below
@@ -30,14 +31,17 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint6
       break;
     }
     ++s.samples;
-    const double delta = pm - mean;
-    mean += delta / static_cast<double>(s.samples);
-    m2 += delta * (pm - mean);
-    s.pm_max_percent = k == 0 ? pm : std::max(s.pm_max_percent, pm);
-    s.pm_min_percent = k == 0 ? pm : std::min(s.pm_min_percent, pm);
+    if (truth.time_s >= limits.pm_statistics_from_s - 1e-9) {
+      ++pm_samples;
+      const double delta = pm - mean;
+      mean += delta / static_cast<double>(pm_samples);
+      m2 += delta * (pm - mean);
+      s.pm_max_percent = pm_samples == 1 ? pm : std::max(s.pm_max_percent, pm);
+      s.pm_min_percent = pm_samples == 1 ? pm : std::min(s.pm_min_percent, pm);
+    }
     s.peak_rotor_speed_rad_s = k == 0 ? wr : std::max(s.peak_rotor_speed_rad_s, wr);
     s.min_rotor_speed_rad_s = k == 0 ? wr : std::min(s.min_rotor_speed_rad_s, wr);
-    if (wr > speed_limit) ++s.rotor_speed_over_limit_samples;
+    if (wr > limits.rotor_speed_limit_rad_s) ++s.rotor_speed_over_limit_samples;
     const ControllerSignals& c = out.signals;
     const bool has_bounds = c.e1_upper_rad_s != 0 || c.e1_lower_rad_s != 0;
     if (has_bounds) {
@@ -58,7 +62,7 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint6
     plant.step();
   }
   s.pm_mean_percent = mean;
-  s.pm_std_percent = s.samples > 1 ? std::sqrt(m2 / static_cast<double>(s.samples)) : 0.0;
+  s.pm_std_percent = pm_samples > 1 ? std::sqrt(m2 / static_cast<double>(pm_samples)) : 0.0;
   return s;
 }
 

@@ -121,8 +121,10 @@ void advance_actuator(const MnaccPlantConstants& c, double u, double low, double
 void Mnacc::advance_actuator_model(double reference, double measured_pitch, bool saturated, double dt) {
   const MnaccPlantConstants& c = p_.plant;
   const double asked = reference + input_offset_;
-  advance_actuator(c, asked, p_.min_reference_rad, p_.max_reference_rad, 0, 0, dt, model_pitch_, model_rate_);
-  if (p_.actuator_observer_pole_rad_s <= 0) return;
+  const bool observed = p_.actuator_observer_pole_rad_s > 0;
+  advance_actuator(c, asked, observed ? c.min_pitch_rad : p_.min_reference_rad,
+                   observed ? c.max_pitch_rad : p_.max_reference_rad, 0, 0, dt, model_pitch_, model_rate_);
+  if (!observed) return;
   const double innovation = measured_pitch - observed_pitch_;
   advance_actuator(c, asked, c.min_pitch_rad, c.max_pitch_rad, observer_gain_[0] * innovation,
                    observer_gain_[1] * innovation, dt, observed_pitch_, observed_rate_);

@@ -40,7 +40,7 @@ Outcome simulate(const std::string& law, const control::MnaccParameters* mnacc, 
   bool above_once = false;
   double pm_sum = 0;
   int pm_count = 0;
-  r.summary = control::run_closed_loop(p, *l, samples, kRotorSpeedLimit, [&](const control::SampleRecord& x) {
+  r.summary = control::run_closed_loop(p, *l, samples, {kRotorSpeedLimit, 0.0}, [&](const control::SampleRecord& x) {
     const double speed = x.truth->drivetrain.rotor_speed_rad_s;
     const double e1 = speed - 162.0 / 95.0;
     if (speed > kRotorSpeedLimit) above_once = true;

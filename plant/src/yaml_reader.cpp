@@ -13,9 +13,20 @@ std::string number_text(double v) {
   return out.str();
 }
 
-}  // namespace
+// `overrides` laid over `base`: maps merge key by key, anything else is
+// replaced.
+YAML::Node merged(const YAML::Node& base, const YAML::Node& overrides) {
+  if (!base.IsMap() || !overrides.IsMap()) return YAML::Clone(overrides);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : overrides) {
+    const std::string key = kv.first.as<std::string>();
+    out[key] = out[key].IsDefined() ? merged(out[key], kv.second) : YAML::Clone(kv.second);
+  }
+  return out;
+}
 
-YamlMap YamlMap::load_file(const std::string& path) {
+// A file's mapping, with `inherits: OTHER` (relative to the file) resolved.
+YAML::Node load_mapping(const std::string& path, int depth) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -25,8 +36,18 @@ YamlMap YamlMap::load_file(const std::string& path) {
     throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
   if (!root.IsMap()) throw ConfigError(path + ": expected a mapping of keys at the top");
-  return YamlMap(root, path, "");
+  if (!root["inherits"].IsDefined()) return root;
+  if (!root["inherits"].IsScalar()) throw ConfigError(path + ": inherits: expected a file name");
+  if (depth >= 8) throw ConfigError(path + ": inherits: more than 8 levels (a cycle?)");
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path() / root["inherits"].as<std::string>();
+  YAML::Node own = YAML::Clone(root);
+  own.remove("inherits");
+  return merged(load_mapping(parent.string(), depth + 1), own);
 }
+
+}  // namespace
+
+YamlMap YamlMap::load_file(const std::string& path) { return YamlMap(load_mapping(path, 0), path, ""); }
 
 YamlMap::YamlMap(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}

@@ -73,6 +73,32 @@ TEST(Scenarios, EveryMistakeIsReportedWithFileAndKey) {
   expect_error(scenario_text("  []\n").replace(scenario_text("  []\n").find("set: 1"), 6, "set: 4"), "noise.set");
 }
 
+// A file that inherits another takes the keys it does not set from it, maps
+// merged key by key; its own keys and mistakes are still checked.
+TEST(ConfigFiles, InheritsTakesTheOtherFilesKeysAndOverridesItsOwn) {
+  const std::string dir = ::testing::TempDir();
+  std::ofstream(dir + "/base.yaml") << "a: 1\nnested: {x: 2, y: 3}\nb: 4\n";
+  std::ofstream(dir + "/child.yaml") << "inherits: base.yaml\nnested: {y: 30}\nb: 40\n";
+  const windpitch::config::YamlMap child = windpitch::config::YamlMap::load_file(dir + "/child.yaml");
+  EXPECT_EQ(child.number("a"), 1.0);
+  const windpitch::config::YamlMap nested = child.map("nested");
+  EXPECT_EQ(nested.number("x"), 2.0);
+  EXPECT_EQ(nested.number("y"), 30.0);
+  nested.finish();
+  EXPECT_EQ(child.number("b"), 40.0);
+  child.finish();
+
+  std::ofstream(dir + "/loop.yaml") << "inherits: loop.yaml\n";
+  EXPECT_THROW(windpitch::config::YamlMap::load_file(dir + "/loop.yaml"), windpitch::config::ConfigError);
+  std::ofstream(dir + "/orphan.yaml") << "inherits: missing.yaml\n";
+  try {
+    windpitch::config::YamlMap::load_file(dir + "/orphan.yaml");
+    ADD_FAILURE() << "a missing parent must be an error";
+  } catch (const windpitch::config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.yaml: cannot open"), std::string::npos) << e.what();
+  }
+}
+
 TEST(PlantRuntime, HoldsThenFeathersWhenCommandsStopAndResumesWhenTheyReturn) {
   Scenario s = load_scenario(kScenarios + "fault_free.yaml");
   PlantRuntime plant(s, make_wind(s, 0.01), 1);

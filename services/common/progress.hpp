@@ -10,12 +10,13 @@ namespace windpitch::services {
 
 class Progress {
  public:
-  Progress(std::string label, std::uint64_t total);
+  // With a unit ("runs"), the line also counts what is done: "12/600 runs".
+  Progress(std::string label, std::uint64_t total, std::string unit = "");
   void update(std::uint64_t done);
   void finish();
 
  private:
-  std::string label_;
+  std::string label_, unit_;
   std::uint64_t total_;
   bool terminal_;
   int last_percent_ = -1;

@@ -1,7 +1,6 @@
 // windpitch sim: the plant and a pitch law in one process, no DDS, as fast as
 // the machine allows. Writes the time series (CSV) and summary.json.
 
-#include "windpitch/units.hpp"
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -11,10 +10,12 @@
 
 #include "../common/progress.hpp"
 #include "../common/subcommands.hpp"
+#include "run_files.hpp"
 #include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/config_path.hpp"
 #include "windpitch/control/closed_loop.hpp"
 #include "windpitch/control/law_config.hpp"
+#include "windpitch/units.hpp"
 
 namespace windpitch::services {
 namespace {
@@ -29,35 +30,15 @@ struct SimOptions {
   double duration_s = 0;
   std::string out_dir;
   int every = 1;
-  double rotor_speed_limit_rad_s = 1.736;
+  control::RunLimits limits;
 };
-
-const char* kColumns =
-    "time_s,wind_m_s,rotor_speed_rad_s,generator_speed_rad_s,pitch0_rad,pitch1_rad,pitch2_rad,"
-    "pitch_reference_rad,generator_torque_nm,power_w,pm_percent,e1_rad_s,e1_upper_rad_s,e1_lower_rad_s,"
-    "e2_rad_s2,e2_upper_rad_s2,e2_lower_rad_s2,alpha1_rad_s2,alpha2_rad_s3,nussbaum_argument,nussbaum_gain,"
-    "theta_f_estimate,rotor_acceleration_rad_s2,rotor_acceleration_estimate_rad_s2,actuator_offset_estimate_rad,"
-    "active_faults,mode\n";
-
-void write_row(std::FILE* f, const control::SampleRecord& r) {
-  const plant::TurbineTruth& t = *r.truth;
-  const control::ControllerSignals& s = r.output->signals;
-  std::fprintf(f, "%.2f,%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
-                  "%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%u,%s\n",
-               r.time_s, t.hub_wind_m_s, t.drivetrain.rotor_speed_rad_s, t.drivetrain.generator_speed_rad_s,
-               t.blades[0].pitch_rad, t.blades[1].pitch_rad, t.blades[2].pitch_rad, r.output->pitch_reference_rad[0],
-               t.generator_torque_nm, t.electrical_power_w, r.pm_percent, s.e1_rad_s, s.e1_upper_rad_s,
-               s.e1_lower_rad_s, s.e2_rad_s2, s.e2_upper_rad_s2, s.e2_lower_rad_s2, s.alpha1_rad_s2, s.alpha2_rad_s3,
-               s.nussbaum_argument, s.nussbaum_gain, s.theta_f_estimate, t.rotor_acceleration_rad_s2,
-               s.rotor_acceleration_estimate_rad_s2, s.actuator_offset_estimate_rad, t.faults.active_mask, plant::to_string(r.mode));
-}
 
 int run(const SimOptions& o) {
   plant::Scenario scenario = plant::load_scenario(config_file(o.scenario));
   if (o.noise_set >= 0) scenario.noise_set = o.noise_set;
   if (!o.actuator_fault_model.empty()) plant::set_actuator_fault_model(scenario, o.actuator_fault_model);
   const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.noise_seed;
-  const std::string law_file = config_file(o.law_config.empty() ? control::default_law_file(o.law) : o.law_config);
+  const std::string law_file = law_file_for(o.law, scenario.noise_set, o.law_config);
   auto law = control::make_law(o.law, law_file, scenario.turbine);
   const double dt = scenario.turbine.turbine.sample_time_s;
   const double duration = o.duration_s > 0 ? o.duration_s : scenario.duration_s;
@@ -69,13 +50,13 @@ int run(const SimOptions& o) {
     std::filesystem::create_directories(o.out_dir);
     csv = std::fopen((o.out_dir + "/timeseries.csv").c_str(), "w");
     if (csv == nullptr) throw std::runtime_error("cannot write " + o.out_dir + "/timeseries.csv");
-    std::fputs(kColumns, csv);
+    write_timeseries_header(csv);
   }
   Progress progress("sim " + scenario.name + " " + o.law, samples);
   const auto started = std::chrono::steady_clock::now();
   const control::RunSummary s = control::run_closed_loop(
-      plant, *law, samples, o.rotor_speed_limit_rad_s, [&](const control::SampleRecord& r) {
-        if (csv != nullptr && r.sample % static_cast<std::uint64_t>(o.every) == 0) write_row(csv, r);
+      plant, *law, samples, o.limits, [&](const control::SampleRecord& r) {
+        if (csv != nullptr && r.sample % static_cast<std::uint64_t>(o.every) == 0) write_timeseries_row(csv, r);
         if (r.sample % 1000 == 0) progress.update(r.sample);
       });
   progress.update(samples);
@@ -90,7 +71,8 @@ int run(const SimOptions& o) {
       {"pm_mean_percent", s.pm_mean_percent}, {"pm_std_percent", s.pm_std_percent},
       {"constraint_violation_samples", s.constraint_violation_samples},
       {"estimated_constraint_violation_samples", s.estimated_constraint_violation_samples},
-      {"rotor_speed_limit_rad_s", o.rotor_speed_limit_rad_s},
+      {"rotor_speed_limit_rad_s", o.limits.rotor_speed_limit_rad_s},
+      {"pm_statistics_from_s", o.limits.pm_statistics_from_s},
       {"rotor_speed_over_limit_samples", s.rotor_speed_over_limit_samples},
       {"peak_rotor_speed_rad_s", s.peak_rotor_speed_rad_s}, {"min_rotor_speed_rad_s", s.min_rotor_speed_rad_s},
       {"pitch_travel_deg", rad_to_deg(s.pitch_travel_rad)}, {"saturated_samples", s.saturated_samples},
@@ -114,7 +96,7 @@ void add_sim_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--law", o->law, "Pitch law")
       ->check(CLI::IsMember(control::law_names()))
       ->capture_default_str();
-  cmd->add_option("--law-config", o->law_config, "The law's parameter file (default: controller/LAW.yaml)");
+  cmd->add_option("--law-config", o->law_config, "The law's parameter file (default: controller/LAW_setN.yaml for noise set N if there is one, else controller/LAW.yaml)");
   cmd->add_option("--seed", o->seed, "Noise seed (default: the scenario's)");
   cmd->add_option("--noise-set", o->noise_set, "Table 4 noise set 0-3 (default: the scenario's)")->check(CLI::Range(0, 3));
   cmd->add_option("--actuator-fault-model", o->actuator_fault_model,
@@ -122,6 +104,9 @@ void add_sim_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"paper", "benchmark"}));
   cmd->add_option("--duration", o->duration_s, "Simulated seconds (default: the scenario's)");
   cmd->add_option("--out", o->out_dir, "Write DIR/timeseries.csv and DIR/summary.json");
+  cmd->add_option("--pm-from", o->limits.pm_statistics_from_s,
+                  "PM statistics of the summary from this time on [s] (default: the whole run)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--every", o->every, "Write every Nth sample to the CSV")->check(CLI::Range(1, 100000));
   cmd->callback([o, &exit_code] { exit_code = run(*o); });
 }

@@ -27,7 +27,7 @@ std::vector<double> in_process_rotor_speeds() {
   plant::PlantRuntime p(s, plant::make_wind(s, 0.01), s.noise_seed);
   auto law = control::make_law("pi", WINDPITCH_CONFIG_DIR "/controller/pi.yaml", s.turbine);
   std::vector<double> speeds;
-  control::run_closed_loop(p, *law, kSamples, 1.736, [&](const control::SampleRecord& r) {
+  control::run_closed_loop(p, *law, kSamples, {}, [&](const control::SampleRecord& r) {
     speeds.push_back(r.truth->drivetrain.rotor_speed_rad_s);
   });
   return speeds;

@@ -20,12 +20,21 @@ using namespace std::chrono_literals;
 class PlantService : public ::testing::Test {
  protected:
   static constexpr int kDomain = 60;
-  void SetUp() override {
+  void SetUp() override { start(false); }
+
+  // In real time at 4x, or in lockstep (where no answer can come late: a busy
+  // machine then only slows the test down).
+  void start(bool lockstep) {
     participant_ = bus::Participant::create({bus::Vendor::cyclonedds, kDomain, "plant_service_test"});
     truths_ = std::make_unique<bus::Reader<msg::PlantTruth>>(participant_->create_reader<msg::PlantTruth>());
-    plant_ = std::make_unique<test::ChildProcess>(std::vector<std::string>{
-        WINDPITCH_PATH, "plant", "--scenario", "scenarios/fault_free.yaml", "--speed", "4", "--duration", "60",
-        "--turbines", "2", "--domain", std::to_string(kDomain)});
+    std::vector<std::string> args{WINDPITCH_PATH, "plant", "--scenario", "scenarios/fault_free.yaml", "--duration",
+                                  "60", "--domain", std::to_string(kDomain)};
+    if (lockstep) {
+      args.insert(args.end(), {"--lockstep", "--turbines", "1"});
+    } else {
+      args.insert(args.end(), {"--speed", "4", "--turbines", "2"});
+    }
+    plant_ = std::make_unique<test::ChildProcess>(args);
   }
 
   // Waits (up to 10 s) for a PlantTruth of turbine 1 that satisfies `done`.
@@ -70,7 +79,12 @@ TEST_F(PlantService, InjectsAndClearsFaultsFromFaultCommand) {
   EXPECT_TRUE(wait_for([](const msg::PlantTruth& t) { return t.active_faults == 0; }));
 }
 
-TEST_F(PlantService, NeverAppliesACommandThatIsNotFiniteAndClampsOneOutOfRange) {
+class PlantServiceInLockstep : public PlantService {
+ protected:
+  void SetUp() override { start(true); }
+};
+
+TEST_F(PlantServiceInLockstep, NeverAppliesACommandThatIsNotFiniteAndClampsOneOutOfRange) {
   auto commands = participant_->create_writer<msg::PitchCommand>();
   auto measurements = participant_->create_reader<msg::Measurement>();
   ASSERT_TRUE(commands.wait_for_readers(1, 10s));
@@ -91,7 +105,7 @@ TEST_F(PlantService, NeverAppliesACommandThatIsNotFiniteAndClampsOneOutOfRange) 
     }
   }
   ASSERT_EQ(answered, 40);
-  ASSERT_TRUE(wait_for([](const msg::PlantTruth& t) { return t.commands_rejected + t.commands_clamped >= 30; }));
+  ASSERT_TRUE(wait_for([](const msg::PlantTruth& t) { return t.commands_rejected + t.commands_clamped >= 39; }));
   EXPECT_GT(last_.commands_rejected, 0u);
   EXPECT_GT(last_.commands_clamped, 0u);
   for (double p : last_.pitch_rad) {

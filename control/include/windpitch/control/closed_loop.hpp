@@ -22,8 +22,17 @@ struct SampleRecord {
   double pm_percent = 0;                          // eq. 48 on the true P_g
 };
 
+struct RunLimits {
+  double rotor_speed_limit_rad_s = 1.736;  // delta_omega_r: samples above it are counted
+  // The PM statistics start here [s] (0: the whole run). From the paper's
+  // x(0) PM(0) is 8.07 %, above every maximum of its Table 5, so the table's
+  // statistics cannot include the start (docs/mnacc.md).
+  double pm_statistics_from_s = 0;
+};
+
 struct RunSummary {
   std::uint64_t samples = 0;
+  // From RunLimits::pm_statistics_from_s on (population standard deviation).
   double pm_max_percent = 0, pm_min_percent = 0, pm_mean_percent = 0, pm_std_percent = 0;
   // Laws with bounds: samples with e1 or e2 on or past its bound, of the true
   // state (e1 = omega_r - omega_r,d, e2 = omega_r' - alpha_1: the constraint
@@ -47,7 +56,7 @@ inline double power_metric_percent(double power_w, double rated_power_w) {
 
 // Runs `samples` samples; calls `observe` (if given) for each. Stops early if
 // a signal stops being finite.
-RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint64_t samples,
-                           double rotor_speed_limit_rad_s, const std::function<void(const SampleRecord&)>& observe = {});
+RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint64_t samples, const RunLimits& limits,
+                           const std::function<void(const SampleRecord&)>& observe = {});
 
 }  // namespace windpitch::control

@@ -34,6 +34,8 @@ inline Range between(double min, double max) { return {min, max, false}; }
 // finish(), which reports any key that was not read.
 class YamlMap {
  public:
+  // A top-level `inherits: OTHER.yaml` (relative to the file) takes every key
+  // from OTHER that this file does not set; maps merge key by key.
   static YamlMap load_file(const std::string& path);
   YamlMap(YAML::Node node, std::string file, std::string path);
 

@@ -1,0 +1,187 @@
+// windpitch montecarlo: the paper's Table 5. Every run of the study is a
+// `windpitch sim` of the single-fault scenario with its own noise seed; the
+// runs are spread over threads, and the table is written as CSV, JSON and
+// Markdown beside the paper's numbers.
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "../common/progress.hpp"
+#include "../common/subcommands.hpp"
+#include "montecarlo_report.hpp"
+#include "run_files.hpp"
+#include "windpitch/config_path.hpp"
+#include "windpitch/control/law_config.hpp"
+
+namespace windpitch::services {
+namespace {
+
+struct MonteCarloOptions {
+  std::string law = "mnacc";
+  std::string law_config;  // one file for every set; default: law_file_for
+  std::string scenario = "scenarios/single_fault.yaml";
+  std::string actuator_fault_model;
+  std::vector<int> sets{1, 2, 3};
+  std::vector<std::string> cases{"C1", "C2"};
+  int runs = 100;
+  std::uint64_t first_seed = 1;
+  unsigned jobs = 0;  // 0: every core
+  double duration_s = 0;
+  std::string out_dir;
+  bool keep_series = false;
+  // PM statistics from 10 s on: the paper's x(0) has PM(0) = 8.07 %, above
+  // every maximum of its Table 5 (docs/mnacc.md).
+  control::RunLimits limits{1.736, 10.0};
+};
+
+std::string series_path(const std::string& dir, const control::StudyRun& r) {
+  char name[64];
+  std::snprintf(name, sizeof name, "set%d_%s_run%03d.csv", r.noise_set, control::to_string(r.study_case), r.run);
+  return dir + "/series/" + name;
+}
+
+// One run of the study: the closed loop of `windpitch sim`, optionally with
+// its time series.
+control::RunSummary run_one(const MonteCarloOptions& o, const plant::Scenario& base,
+                            const std::shared_ptr<const plant::WindSeries>& wind, const std::string& law_file,
+                            std::uint64_t samples, const control::StudyRun& r) {
+  plant::Scenario s = base;
+  s.noise_set = r.noise_set;
+  control::apply_study_case(s, r.study_case);
+  plant::PlantRuntime plant(s, wind, r.noise_seed);
+  auto law = control::make_law(o.law, law_file, s.turbine);
+  std::FILE* csv = nullptr;
+  if (o.keep_series) {
+    csv = std::fopen(series_path(o.out_dir, r).c_str(), "w");
+    if (csv == nullptr) throw std::runtime_error("cannot write " + series_path(o.out_dir, r));
+    write_timeseries_header(csv);
+  }
+  bool written = true;
+  const control::RunSummary summary =
+      control::run_closed_loop(plant, *law, samples, o.limits, [&](const control::SampleRecord& x) {
+        if (csv != nullptr) written = write_timeseries_row(csv, x) && written;
+      });
+  if (csv != nullptr && (std::fclose(csv) != 0 || !written)) {
+    throw std::runtime_error("writing " + series_path(o.out_dir, r) + " failed");
+  }
+  return summary;
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+  if (!f.flush()) throw std::runtime_error("cannot write " + path);
+}
+
+int run(const MonteCarloOptions& o) {
+  std::vector<control::StudyCase> cases;
+  for (const std::string& c : o.cases) cases.push_back(control::study_case_from_string(c));
+  const plant::Scenario base = [&] {
+    plant::Scenario s = plant::load_scenario(config_file(o.scenario));
+    if (!o.actuator_fault_model.empty()) plant::set_actuator_fault_model(s, o.actuator_fault_model);
+    return s;
+  }();
+  // Every law file is read once here, so a mistake stops the study before it starts.
+  std::map<int, std::string> law_files;
+  for (int set : o.sets) {
+    law_files[set] = law_file_for(o.law, set, o.law_config);
+    control::make_law(o.law, law_files[set], base.turbine);
+  }
+  const double dt = base.turbine.turbine.sample_time_s;
+  const double duration = o.duration_s > 0 ? o.duration_s : base.duration_s;
+  const auto samples = static_cast<std::uint64_t>(std::llround(duration / dt));
+  const auto wind = plant::make_wind(base, dt);  // the same wind for every run: only the noise differs
+  const std::vector<control::StudyRun> plan = control::plan_study(o.sets, cases, o.runs, o.first_seed);
+
+  std::filesystem::create_directories(o.out_dir);
+  if (o.keep_series) std::filesystem::create_directories(o.out_dir + "/series");
+  std::vector<control::RunSummary> results(plan.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  const unsigned jobs = std::max(1u, std::min<unsigned>(o.jobs ? o.jobs : std::thread::hardware_concurrency(),
+                                                        static_cast<unsigned>(plan.size())));
+  const auto started = std::chrono::steady_clock::now();
+  std::vector<std::thread> workers;
+  for (unsigned j = 0; j < jobs; ++j) {
+    workers.emplace_back([&] {
+      for (std::size_t i = next++; i < plan.size() && !failed; i = next++) {
+        try {
+          results[i] = run_one(o, base, wind, law_files.at(plan[i].noise_set), samples, plan[i]);
+        } catch (...) {
+          const std::lock_guard<std::mutex> lock(error_mutex);
+          if (!error) error = std::current_exception();
+          failed = true;
+        }
+        ++done;
+      }
+    });
+  }
+  Progress progress("montecarlo " + o.law, plan.size(), "runs");
+  while (done < plan.size() && !failed) {
+    progress.update(done);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  for (std::thread& w : workers) w.join();
+  if (error) std::rethrow_exception(error);
+  progress.update(plan.size());
+  progress.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  StudyDescription d{o.law,    o.scenario, base.name, o.runs, o.first_seed, duration, o.limits.pm_statistics_from_s,
+                     jobs,     wall,       law_files};
+  write_file(o.out_dir + "/runs.csv", runs_csv(plan, results, samples));
+  write_file(o.out_dir + "/table.csv", table_csv(plan, results));
+  write_file(o.out_dir + "/table.json", table_json(d, plan, results, samples).dump(2) + "\n");
+  const std::string markdown = table_markdown(d, plan, results, samples);
+  write_file(o.out_dir + "/table.md", markdown);
+  std::fputs(markdown.c_str(), stdout);
+  std::printf("\n%zu runs in %.0f s on %u threads; %s/{runs.csv,table.csv,table.json,table.md}\n", plan.size(), wall,
+              jobs, o.out_dir.c_str());
+  const bool all_completed = std::all_of(results.begin(), results.end(), [&](const control::RunSummary& s) {
+    return s.finite && s.samples == samples;
+  });
+  return all_completed ? 0 : 4;
+}
+
+}  // namespace
+
+void add_montecarlo_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<MonteCarloOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "montecarlo", "The paper's Table 5: runs of a scenario with their own noise seeds, per noise set and case");
+  cmd->add_option("--law", o->law, "Pitch law")->check(CLI::IsMember(control::law_names()))->capture_default_str();
+  cmd->add_option("--law-config", o->law_config,
+                  "One parameter file for every set (default: controller/LAW_setN.yaml if there is one, else "
+                  "controller/LAW.yaml)");
+  cmd->add_option("--scenario", o->scenario, "Scenario file (a path, or relative to config/)")->capture_default_str();
+  cmd->add_option("--actuator-fault-model", o->actuator_fault_model, "paper or benchmark (default: the scenario's)")
+      ->check(CLI::IsMember({"paper", "benchmark"}));
+  cmd->add_option("--runs", o->runs, "Runs per set and case")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--sets", o->sets, "Table 4 noise sets")->check(CLI::Range(0, 3))->delimiter(',')->capture_default_str();
+  cmd->add_option("--cases", o->cases, "C1 (BAPC and efficiency loss), C2 (without)")
+      ->check(CLI::IsMember({"C1", "C2"}))
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--first-seed", o->first_seed, "Noise seed of run 0; run r has first-seed + r")->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "Threads (default: every core)");
+  cmd->add_option("--duration", o->duration_s, "Simulated seconds per run (default: the scenario's)");
+  cmd->add_option("--pm-from", o->limits.pm_statistics_from_s, "PM statistics from this time on [s]")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--out", o->out_dir, "Directory for runs.csv, table.csv, table.json, table.md")->required();
+  cmd->add_flag("--keep-series", o->keep_series, "Also write every run's time series to OUT/series/");
+  cmd->callback([o, &exit_code] { exit_code = run(*o); });
+}
+
+}  // namespace windpitch::services

@@ -1,0 +1,36 @@
+#pragma once
+// The Monte-Carlo study's files: every run (runs.csv), the table (table.csv,
+// table.json) and the table laid out like the paper's Table 5 with the
+// paper's numbers beside ours (table.md).
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "windpitch/control/montecarlo.hpp"
+
+namespace windpitch::services {
+
+struct StudyDescription {
+  std::string law, scenario_file, scenario_name;
+  int runs_per_cell = 0;
+  std::uint64_t first_seed = 0;
+  double duration_s = 0;
+  double pm_statistics_from_s = 0;
+  unsigned jobs = 0;
+  double wall_time_s = 0;
+  std::map<int, std::string> law_files;  // per noise set
+};
+
+// `results[i]` is the run of `plan[i]`; a run is complete when it simulated
+// `samples` samples with every signal finite.
+std::string runs_csv(const std::vector<control::StudyRun>& plan, const std::vector<control::RunSummary>& results,
+                     std::uint64_t samples);
+std::string table_csv(const std::vector<control::StudyRun>& plan, const std::vector<control::RunSummary>& results);
+nlohmann::json table_json(const StudyDescription& d, const std::vector<control::StudyRun>& plan,
+                          const std::vector<control::RunSummary>& results, std::uint64_t samples);
+std::string table_markdown(const StudyDescription& d, const std::vector<control::StudyRun>& plan,
+                           const std::vector<control::RunSummary>& results, std::uint64_t samples);
+
+}  // namespace windpitch::services

@@ -1,0 +1,43 @@
+#include "run_files.hpp"
+
+#include <filesystem>
+
+#include "windpitch/config_path.hpp"
+#include "windpitch/control/law_config.hpp"
+
+namespace windpitch::services {
+namespace {
+
+constexpr const char* kColumns =
+    "time_s,wind_m_s,rotor_speed_rad_s,generator_speed_rad_s,pitch0_rad,pitch1_rad,pitch2_rad,"
+    "pitch_reference_rad,generator_torque_nm,power_w,pm_percent,e1_rad_s,e1_upper_rad_s,e1_lower_rad_s,"
+    "e2_rad_s2,e2_upper_rad_s2,e2_lower_rad_s2,alpha1_rad_s2,alpha2_rad_s3,nussbaum_argument,nussbaum_gain,"
+    "theta_f_estimate,rotor_acceleration_rad_s2,rotor_acceleration_estimate_rad_s2,actuator_offset_estimate_rad,"
+    "active_faults,mode\n";
+
+}  // namespace
+
+bool write_timeseries_row(std::FILE* f, const control::SampleRecord& r) {
+  const plant::TurbineTruth& t = *r.truth;
+  const control::ControllerSignals& s = r.output->signals;
+  return std::fprintf(f, "%.2f,%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
+                  "%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%u,%s\n",
+               r.time_s, t.hub_wind_m_s, t.drivetrain.rotor_speed_rad_s, t.drivetrain.generator_speed_rad_s,
+               t.blades[0].pitch_rad, t.blades[1].pitch_rad, t.blades[2].pitch_rad, r.output->pitch_reference_rad[0],
+               t.generator_torque_nm, t.electrical_power_w, r.pm_percent, s.e1_rad_s, s.e1_upper_rad_s,
+               s.e1_lower_rad_s, s.e2_rad_s2, s.e2_upper_rad_s2, s.e2_lower_rad_s2, s.alpha1_rad_s2, s.alpha2_rad_s3,
+               s.nussbaum_argument, s.nussbaum_gain, s.theta_f_estimate, t.rotor_acceleration_rad_s2,
+               s.rotor_acceleration_estimate_rad_s2, s.actuator_offset_estimate_rad, t.faults.active_mask, plant::to_string(r.mode)) > 0;
+}
+
+std::string law_file_for(const std::string& law, int noise_set, const std::string& override_file) {
+  if (!override_file.empty()) return config_file(override_file);
+  const std::string base = control::default_law_file(law);  // controller/LAW.yaml
+  const std::string for_set = base.substr(0, base.size() - 5) + "_set" + std::to_string(noise_set) + ".yaml";
+  const std::string found = config_file(for_set);
+  return std::filesystem::exists(found) ? found : config_file(base);
+}
+
+void write_timeseries_header(std::FILE* f) { std::fputs(kColumns, f); }
+
+}  // namespace windpitch::services

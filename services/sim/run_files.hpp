@@ -1,0 +1,22 @@
+#pragma once
+// What `windpitch sim` and `windpitch montecarlo` share: the law's parameter
+// file for a noise set, and the time series' CSV.
+
+#include <cstdio>
+#include <string>
+
+#include "windpitch/control/closed_loop.hpp"
+
+namespace windpitch::services {
+
+// `override` if given; else controller/LAW_setN.yaml where the config has one
+// (the law's estimators matched to that set's sensor noise), else the law's
+// default file.
+std::string law_file_for(const std::string& law, int noise_set, const std::string& override_file);
+
+// One row per sample; the header first. The writer returns false on a failed
+// write.
+void write_timeseries_header(std::FILE* f);
+bool write_timeseries_row(std::FILE* f, const control::SampleRecord& r);
+
+}  // namespace windpitch::services
