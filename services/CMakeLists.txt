@@ -5,6 +5,7 @@ add_library(windpitch_services_common STATIC
   common/bus_options.cpp
   common/periodic.cpp
   common/progress.cpp
+  common/run_program.cpp
   common/service_status.cpp
   common/shutdown.cpp)
 target_include_directories(windpitch_services_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -21,6 +22,15 @@ add_executable(windpitch
   sim/montecarlo_report.cpp
   sim/run_files.cpp
   sim/sim_command.cpp
+  sim/tune_command.cpp
   topics/topics.cpp)
 target_link_libraries(windpitch PRIVATE windpitch_services_common windpitch_plant windpitch_control windpitch_warnings)
+# The plotting tool `windpitch sim --plot` runs (WINDPITCH_PLOT_TOOL overrides),
+# with Debian's python3, where apt puts python3-matplotlib.
+find_program(WINDPITCH_PLOT_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT WINDPITCH_PLOT_PYTHON)
+  set(WINDPITCH_PLOT_PYTHON python3)
+endif()
+target_compile_definitions(windpitch PRIVATE WINDPITCH_PLOT_TOOL="${PROJECT_SOURCE_DIR}/tools/plot/windpitch_plot.py"
+                                             WINDPITCH_PLOT_PYTHON="${WINDPITCH_PLOT_PYTHON}")
 install(TARGETS windpitch RUNTIME DESTINATION bin)

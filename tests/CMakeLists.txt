@@ -23,3 +23,13 @@ add_test(NAME montecarlo_reduced_study
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/montecarlo_test.py $<TARGET_FILE:windpitch>
                  ${CMAKE_CURRENT_BINARY_DIR}/montecarlo_test)
 set_tests_properties(montecarlo_reduced_study PROPERTIES LABELS "unit")
+
+add_test(NAME tune_writes_a_file_the_controller_accepts
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/tune_test.py $<TARGET_FILE:windpitch>
+                 ${CMAKE_CURRENT_BINARY_DIR}/tune_test)
+set_tests_properties(tune_writes_a_file_the_controller_accepts PROPERTIES LABELS "unit")
+
+add_test(NAME sim_plot_draws_the_papers_figures
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/plot_test.py $<TARGET_FILE:windpitch>
+                 ${CMAKE_CURRENT_BINARY_DIR}/plot_test)
+set_tests_properties(sim_plot_draws_the_papers_figures PROPERTIES LABELS "unit")

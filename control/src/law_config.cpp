@@ -51,7 +51,7 @@ MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& t
   p.sigma_f2 = top.number("sigma_f2", positive());
   p.e1 = read_constraint(top.map("e1_constraint"));
   p.e2 = read_constraint(top.map("e2_constraint"));
-  top.number("rotor_speed_limit_rad_s", positive());          // used by tune and the monitor
+  p.rotor_speed_limit_rad_s = top.number("rotor_speed_limit_rad_s", positive());
   p.alpha1_limit_rad_s2 = top.number("rotor_acceleration_limit_rad_s2", positive());
   p.zeta1_initial = top.number("zeta1_initial");
   p.warm_up_samples = static_cast<int>(top.integer("warm_up_samples", between(0, 100000)));

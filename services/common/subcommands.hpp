@@ -11,6 +11,7 @@ void add_topics_command(CLI::App& app, int& exit_code);
 void add_plant_command(CLI::App& app, int& exit_code);
 void add_sim_command(CLI::App& app, int& exit_code);
 void add_montecarlo_command(CLI::App& app, int& exit_code);
+void add_tune_command(CLI::App& app, int& exit_code);
 void add_controller_command(CLI::App& app, int& exit_code);
 
 }  // namespace windpitch::services

@@ -2,6 +2,7 @@
 // the machine allows. Writes the time series (CSV) and summary.json.
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../common/progress.hpp"
+#include "../common/run_program.hpp"
 #include "../common/subcommands.hpp"
 #include "run_files.hpp"
 #include "windpitch/config/yaml_reader.hpp"
@@ -30,8 +32,20 @@ struct SimOptions {
   double duration_s = 0;
   std::string out_dir;
   int every = 1;
+  bool plot = false;
+  std::string compare_dir;
   control::RunLimits limits;
 };
+
+// The paper's figures for the run in `dir`, by tools/plot (python3-matplotlib).
+int plot_run(const std::string& dir, const std::string& compare_dir) {
+  const char* tool = std::getenv("WINDPITCH_PLOT_TOOL");
+  std::vector<std::string> args{WINDPITCH_PLOT_PYTHON, tool != nullptr ? tool : WINDPITCH_PLOT_TOOL, dir};
+  if (!compare_dir.empty()) args.insert(args.end(), {"--compare", compare_dir});
+  const int status = run_program(args);
+  if (status != 0) std::fprintf(stderr, "windpitch sim: plotting failed (%d); the run's files are written\n", status);
+  return status;
+}
 
 int run(const SimOptions& o) {
   plant::Scenario scenario = plant::load_scenario(config_file(o.scenario));
@@ -76,7 +90,11 @@ int run(const SimOptions& o) {
       {"rotor_speed_over_limit_samples", s.rotor_speed_over_limit_samples},
       {"peak_rotor_speed_rad_s", s.peak_rotor_speed_rad_s}, {"min_rotor_speed_rad_s", s.min_rotor_speed_rad_s},
       {"pitch_travel_deg", rad_to_deg(s.pitch_travel_rad)}, {"saturated_samples", s.saturated_samples},
-      {"finite", s.finite}, {"completed", s.samples == samples}, {"wall_time_s", wall}};
+      {"finite", s.finite}, {"completed", s.samples == samples}, {"wall_time_s", wall},
+      {"rotor_speed_reference_rad_s", plant::nominal_rotor_speed_rad_s(scenario.turbine.turbine.drivetrain,
+                                                                      scenario.turbine.turbine.generator)},
+      {"gear_ratio", scenario.turbine.turbine.drivetrain.gear_ratio},
+      {"rated_power_w", scenario.turbine.turbine.generator.rated_power_w}};
   if (!o.out_dir.empty()) std::ofstream(o.out_dir + "/summary.json") << summary.dump(2) << "\n";
   std::printf("%s %s seed %llu: PM max %.3f %% mean %.3f %% std %.3f %%, constraint violations %llu (estimated %llu), "
               "peak rotor speed %.4f rad/s, %.0f s in %.1f s%s\n",
@@ -84,6 +102,7 @@ int run(const SimOptions& o) {
               s.pm_mean_percent, s.pm_std_percent, static_cast<unsigned long long>(s.constraint_violation_samples),
               static_cast<unsigned long long>(s.estimated_constraint_violation_samples), s.peak_rotor_speed_rad_s, static_cast<double>(s.samples) * dt, wall,
               s.finite ? "" : " (STOPPED: a signal stopped being finite)");
+  if (o.plot && plot_run(o.out_dir, o.compare_dir) != 0) return 6;
   return s.finite && s.samples == samples ? 0 : 4;
 }
 
@@ -103,10 +122,16 @@ void add_sim_command(CLI::App& app, int& exit_code) {
                   "paper (eqs. 6, 49 as printed) or benchmark (the benchmark's blend); default: the scenario's")
       ->check(CLI::IsMember({"paper", "benchmark"}));
   cmd->add_option("--duration", o->duration_s, "Simulated seconds (default: the scenario's)");
-  cmd->add_option("--out", o->out_dir, "Write DIR/timeseries.csv and DIR/summary.json");
+  CLI::Option* out = cmd->add_option("--out", o->out_dir, "Write DIR/timeseries.csv and DIR/summary.json");
   cmd->add_option("--pm-from", o->limits.pm_statistics_from_s,
                   "PM statistics of the summary from this time on [s] (default: the whole run)")
       ->check(CLI::NonNegativeNumber);
+  CLI::Option* plot =
+      cmd->add_flag("--plot", o->plot, "Also draw the paper's Figures 3 to 9 for the run as DIR/fig*.png")->needs(out);
+  cmd->add_option("--compare", o->compare_dir,
+                  "With --plot: Figure 10, this run's pitch minus that of the run in this directory")
+      ->needs(plot)
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--every", o->every, "Write every Nth sample to the CSV")->check(CLI::Range(1, 100000));
   cmd->callback([o, &exit_code] { exit_code = run(*o); });
 }

@@ -91,6 +91,9 @@ struct MnaccParameters {
   // not be asked to accelerate faster than Section 7's limit delta_domega_r,
   // which the barrier term alone cannot promise near the bound (docs/mnacc.md).
   double alpha1_limit_rad_s2 = 0.07;
+  // delta_omega_r [rad/s]: not used by the law itself; Algorithm 1 (tune) and
+  // the monitor check the rotor against it.
+  double rotor_speed_limit_rad_s = 1.736;
   // model_incremental: the triple pole [rad/s] of an observer that corrects
   // the actuator model with the measured pitch and estimates the actuator's
   // input offset (eq. 5's bias, and an effectiveness loss as the offset it

@@ -1,0 +1,34 @@
+#pragma once
+// The paper's Algorithm 1, offline (Section 7): kappa_1* from the
+// optimisation problem OP (eq. 47), and the constraints' parameters from an
+// initial condition.
+//
+// OP as printed is ill-posed: A_1 = sup |alpha_1| over |e_1| < delta_1 is
+// unbounded, since the barrier term e_1 sec^2(pi e_1^2 / 2 delta_1^2) / 2 grows
+// without bound as e_1 nears its constraint. The closest well-posed version
+// takes the supremum over the errors the design promises to keep,
+// |e_1| <= chi delta_1(t) for t >= 0, with chi < 1 a design choice: how deep
+// into its constraint e_1 may go before the rotor acceleration limit binds
+// (docs/results.md).
+
+#include "windpitch/control/mnacc.hpp"
+
+namespace windpitch::control {
+
+// sup |alpha_1(e_1, t)| over t >= 0 and chi lower_1(t) <= e_1 <= chi upper_1(t)
+// [rad/s^2], for the law `p` with kappa_1 = `kappa1`, started at error
+// e1_initial [rad/s]. Evaluated on a grid (t: 400 points over ten decay times,
+// e_1: 400 points), exact at the grid.
+double alpha1_supremum(MnaccParameters p, double kappa1, double e1_initial_rad_s, double chi);
+
+struct OpSolution {
+  bool feasible = false;         // some kappa_1 > 0 keeps A_1 below the limit
+  double kappa1 = 0;             // kappa_1*: the largest such (to 1e-4 relative)
+  double alpha1_supremum = 0;    // A_1(kappa_1*) [rad/s^2]
+  double alpha1_at_zero_gain = 0;  // A_1(0): the barrier terms alone [rad/s^2]
+};
+
+// OP: maximise kappa_1 > 0 subject to A_1(kappa_1) < acceleration_limit.
+OpSolution solve_op(const MnaccParameters& p, double e1_initial_rad_s, double chi, double acceleration_limit_rad_s2);
+
+}  // namespace windpitch::control
