@@ -168,12 +168,16 @@ void add_montecarlo_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--actuator-fault-model", o->actuator_fault_model, "paper or benchmark (default: the scenario's)")
       ->check(CLI::IsMember({"paper", "benchmark"}));
   cmd->add_option("--runs", o->runs, "Runs per set and case")->check(CLI::Range(1, 100000))->capture_default_str();
-  cmd->add_option("--sets", o->sets, "Table 4 noise sets")->check(CLI::Range(0, 3))->delimiter(',')->capture_default_str();
+  cmd->add_option("--sets", o->sets, "Table 4 noise sets")
+      ->check(CLI::Range(0, 3))
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->add_option("--cases", o->cases, "C1 (BAPC and efficiency loss), C2 (without)")
       ->check(CLI::IsMember({"C1", "C2"}))
       ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--first-seed", o->first_seed, "Noise seed of run 0; run r has first-seed + r")->capture_default_str();
+  cmd->add_option("--first-seed", o->first_seed, "Noise seed of run 0; run r has first-seed + r")
+      ->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "Threads (default: every core)");
   cmd->add_option("--duration", o->duration_s, "Simulated seconds per run (default: the scenario's)");
   cmd->add_option("--pm-from", o->limits.pm_statistics_from_s, "PM statistics from this time on [s]")

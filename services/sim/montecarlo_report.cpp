@@ -39,7 +39,7 @@ BestAverageWorst over_cell(const Cell& c, const std::vector<RunSummary>& results
 }
 
 struct CellChecks {
-  std::size_t runs_with_violations = 0, runs_lost = 0;
+  std::size_t runs_with_violations = 0, runs_not_completed = 0;
   std::uint64_t violation_samples = 0, estimated_violation_samples = 0;
   double worst_peak_rotor_speed_rad_s = 0;
 };
@@ -49,7 +49,7 @@ CellChecks checks_of(const Cell& c, const std::vector<RunSummary>& results, std:
   for (std::size_t i : c.runs) {
     const RunSummary& r = results[i];
     k.runs_with_violations += r.constraint_violation_samples > 0 ? 1 : 0;
-    k.runs_lost += r.finite && r.samples == samples ? 0 : 1;
+    k.runs_not_completed += r.finite && r.samples == samples ? 0 : 1;
     k.violation_samples += r.constraint_violation_samples;
     k.estimated_violation_samples += r.estimated_constraint_violation_samples;
     k.worst_peak_rotor_speed_rad_s = std::max(k.worst_peak_rotor_speed_rad_s, r.peak_rotor_speed_rad_s);
@@ -115,24 +115,38 @@ nlohmann::json table_json(const StudyDescription& d, const std::vector<StudyRun>
     for (PmStatistic s : control::kPmStatistics) {
       const BestAverageWorst v = over_cell(c, results, s);
       const control::PaperEntry p = control::paper_table5(c.noise_set, c.study_case, s);
-      statistics[control::to_string(s)] = {
-          {"best", v.best}, {"average", v.average}, {"worst", v.worst},
-          {"paper", {{"best", optional_json(p.best)}, {"average", optional_json(p.average)},
-                     {"worst", optional_json(p.worst)}}}};
+      statistics[control::to_string(s)] = {{"best", v.best},
+                                           {"average", v.average},
+                                           {"worst", v.worst},
+                                           {"paper",
+                                            {{"best", optional_json(p.best)},
+                                             {"average", optional_json(p.average)},
+                                             {"worst", optional_json(p.worst)}}}};
     }
     const CellChecks k = checks_of(c, results, samples);
-    cells.push_back({{"noise_set", c.noise_set}, {"case", control::to_string(c.study_case)},
-                     {"runs", c.runs.size()}, {"pm_percent", statistics},
+    cells.push_back({{"noise_set", c.noise_set},
+                     {"case", control::to_string(c.study_case)},
+                     {"runs", c.runs.size()},
+                     {"pm_percent", statistics},
                      {"runs_with_constraint_violations", k.runs_with_violations},
                      {"constraint_violation_samples", k.violation_samples},
                      {"estimated_constraint_violation_samples", k.estimated_violation_samples},
-                     {"runs_lost", k.runs_lost}, {"worst_peak_rotor_speed_rad_s", k.worst_peak_rotor_speed_rad_s}});
+                     {"runs_not_completed", k.runs_not_completed},
+                     {"worst_peak_rotor_speed_rad_s", k.worst_peak_rotor_speed_rad_s}});
   }
   nlohmann::json law_files;
   for (const auto& [set, file] : d.law_files) law_files[std::to_string(set)] = file;
-  return {{"law", d.law},         {"scenario", d.scenario_name}, {"scenario_file", d.scenario_file},
-          {"law_files", law_files}, {"runs_per_cell", d.runs_per_cell}, {"first_seed", d.first_seed},
-          {"duration_s", d.duration_s}, {"pm_statistics_from_s", d.pm_statistics_from_s}, {"jobs", d.jobs}, {"wall_time_s", d.wall_time_s}, {"cells", cells}};
+  return {{"law", d.law},
+          {"scenario", d.scenario_name},
+          {"scenario_file", d.scenario_file},
+          {"law_files", law_files},
+          {"runs_per_cell", d.runs_per_cell},
+          {"first_seed", d.first_seed},
+          {"duration_s", d.duration_s},
+          {"pm_statistics_from_s", d.pm_statistics_from_s},
+          {"jobs", d.jobs},
+          {"wall_time_s", d.wall_time_s},
+          {"cells", cells}};
 }
 
 std::string table_markdown(const StudyDescription& d, const std::vector<StudyRun>& plan,
@@ -160,7 +174,8 @@ std::string table_markdown(const StudyDescription& d, const std::vector<StudyRun
   };
   block(PmStatistic::maximum, PmStatistic::minimum, "Max", "Min");
   block(PmStatistic::mean, PmStatistic::std_dev, "Mean", "Std");
-  out << "\n| Set | Case | runs | runs outside the constraints | samples outside, true (estimated) | runs lost | "
+  out << "\n| Set | Case | runs | runs outside the constraints | samples outside, true (estimated) | runs not "
+         "completed (a signal not finite) | "
          "worst peak rotor speed [rad/s] |\n|---|---|---|---|---|---|---|\n";
   for (const Cell& c : cells) {
     const CellChecks k = checks_of(c, results, samples);
@@ -168,7 +183,7 @@ std::string table_markdown(const StudyDescription& d, const std::vector<StudyRun
     std::snprintf(peak, sizeof peak, "%.4f", k.worst_peak_rotor_speed_rad_s);
     out << "| Set " << c.noise_set << " | " << control::to_string(c.study_case) << " | " << c.runs.size() << " | "
         << k.runs_with_violations << " | " << k.violation_samples << " (" << k.estimated_violation_samples << ") | "
-        << k.runs_lost << " | " << peak << " |\n";
+        << k.runs_not_completed << " | " << peak << " |\n";
   }
   return out.str();
 }

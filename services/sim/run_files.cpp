@@ -20,14 +20,16 @@ constexpr const char* kColumns =
 bool write_timeseries_row(std::FILE* f, const control::SampleRecord& r) {
   const plant::TurbineTruth& t = *r.truth;
   const control::ControllerSignals& s = r.output->signals;
-  return std::fprintf(f, "%.2f,%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
-                  "%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%u,%s\n",
-               r.time_s, t.hub_wind_m_s, t.drivetrain.rotor_speed_rad_s, t.drivetrain.generator_speed_rad_s,
-               t.blades[0].pitch_rad, t.blades[1].pitch_rad, t.blades[2].pitch_rad, r.output->pitch_reference_rad[0],
-               t.generator_torque_nm, t.electrical_power_w, r.pm_percent, s.e1_rad_s, s.e1_upper_rad_s,
-               s.e1_lower_rad_s, s.e2_rad_s2, s.e2_upper_rad_s2, s.e2_lower_rad_s2, s.alpha1_rad_s2, s.alpha2_rad_s3,
-               s.nussbaum_argument, s.nussbaum_gain, s.theta_f_estimate, t.rotor_acceleration_rad_s2,
-               s.rotor_acceleration_estimate_rad_s2, s.actuator_offset_estimate_rad, t.faults.active_mask, plant::to_string(r.mode)) > 0;
+  return std::fprintf(f,
+                      "%.2f,%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
+                      "%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%u,%s\n",
+                      r.time_s, t.hub_wind_m_s, t.drivetrain.rotor_speed_rad_s, t.drivetrain.generator_speed_rad_s,
+                      t.blades[0].pitch_rad, t.blades[1].pitch_rad, t.blades[2].pitch_rad,
+                      r.output->pitch_reference_rad[0], t.generator_torque_nm, t.electrical_power_w, r.pm_percent,
+                      s.e1_rad_s, s.e1_upper_rad_s, s.e1_lower_rad_s, s.e2_rad_s2, s.e2_upper_rad_s2, s.e2_lower_rad_s2,
+                      s.alpha1_rad_s2, s.alpha2_rad_s3, s.nussbaum_argument, s.nussbaum_gain, s.theta_f_estimate,
+                      t.rotor_acceleration_rad_s2, s.rotor_acceleration_estimate_rad_s2, s.actuator_offset_estimate_rad,
+                      t.faults.active_mask, plant::to_string(r.mode)) > 0;
 }
 
 std::string law_file_for(const std::string& law, int noise_set, const std::string& override_file) {

@@ -96,12 +96,13 @@ int run(const SimOptions& o) {
       {"gear_ratio", scenario.turbine.turbine.drivetrain.gear_ratio},
       {"rated_power_w", scenario.turbine.turbine.generator.rated_power_w}};
   if (!o.out_dir.empty()) std::ofstream(o.out_dir + "/summary.json") << summary.dump(2) << "\n";
-  std::printf("%s %s seed %llu: PM max %.3f %% mean %.3f %% std %.3f %%, constraint violations %llu (estimated %llu), "
-              "peak rotor speed %.4f rad/s, %.0f s in %.1f s%s\n",
-              scenario.name.c_str(), o.law.c_str(), static_cast<unsigned long long>(seed), s.pm_max_percent,
-              s.pm_mean_percent, s.pm_std_percent, static_cast<unsigned long long>(s.constraint_violation_samples),
-              static_cast<unsigned long long>(s.estimated_constraint_violation_samples), s.peak_rotor_speed_rad_s, static_cast<double>(s.samples) * dt, wall,
-              s.finite ? "" : " (STOPPED: a signal stopped being finite)");
+  std::printf(
+      "%s %s seed %llu: PM max %.3f %% mean %.3f %% std %.3f %%, constraint violations %llu (estimated %llu), "
+      "peak rotor speed %.4f rad/s, %.0f s in %.1f s%s\n",
+      scenario.name.c_str(), o.law.c_str(), static_cast<unsigned long long>(seed), s.pm_max_percent, s.pm_mean_percent,
+      s.pm_std_percent, static_cast<unsigned long long>(s.constraint_violation_samples),
+      static_cast<unsigned long long>(s.estimated_constraint_violation_samples), s.peak_rotor_speed_rad_s,
+      static_cast<double>(s.samples) * dt, wall, s.finite ? "" : " (STOPPED: a signal stopped being finite)");
   if (o.plot && plot_run(o.out_dir, o.compare_dir) != 0) return 6;
   return s.finite && s.samples == samples ? 0 : 4;
 }
@@ -112,12 +113,13 @@ void add_sim_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<SimOptions>();
   CLI::App* cmd = app.add_subcommand("sim", "Plant and pitch law in one process, no DDS: time series and summary");
   cmd->add_option("--scenario", o->scenario, "Scenario file (a path, or relative to config/)")->capture_default_str();
-  cmd->add_option("--law", o->law, "Pitch law")
-      ->check(CLI::IsMember(control::law_names()))
-      ->capture_default_str();
-  cmd->add_option("--law-config", o->law_config, "The law's parameter file (default: controller/LAW_setN.yaml for noise set N if there is one, else controller/LAW.yaml)");
+  cmd->add_option("--law", o->law, "Pitch law")->check(CLI::IsMember(control::law_names()))->capture_default_str();
+  cmd->add_option("--law-config", o->law_config,
+                  "The law's parameter file (default: controller/LAW_setN.yaml for noise set N if there is one, else "
+                  "controller/LAW.yaml)");
   cmd->add_option("--seed", o->seed, "Noise seed (default: the scenario's)");
-  cmd->add_option("--noise-set", o->noise_set, "Table 4 noise set 0-3 (default: the scenario's)")->check(CLI::Range(0, 3));
+  cmd->add_option("--noise-set", o->noise_set, "Table 4 noise set 0-3 (default: the scenario's)")
+      ->check(CLI::Range(0, 3));
   cmd->add_option("--actuator-fault-model", o->actuator_fault_model,
                   "paper (eqs. 6, 49 as printed) or benchmark (the benchmark's blend); default: the scenario's")
       ->check(CLI::IsMember({"paper", "benchmark"}));

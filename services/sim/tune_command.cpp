@@ -22,7 +22,7 @@ namespace {
 struct TuneOptions {
   std::string law_config = "controller/mnacc.yaml";
   std::string scenario = "scenarios/single_fault.yaml";
-  double chi = 0.7;  // the paper's kappa_1 = 0.1 is OP's solution near chi = 0.71 (docs/results.md)
+  double chi = 0.7;  // the paper's kappa_1 = 0.1 is OP's solution near chi = 0.705 (docs/results.md)
   double rotor_speed_limit_rad_s = 0;           // delta_omega_r; 0: the law file's
   double rotor_acceleration_limit_rad_s2 = 0;    // delta_domega_r; 0: the law file's
   std::string out;

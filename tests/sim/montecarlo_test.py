@@ -111,7 +111,7 @@ def main():
             got = cell["pm_percent"][stat]
             check(close(got["best"], b) and close(got["average"], a) and close(got["worst"], w),
                   f"table.json {cell['noise_set']} {cell['case']} {stat}")
-        check(cell["runs_lost"] == 0, "no run may be lost in 30 s")
+        check(cell["runs_not_completed"] == 0, "no run may be lost in 30 s")
 
     with open(os.path.join(out, "table.md")) as f:
         md = f.read()
