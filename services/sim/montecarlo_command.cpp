@@ -138,8 +138,18 @@ int run(const MonteCarloOptions& o) {
   progress.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
-  StudyDescription d{o.law,    o.scenario, base.name, o.runs, o.first_seed, duration, o.limits.pm_statistics_from_s,
-                     jobs,     wall,       law_files};
+  StudyDescription d;
+  d.law = o.law;
+  d.scenario_file = o.scenario;
+  d.scenario_name = base.name;
+  d.law_has_constraints = o.law.rfind("mnacc", 0) == 0;
+  d.runs_per_cell = o.runs;
+  d.first_seed = o.first_seed;
+  d.duration_s = duration;
+  d.pm_statistics_from_s = o.limits.pm_statistics_from_s;
+  d.jobs = jobs;
+  d.wall_time_s = wall;
+  d.law_files = law_files;
   write_file(o.out_dir + "/runs.csv", runs_csv(plan, results, samples));
   write_file(o.out_dir + "/table.csv", table_csv(plan, results));
   write_file(o.out_dir + "/table.json", table_json(d, plan, results, samples).dump(2) + "\n");

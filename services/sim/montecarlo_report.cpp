@@ -124,15 +124,18 @@ nlohmann::json table_json(const StudyDescription& d, const std::vector<StudyRun>
                                              {"worst", optional_json(p.worst)}}}};
     }
     const CellChecks k = checks_of(c, results, samples);
-    cells.push_back({{"noise_set", c.noise_set},
-                     {"case", control::to_string(c.study_case)},
-                     {"runs", c.runs.size()},
-                     {"pm_percent", statistics},
-                     {"runs_with_constraint_violations", k.runs_with_violations},
-                     {"constraint_violation_samples", k.violation_samples},
-                     {"estimated_constraint_violation_samples", k.estimated_violation_samples},
-                     {"runs_not_completed", k.runs_not_completed},
-                     {"worst_peak_rotor_speed_rad_s", k.worst_peak_rotor_speed_rad_s}});
+    nlohmann::json cell = {{"noise_set", c.noise_set},
+                           {"case", control::to_string(c.study_case)},
+                           {"runs", c.runs.size()},
+                           {"pm_percent", statistics},
+                           {"runs_not_completed", k.runs_not_completed},
+                           {"worst_peak_rotor_speed_rad_s", k.worst_peak_rotor_speed_rad_s}};
+    if (d.law_has_constraints) {
+      cell["runs_with_constraint_violations"] = k.runs_with_violations;
+      cell["constraint_violation_samples"] = k.violation_samples;
+      cell["estimated_constraint_violation_samples"] = k.estimated_violation_samples;
+    }
+    cells.push_back(cell);
   }
   nlohmann::json law_files;
   for (const auto& [set, file] : d.law_files) law_files[std::to_string(set)] = file;
@@ -175,15 +178,18 @@ std::string table_markdown(const StudyDescription& d, const std::vector<StudyRun
   block(PmStatistic::maximum, PmStatistic::minimum, "Max", "Min");
   block(PmStatistic::mean, PmStatistic::std_dev, "Mean", "Std");
   out << "\n| Set | Case | runs | runs outside the constraints | samples outside, true (estimated) | runs not "
-         "completed (a signal not finite) | "
-         "worst peak rotor speed [rad/s] |\n|---|---|---|---|---|---|---|\n";
+         "completed (a signal not finite) | worst peak rotor speed [rad/s] |\n|---|---|---|---|---|---|---|\n";
   for (const Cell& c : cells) {
     const CellChecks k = checks_of(c, results, samples);
     char peak[32];
     std::snprintf(peak, sizeof peak, "%.4f", k.worst_peak_rotor_speed_rad_s);
-    out << "| Set " << c.noise_set << " | " << control::to_string(c.study_case) << " | " << c.runs.size() << " | "
-        << k.runs_with_violations << " | " << k.violation_samples << " (" << k.estimated_violation_samples << ") | "
-        << k.runs_not_completed << " | " << peak << " |\n";
+    out << "| Set " << c.noise_set << " | " << control::to_string(c.study_case) << " | " << c.runs.size() << " | ";
+    if (d.law_has_constraints) {
+      out << k.runs_with_violations << " | " << k.violation_samples << " (" << k.estimated_violation_samples << ")";
+    } else {
+      out << "- | - (no constraints in this law)";
+    }
+    out << " | " << k.runs_not_completed << " | " << peak << " |\n";
   }
   return out.str();
 }

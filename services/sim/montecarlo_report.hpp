@@ -14,6 +14,7 @@ namespace windpitch::services {
 
 struct StudyDescription {
   std::string law, scenario_file, scenario_name;
+  bool law_has_constraints = false;  // MNACC: e1, e2 and their bounds (the baselines have none)
   int runs_per_cell = 0;
   std::uint64_t first_seed = 0;
   double duration_s = 0;
