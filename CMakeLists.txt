@@ -39,6 +39,7 @@ add_subdirectory(idl)   # the topics: one IDL, generated for both vendors
 add_subdirectory(bus)   # the vendor-neutral DDS layer
 add_subdirectory(plant) # the benchmark turbine: a pure library
 add_subdirectory(control)  # the pitch laws: a pure library
+add_subdirectory(monitor)  # the monitor's checks: a pure library
 add_subdirectory(services)  # the `windpitch` executable and its subcommands
 
 if(WINDPITCH_BUILD_TESTS)

@@ -16,6 +16,10 @@ add_executable(windpitch
   main.cpp
   controller/controller_service.cpp
   echo/echo.cpp
+  monitor/alarm_log.cpp
+  operator/alarms_command.cpp
+  operator/inject_command.cpp
+  monitor/monitor_service.cpp
   plant/plant_messages.cpp
   plant/plant_service.cpp
   sim/montecarlo_command.cpp
@@ -24,7 +28,8 @@ add_executable(windpitch
   sim/sim_command.cpp
   sim/tune_command.cpp
   topics/topics.cpp)
-target_link_libraries(windpitch PRIVATE windpitch_services_common windpitch_plant windpitch_control windpitch_warnings)
+target_link_libraries(windpitch PRIVATE windpitch_services_common windpitch_plant windpitch_control windpitch_monitor
+                                        windpitch_warnings)
 # The plotting tool `windpitch sim --plot` runs (WINDPITCH_PLOT_TOOL overrides),
 # with Debian's python3, where apt puts python3-matplotlib.
 find_program(WINDPITCH_PLOT_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)

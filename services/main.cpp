@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
   windpitch::services::add_sim_command(app, exit_code);
   windpitch::services::add_montecarlo_command(app, exit_code);
   windpitch::services::add_tune_command(app, exit_code);
+  windpitch::services::add_monitor_command(app, exit_code);
+  windpitch::services::add_inject_command(app, exit_code);
+  windpitch::services::add_alarms_command(app, exit_code);
   windpitch::services::add_echo_command(app, exit_code);
   windpitch::services::add_topics_command(app, exit_code);
 

@@ -18,6 +18,7 @@ add_test(NAME idlgen_rejects_what_breaks_interop
 set_tests_properties(idlgen_rejects_what_breaks_interop PROPERTIES LABELS "unit")
 add_subdirectory(plant)
 add_subdirectory(control)
+add_subdirectory(monitor)
 
 add_test(NAME montecarlo_reduced_study
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/montecarlo_test.py $<TARGET_FILE:windpitch>

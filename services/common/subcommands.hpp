@@ -12,6 +12,9 @@ void add_plant_command(CLI::App& app, int& exit_code);
 void add_sim_command(CLI::App& app, int& exit_code);
 void add_montecarlo_command(CLI::App& app, int& exit_code);
 void add_tune_command(CLI::App& app, int& exit_code);
+void add_monitor_command(CLI::App& app, int& exit_code);
+void add_inject_command(CLI::App& app, int& exit_code);
+void add_alarms_command(CLI::App& app, int& exit_code);
 void add_controller_command(CLI::App& app, int& exit_code);
 
 }  // namespace windpitch::services

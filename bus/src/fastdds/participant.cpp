@@ -148,6 +148,11 @@ class FastddsWriter final : public RawWriter {
     dds::DataWriterQos q = session_->publisher()->get_default_datawriter_qos();
     apply(t, q);
     q.ownership_strength().value = static_cast<uint32_t>(options.ownership_strength);
+    // Fast DDS heartbeats every 3 s by default, and a late-joining reader of
+    // a transient-local topic (a console, `windpitch alarms`) gets the
+    // history only after a heartbeat: up to 3 s late. Cyclone's writers
+    // heartbeat adaptively, within 100 ms.
+    q.reliable_writer_qos().times.heartbeatPeriod = duration(std::chrono::milliseconds(100));
     writer_ = session_->publisher()->create_datawriter(session_->topic(d), q);
     if (writer_ == nullptr) throw BusError(std::string("Fast DDS could not create a writer of ") + d.topic_name);
   }

@@ -1,0 +1,115 @@
+#pragma once
+// Every check of one turbine, without DDS: the monitor service feeds it the
+// plant's true state and the controller's signals sample by sample, and the
+// state of the links (stale data, lost writers) a few times a second; it
+// returns the alarm transitions and keeps the PM statistics. Nothing is
+// allocated after construction.
+
+#include <array>
+#include <cstdint>
+
+#include "windpitch/monitor/alarm.hpp"
+#include "windpitch/monitor/statistics.hpp"
+
+namespace windpitch::monitor {
+
+struct MonitorLimits {
+  double rotor_speed_reference_rad_s = 162.0 / 95.0;  // omega_r,d (e1 = omega_r - omega_r,d)
+  double rotor_speed_limit_rad_s = 1.736;             // delta_omega_r
+  double rotor_acceleration_limit_rad_s2 = 0.07;      // delta_domega_r
+  double rated_power_w = 4.8e6;                       // P_g,N
+  // The power band the speed limit implies at the constant full-load torque:
+  // P_g,N (1 +- (delta_omega_r / omega_r,d - 1)).
+  double power_band_fraction() const { return rotor_speed_limit_rad_s / rotor_speed_reference_rad_s - 1; }
+  double min_pitch_rad = -2.0 * 0.017453292519943295;  // the actuator's range
+  double max_pitch_rad = 90.0 * 0.017453292519943295;
+  double pitch_limit_tolerance_rad = 1e-4;
+  // Physical ranges outside which a value is invalid.
+  double max_rotor_speed_rad_s = 5.0;
+  double max_power_w = 3 * 4.8e6;
+  double window_s = 10.0;     // the sliding window of the PM statistics
+  double sample_time_s = 0.01;
+};
+
+// A sample of the plant's true state (from PlantTruth).
+struct PlantSample {
+  double time_s = 0;                       // simulation time [s]
+  double rotor_speed_rad_s = 0;
+  double rotor_acceleration_rad_s2 = 0;
+  double generator_speed_rad_s = 0;
+  double electrical_power_w = 0;
+  std::array<double, 3> pitch_rad{};
+  bool safe_mode = false;                  // the plant is feathering: commands lost
+  std::uint64_t commands_late = 0;
+};
+
+// The controller's latest signals (from ControllerState and PitchCommand).
+struct ControllerSample {
+  bool present = false;                    // a controller has answered at all
+  bool has_constraints = false;            // the law has e1, e2 bounds (MNACC)
+  double e1_upper_rad_s = 0, e1_lower_rad_s = 0;
+  double e2_upper_rad_s2 = 0, e2_lower_rad_s2 = 0;
+  double alpha1_rad_s2 = 0;
+  std::array<double, 3> pitch_reference_rad{};
+};
+
+// The links, as the DDS layer reports them.
+struct LinkSample {
+  bool measurement_stale = false;          // Measurement's deadline missed
+  bool command_stale = false;              // PitchCommand's deadline missed
+  bool plant_alive = true;                 // a plant's writer is alive
+  bool controller_alive = true;
+  bool controller_changed = false;         // another controller is now in command
+};
+
+struct AlarmEvent {
+  AlarmKind kind = AlarmKind::e1_constraint;
+  AlarmTransition transition;
+};
+
+// Up to one transition per kind from one call.
+struct AlarmEvents {
+  std::array<AlarmEvent, kAlarmKindCount> events{};
+  int count = 0;
+};
+
+struct TurbineReport {
+  double time_s = 0;
+  double pm_percent = 0;
+  Summary whole_run, window;
+  std::uint64_t violation_samples = 0;     // samples with e1, e2, the speed or the acceleration limit breached
+  double time_in_violation_s = 0;
+  int active_alarms = 0;
+};
+
+class TurbineMonitor {
+ public:
+  // `occurrences` numbers the alarms raised (shared by the turbines of one
+  // monitor, so that an alarm id is unique in its run); not owned.
+  TurbineMonitor(const MonitorLimits& limits, const std::array<AlarmRule, kAlarmKindCount>& rules,
+                 std::uint64_t* occurrences);
+
+  // One sample of the plant (sim time); the controller's signals of it.
+  AlarmEvents check_sample(const PlantSample& plant, const ControllerSample& controller);
+  // The links at wall time `now_s` (their on-delays count in wall time: a
+  // lost plant stops simulation time).
+  AlarmEvents check_links(const LinkSample& links, double now_s);
+  AlarmEvents acknowledge(AlarmKind kind, std::uint64_t occurrence, double time_s);
+
+  const AlarmTracker& alarm(AlarmKind kind) const { return trackers_[static_cast<int>(kind)]; }
+  TurbineReport report() const;
+  const MonitorLimits& limits() const { return limits_; }
+
+ private:
+  void observe(AlarmKind kind, const Observation& o, double time_s, AlarmEvents& out);
+
+  MonitorLimits limits_;
+  std::array<AlarmTracker, kAlarmKindCount> trackers_;
+  std::uint64_t* occurrences_;
+  RunningStatistics pm_;
+  WindowStatistics pm_window_;
+  double last_time_s_ = 0, last_pm_ = 0;
+  std::uint64_t violation_samples_ = 0;
+};
+
+}  // namespace windpitch::monitor

@@ -1,0 +1,47 @@
+#include "windpitch/monitor/statistics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace windpitch::monitor {
+
+void RunningStatistics::add(double x) {
+  ++n_;
+  const double delta = x - mean_;
+  mean_ += delta / static_cast<double>(n_);
+  m2_ += delta * (x - mean_);
+  max_ = n_ == 1 ? x : std::max(max_, x);
+  min_ = n_ == 1 ? x : std::min(min_, x);
+}
+
+Summary RunningStatistics::summary() const {
+  if (n_ == 0) return {};
+  return {n_, max_, min_, mean_, std::sqrt(m2_ / static_cast<double>(n_))};
+}
+
+WindowStatistics::WindowStatistics(std::size_t capacity) : ring_(capacity) {
+  if (capacity == 0) throw std::invalid_argument("a sliding window needs at least one sample");
+}
+
+void WindowStatistics::add(double x) {
+  ring_[next_] = x;
+  next_ = (next_ + 1) % ring_.size();
+  count_ = std::min(count_ + 1, ring_.size());
+}
+
+Summary WindowStatistics::summary() const {
+  if (count_ == 0) return {};
+  double sum = 0, max = ring_[0], min = ring_[0];
+  for (std::size_t i = 0; i < count_; ++i) {
+    sum += ring_[i];
+    max = std::max(max, ring_[i]);
+    min = std::min(min, ring_[i]);
+  }
+  const double mean = sum / static_cast<double>(count_);
+  double m2 = 0;
+  for (std::size_t i = 0; i < count_; ++i) m2 += (ring_[i] - mean) * (ring_[i] - mean);
+  return {count_, max, min, mean, std::sqrt(m2 / static_cast<double>(count_))};
+}
+
+}  // namespace windpitch::monitor

@@ -1,0 +1,117 @@
+#include "windpitch/monitor/turbine_monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace windpitch::monitor {
+namespace {
+
+constexpr Observation kFine{1.0, 0.0, 0.0};
+constexpr Observation kBreached{-1.0, 1.0, 0.0};
+
+Observation flag(bool breached) { return breached ? kBreached : kFine; }
+
+// How far e is inside [lower, upper], and the bound on its side.
+Observation inside_band(double e, double lower, double upper) {
+  const bool high = e >= 0;
+  return {high ? upper - e : e - lower, e, high ? upper : lower};
+}
+
+bool finite_and_within(double x, double low, double high) { return std::isfinite(x) && x >= low && x <= high; }
+
+}  // namespace
+
+TurbineMonitor::TurbineMonitor(const MonitorLimits& limits, const std::array<AlarmRule, kAlarmKindCount>& rules,
+                               std::uint64_t* occurrences)
+    : limits_(limits),
+      occurrences_(occurrences),
+      pm_window_(static_cast<std::size_t>(std::max(1.0, std::round(limits.window_s / limits.sample_time_s)))) {
+  for (int k = 0; k < kAlarmKindCount; ++k) trackers_[k] = AlarmTracker(rules[k]);
+}
+
+void TurbineMonitor::observe(AlarmKind kind, const Observation& o, double time_s, AlarmEvents& out) {
+  const AlarmTransition t = trackers_[static_cast<int>(kind)].observe(o, time_s, *occurrences_);
+  if (t.changed()) out.events[out.count++] = {kind, t};
+}
+
+AlarmEvents TurbineMonitor::check_sample(const PlantSample& p, const ControllerSample& c) {
+  AlarmEvents out;
+  const MonitorLimits& l = limits_;
+  const double t = p.time_s;
+
+  bool valid = finite_and_within(p.rotor_speed_rad_s, -0.1, l.max_rotor_speed_rad_s) &&
+               std::isfinite(p.rotor_acceleration_rad_s2) &&
+               finite_and_within(p.generator_speed_rad_s, -10, l.max_rotor_speed_rad_s * 200) &&
+               finite_and_within(p.electrical_power_w, -l.max_power_w, l.max_power_w);
+  for (double b : p.pitch_rad) valid = valid && finite_and_within(b, -1.6, 1.6);
+  observe(AlarmKind::value_invalid, flag(!valid), t, out);
+  if (!valid) return out;  // nothing else can be judged on this sample
+
+  const double e1 = p.rotor_speed_rad_s - l.rotor_speed_reference_rad_s;
+  bool violated = false;
+  if (c.present && c.has_constraints) {
+    const Observation o1 = inside_band(e1, c.e1_lower_rad_s, c.e1_upper_rad_s);
+    const Observation o2 = inside_band(p.rotor_acceleration_rad_s2 - c.alpha1_rad_s2, c.e2_lower_rad_s2, c.e2_upper_rad_s2);
+    observe(AlarmKind::e1_constraint, o1, t, out);
+    observe(AlarmKind::e2_constraint, o2, t, out);
+    violated = !(o1.margin > 0) || !(o2.margin > 0);
+  }
+  const Observation speed{l.rotor_speed_limit_rad_s - p.rotor_speed_rad_s, p.rotor_speed_rad_s, l.rotor_speed_limit_rad_s};
+  const double a = p.rotor_acceleration_rad_s2;
+  const Observation acceleration{l.rotor_acceleration_limit_rad_s2 - std::abs(a), a,
+                                 std::copysign(l.rotor_acceleration_limit_rad_s2, a)};
+  observe(AlarmKind::rotor_speed_limit, speed, t, out);
+  observe(AlarmKind::rotor_acceleration_limit, acceleration, t, out);
+  violated = violated || !(speed.margin > 0) || !(acceleration.margin > 0);
+
+  const double band = l.power_band_fraction() * l.rated_power_w;
+  const double dp = p.electrical_power_w - l.rated_power_w;
+  observe(AlarmKind::power_band, {band - std::abs(dp), p.electrical_power_w, l.rated_power_w + std::copysign(band, dp)},
+          t, out);
+
+  bool at_limit = false;
+  for (double r : c.pitch_reference_rad) {
+    at_limit = at_limit || r <= l.min_pitch_rad + l.pitch_limit_tolerance_rad ||
+               r >= l.max_pitch_rad - l.pitch_limit_tolerance_rad;
+  }
+  observe(AlarmKind::pitch_at_limit, flag(c.present && at_limit), t, out);
+  observe(AlarmKind::plant_safe_mode, flag(p.safe_mode), t, out);
+
+  last_pm_ = 100.0 * std::abs(dp) / l.rated_power_w;  // eq. 48
+  pm_.add(last_pm_);
+  pm_window_.add(last_pm_);
+  last_time_s_ = t;
+  if (violated) ++violation_samples_;
+  return out;
+}
+
+AlarmEvents TurbineMonitor::check_links(const LinkSample& links, double now_s) {
+  AlarmEvents out;
+  observe(AlarmKind::measurement_stale, flag(links.measurement_stale), now_s, out);
+  observe(AlarmKind::command_stale, flag(links.command_stale), now_s, out);
+  observe(AlarmKind::plant_lost, flag(!links.plant_alive), now_s, out);
+  observe(AlarmKind::controller_lost, flag(!links.controller_alive), now_s, out);
+  observe(AlarmKind::controller_changed, flag(links.controller_changed), now_s, out);
+  return out;
+}
+
+AlarmEvents TurbineMonitor::acknowledge(AlarmKind kind, std::uint64_t occurrence, double time_s) {
+  AlarmEvents out;
+  const AlarmTransition t = trackers_[static_cast<int>(kind)].acknowledge(occurrence, time_s);
+  if (t.changed()) out.events[out.count++] = {kind, t};
+  return out;
+}
+
+TurbineReport TurbineMonitor::report() const {
+  TurbineReport r;
+  r.time_s = last_time_s_;
+  r.pm_percent = last_pm_;
+  r.whole_run = pm_.summary();
+  r.window = pm_window_.summary();
+  r.violation_samples = violation_samples_;
+  r.time_in_violation_s = static_cast<double>(violation_samples_) * limits_.sample_time_s;
+  for (const AlarmTracker& a : trackers_) r.active_alarms += a.active() ? 1 : 0;
+  return r;
+}
+
+}  // namespace windpitch::monitor

@@ -1,0 +1,184 @@
+// Each check of TurbineMonitor raises its alarm on a scripted breach and lets
+// it return to normal once the signal is back; the PM statistics are those of
+// the samples.
+
+#include "windpitch/monitor/turbine_monitor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+namespace {
+
+using namespace windpitch::monitor;
+
+constexpr double kRef = 162.0 / 95.0;
+
+std::array<AlarmRule, kAlarmKindCount> immediate_rules() {
+  std::array<AlarmRule, kAlarmKindCount> r{};
+  for (AlarmRule& a : r) a = {Severity::major, 0.0, 0.0};
+  return r;
+}
+
+PlantSample nominal(double t) {
+  PlantSample p;
+  p.time_s = t;
+  p.rotor_speed_rad_s = kRef;
+  p.generator_speed_rad_s = kRef * 95;
+  p.electrical_power_w = 4.8e6;
+  p.pitch_rad = {0.2, 0.2, 0.2};
+  return p;
+}
+
+ControllerSample mnacc() {
+  ControllerSample c;
+  c.present = c.has_constraints = true;
+  c.e1_upper_rad_s = 0.02;
+  c.e1_lower_rad_s = -0.02;
+  c.e2_upper_rad_s2 = 0.05;
+  c.e2_lower_rad_s2 = -0.05;
+  c.pitch_reference_rad = {0.2, 0.2, 0.2};
+  return c;
+}
+
+bool has(const AlarmEvents& e, AlarmKind k, AlarmState to) {
+  for (int i = 0; i < e.count; ++i) {
+    if (e.events[i].kind == k && e.events[i].transition.to == to) return true;
+  }
+  return false;
+}
+
+// Nominal, then `breach` applied to one sample, then nominal again: the alarm
+// of `kind` is raised on the breach and returns on the next sample; no other
+// alarm is raised.
+void expect_raised_and_returned(AlarmKind kind, const std::function<void(PlantSample&, ControllerSample&)>& breach) {
+  SCOPED_TRACE(to_string(kind));
+  std::uint64_t ids = 1;
+  TurbineMonitor m(MonitorLimits{}, immediate_rules(), &ids);
+  PlantSample p = nominal(0);
+  ControllerSample c = mnacc();
+  EXPECT_EQ(m.check_sample(p, c).count, 0);
+  p = nominal(0.01);
+  breach(p, c);
+  const AlarmEvents raised = m.check_sample(p, c);
+  EXPECT_TRUE(has(raised, kind, AlarmState::active_unacked));
+  EXPECT_TRUE(m.alarm(kind).active());
+  const AlarmEvents back = m.check_sample(nominal(0.02), mnacc());
+  EXPECT_TRUE(has(back, kind, AlarmState::returned_unacked));
+  for (int k = 0; k < kAlarmKindCount; ++k) {
+    if (static_cast<AlarmKind>(k) != kind && k != static_cast<int>(AlarmKind::power_band) &&
+        k != static_cast<int>(AlarmKind::rotor_speed_limit) && k != static_cast<int>(AlarmKind::e1_constraint)) {
+      EXPECT_FALSE(m.alarm(static_cast<AlarmKind>(k)).active()) << to_string(static_cast<AlarmKind>(k));
+    }
+  }
+}
+
+TEST(TurbineMonitor, EachSampleCheckRaisesAndReturnsItsAlarm) {
+  expect_raised_and_returned(AlarmKind::e1_constraint, [](PlantSample& p, ControllerSample&) {
+    p.rotor_speed_rad_s = kRef + 0.021;
+  });
+  expect_raised_and_returned(AlarmKind::e1_constraint, [](PlantSample& p, ControllerSample& c) {
+    p.rotor_speed_rad_s = kRef - 0.005;
+    c.e1_lower_rad_s = -0.004;  // a constraint that moves (eq. 40)
+  });
+  expect_raised_and_returned(AlarmKind::e2_constraint, [](PlantSample& p, ControllerSample& c) {
+    p.rotor_acceleration_rad_s2 = 0.03;
+    c.alpha1_rad_s2 = -0.03;  // e2 = omega_r' - alpha_1 = 0.06
+  });
+  expect_raised_and_returned(AlarmKind::rotor_speed_limit, [](PlantSample& p, ControllerSample& c) {
+    p.rotor_speed_rad_s = 1.737;
+    c.e1_upper_rad_s = 0.05;
+  });
+  expect_raised_and_returned(AlarmKind::rotor_acceleration_limit, [](PlantSample& p, ControllerSample& c) {
+    p.rotor_acceleration_rad_s2 = -0.071;
+    c.e2_lower_rad_s2 = -0.1;
+  });
+  expect_raised_and_returned(AlarmKind::power_band, [](PlantSample& p, ControllerSample&) {
+    p.electrical_power_w = 4.8e6 * 0.97;  // the band is +-1.8 %
+  });
+  expect_raised_and_returned(AlarmKind::value_invalid, [](PlantSample& p, ControllerSample&) {
+    p.pitch_rad[1] = std::nan("");
+  });
+  expect_raised_and_returned(AlarmKind::pitch_at_limit, [](PlantSample&, ControllerSample& c) {
+    c.pitch_reference_rad = {-2 * 0.017453292519943295, 0.2, 0.2};
+  });
+  expect_raised_and_returned(AlarmKind::plant_safe_mode, [](PlantSample& p, ControllerSample&) {
+    p.safe_mode = true;
+  });
+}
+
+TEST(TurbineMonitor, EachLinkCheckRaisesAndReturnsItsAlarm) {
+  const std::array<std::pair<AlarmKind, std::function<void(LinkSample&)>>, 5> cases{{
+      {AlarmKind::measurement_stale, [](LinkSample& l) { l.measurement_stale = true; }},
+      {AlarmKind::command_stale, [](LinkSample& l) { l.command_stale = true; }},
+      {AlarmKind::plant_lost, [](LinkSample& l) { l.plant_alive = false; }},
+      {AlarmKind::controller_lost, [](LinkSample& l) { l.controller_alive = false; }},
+      {AlarmKind::controller_changed, [](LinkSample& l) { l.controller_changed = true; }},
+  }};
+  for (const auto& [kind, breach] : cases) {
+    SCOPED_TRACE(to_string(kind));
+    std::uint64_t ids = 1;
+    TurbineMonitor m(MonitorLimits{}, immediate_rules(), &ids);
+    EXPECT_EQ(m.check_links({}, 0).count, 0);
+    LinkSample l;
+    breach(l);
+    EXPECT_TRUE(has(m.check_links(l, 0.1), kind, AlarmState::active_unacked));
+    EXPECT_TRUE(has(m.check_links({}, 0.2), kind, AlarmState::returned_unacked));
+  }
+}
+
+TEST(TurbineMonitor, NoConstraintAlarmsForALawWithoutConstraintsAndIdsAreSharedAcrossTurbines) {
+  std::uint64_t ids = 1;
+  TurbineMonitor a(MonitorLimits{}, immediate_rules(), &ids), b(MonitorLimits{}, immediate_rules(), &ids);
+  PlantSample p = nominal(0);
+  p.rotor_speed_rad_s = kRef + 0.025;  // outside MNACC's e1 bound, inside the speed limit
+  ControllerSample pi;
+  pi.present = true;
+  pi.pitch_reference_rad = {0.2, 0.2, 0.2};
+  a.check_sample(p, pi);
+  EXPECT_FALSE(a.alarm(AlarmKind::e1_constraint).active());
+  p.rotor_speed_rad_s = 1.74;
+  a.check_sample(p, pi);
+  b.check_sample(p, pi);
+  EXPECT_NE(a.alarm(AlarmKind::rotor_speed_limit).occurrence(), b.alarm(AlarmKind::rotor_speed_limit).occurrence());
+}
+
+TEST(TurbineMonitor, AcknowledgingTheOccurrenceMovesItOn) {
+  std::uint64_t ids = 1;
+  TurbineMonitor m(MonitorLimits{}, immediate_rules(), &ids);
+  PlantSample p = nominal(0);
+  p.safe_mode = true;
+  m.check_sample(p, mnacc());
+  const std::uint64_t id = m.alarm(AlarmKind::plant_safe_mode).occurrence();
+  EXPECT_EQ(m.acknowledge(AlarmKind::plant_safe_mode, id + 7, 0.1).count, 0);
+  EXPECT_TRUE(has(m.acknowledge(AlarmKind::plant_safe_mode, id, 0.1), AlarmKind::plant_safe_mode,
+                  AlarmState::active_acked));
+  EXPECT_TRUE(has(m.check_sample(nominal(0.2), mnacc()), AlarmKind::plant_safe_mode, AlarmState::normal));
+}
+
+TEST(TurbineMonitor, PmStatisticsAreThoseOfEquation48OverTheSamples) {
+  MonitorLimits limits;
+  limits.window_s = 0.05;  // five samples
+  std::uint64_t ids = 1;
+  TurbineMonitor m(limits, immediate_rules(), &ids);
+  RunningStatistics whole;
+  WindowStatistics window(5);
+  for (int i = 0; i < 200; ++i) {
+    PlantSample p = nominal(i * 0.01);
+    p.electrical_power_w = 4.8e6 * (1 + 0.01 * std::sin(0.1 * i));
+    m.check_sample(p, mnacc());
+    const double pm = 100 * std::abs(p.electrical_power_w - 4.8e6) / 4.8e6;
+    whole.add(pm);
+    window.add(pm);
+  }
+  const TurbineReport r = m.report();
+  EXPECT_EQ(r.whole_run.count, 200u);
+  EXPECT_DOUBLE_EQ(r.whole_run.max, whole.summary().max);
+  EXPECT_DOUBLE_EQ(r.whole_run.mean, whole.summary().mean);
+  EXPECT_DOUBLE_EQ(r.window.std_dev, window.summary().std_dev);
+  EXPECT_EQ(r.window.count, 5u);
+  EXPECT_NEAR(r.pm_percent, 100 * std::abs(0.01 * std::sin(0.1 * 199)), 1e-9);
+}
+
+}  // namespace

@@ -1,0 +1,72 @@
+#include "alarm_log.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+
+#include "../common/sample_json.hpp"
+
+namespace windpitch::services {
+
+AlarmJournal::AlarmJournal(const std::string& path, bus::Writer<msg::Alarm>& writer) : writer_(writer), path_(path) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error("cannot open the alarm journal " + path + ": " + std::strerror(errno));
+  thread_ = std::thread([this] { run(); });
+}
+
+AlarmJournal::~AlarmJournal() {
+  stopping_ = true;
+  thread_.join();
+  ::close(fd_);
+}
+
+bool AlarmJournal::push(const msg::Alarm& alarm) {
+  const std::size_t head = head_.load(std::memory_order_relaxed);
+  const std::size_t next = (head + 1) % kCapacity;
+  if (next == tail_.load(std::memory_order_acquire)) {
+    ++dropped_;
+    return false;
+  }
+  ring_[head] = alarm;
+  head_.store(next, std::memory_order_release);
+  return true;
+}
+
+void AlarmJournal::write_one(const msg::Alarm& alarm) {
+  nlohmann::json line = to_json(alarm);
+  line["journal_wall_time_ns"] =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  const std::string text = line.dump() + "\n";
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      std::fprintf(stderr, "windpitch monitor: writing %s failed: %s\n", path_.c_str(), std::strerror(errno));
+      break;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  ::fdatasync(fd_);  // on disk before anyone is told
+  writer_.write(alarm);
+  ++written_;
+}
+
+void AlarmJournal::run() {
+  for (;;) {
+    const std::size_t tail = tail_.load(std::memory_order_relaxed);
+    if (tail == head_.load(std::memory_order_acquire)) {
+      if (stopping_) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      continue;
+    }
+    write_one(ring_[tail]);
+    tail_.store((tail + 1) % kCapacity, std::memory_order_release);
+  }
+}
+
+}  // namespace windpitch::services

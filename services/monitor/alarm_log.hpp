@@ -1,0 +1,48 @@
+#pragma once
+// The monitor's alarm journal. Every alarm transition is appended as a JSON
+// line to a file, flushed and synced to disk, and only then published on the
+// Alarm topic: whatever an operator has seen is on disk, and survives a
+// kill -9 of the monitor. The work happens on a thread of its own; the
+// monitor's loop only hands transitions over through a fixed ring, which
+// neither blocks nor allocates.
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <thread>
+
+#include "windpitch/bus/participant.hpp"
+
+namespace windpitch::services {
+
+class AlarmJournal {
+ public:
+  // Opens `path` for appending (created if missing); throws std::runtime_error
+  // with the reason if it cannot.
+  AlarmJournal(const std::string& path, bus::Writer<msg::Alarm>& writer);
+  ~AlarmJournal();  // writes and publishes what is queued, then stops
+  AlarmJournal(const AlarmJournal&) = delete;
+  AlarmJournal& operator=(const AlarmJournal&) = delete;
+
+  // Queues one transition. False (and counted) if the ring is full.
+  bool push(const msg::Alarm& alarm);
+  std::uint64_t dropped() const { return dropped_; }
+  std::uint64_t written() const { return written_; }
+
+ private:
+  void run();
+  void write_one(const msg::Alarm& alarm);
+
+  static constexpr std::size_t kCapacity = 1024;
+  std::array<msg::Alarm, kCapacity> ring_{};
+  std::atomic<std::size_t> head_{0}, tail_{0};  // single producer (push), single consumer (run)
+  std::atomic<bool> stopping_{false};
+  std::atomic<std::uint64_t> dropped_{0}, written_{0};
+  bus::Writer<msg::Alarm>& writer_;
+  std::string path_;
+  int fd_ = -1;
+  std::thread thread_;
+};
+
+}  // namespace windpitch::services

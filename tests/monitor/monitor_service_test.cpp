@@ -1,0 +1,111 @@
+// The monitor service with a real plant (no controller: it holds, then
+// feathers): alarms reach a reader of the other vendor; a late-joining
+// `windpitch alarms` lists those still active; `windpitch alarms --ack`
+// acknowledges one; the journal survives a kill -9 of the monitor with every
+// transition that had been published before it.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <utility>
+
+#include "../common/child_process.hpp"
+#include "windpitch/bus/participant.hpp"
+
+namespace {
+
+using namespace windpitch;
+using namespace std::chrono_literals;
+
+class MonitorService : public ::testing::Test {
+ protected:
+  static constexpr int kDomain = 80;
+
+  void SetUp() override {
+    dir_ = std::filesystem::path(::testing::TempDir()) / "monitor_service_test";
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    journal_ = (dir_ / "alarms.jsonl").string();
+    participant_ = bus::Participant::create({bus::Vendor::cyclonedds, kDomain, "monitor_service_test"});
+    alarms_ = std::make_unique<bus::Reader<msg::Alarm>>(participant_->create_reader<msg::Alarm>());
+    monitor_ = std::make_unique<test::ChildProcess>(std::vector<std::string>{
+        WINDPITCH_PATH, "monitor", "--dds", "fastdds", "--domain", std::to_string(kDomain), "--journal", journal_,
+        "--report", (dir_ / "report.json").string()});
+    plant_ = std::make_unique<test::ChildProcess>(std::vector<std::string>{
+        WINDPITCH_PATH, "plant", "--domain", std::to_string(kDomain), "--duration", "60"});
+  }
+
+  // Waits (up to 10 s) for an alarm of `kind` in `state`; every sample seen
+  // is kept in seen_.
+  bool wait_for(msg::AlarmKind kind, msg::AlarmState state) {
+    const auto until = std::chrono::steady_clock::now() + 10s;
+    msg::Alarm a{};
+    while (std::chrono::steady_clock::now() < until) {
+      if (!alarms_->wait(100ms)) continue;
+      while (alarms_->take(a)) {
+        seen_.insert({a.alarm_id, std::string(msg::enum_name(a.state))});
+        if (a.kind == kind && a.state == state) {
+          last_ = a;
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  std::string run_tool(const std::vector<std::string>& args) {
+    std::vector<std::string> argv{WINDPITCH_PATH};
+    argv.insert(argv.end(), args.begin(), args.end());
+    argv.insert(argv.end(), {"--domain", std::to_string(kDomain)});
+    test::ChildProcess tool(argv);
+    EXPECT_EQ(tool.wait(20s), 0) << args[0];
+    return tool.drain_output();
+  }
+
+  std::filesystem::path dir_;
+  std::string journal_;
+  std::unique_ptr<bus::Participant> participant_;
+  std::unique_ptr<bus::Reader<msg::Alarm>> alarms_;
+  std::unique_ptr<test::ChildProcess> monitor_, plant_;
+  std::set<std::pair<std::uint64_t, std::string>> seen_;
+  msg::Alarm last_{};
+};
+
+TEST_F(MonitorService, LateAlarmsListAckAndAJournalThatSurvivesKill9) {
+  ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_PLANT_SAFE_MODE, msg::AlarmState::ALARM_ACTIVE_UNACKED));
+  EXPECT_EQ(last_.turbine_id, 1u);
+  EXPECT_EQ(last_.severity, msg::AlarmSeverity::SEVERITY_CRITICAL);
+  const std::uint64_t id = last_.alarm_id;
+
+  // A late joiner on the other vendor lists it.
+  const std::string listed = run_tool({"alarms", "--once", "--dds", "cyclonedds", "--wait", "1.5"});
+  EXPECT_NE(listed.find("ALARM_PLANT_SAFE_MODE"), std::string::npos) << listed;
+  EXPECT_NE(listed.find("ALARM_ACTIVE_UNACKED"), std::string::npos) << listed;
+
+  // Acknowledged from the command line, the alarm moves on.
+  const std::string acked = run_tool({"alarms", "--ack", std::to_string(id), "--by", "test"});
+  EXPECT_NE(acked.find("ALARM_ACTIVE_ACKED"), std::string::npos) << acked;
+  ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_PLANT_SAFE_MODE, msg::AlarmState::ALARM_ACTIVE_ACKED));
+
+  // kill -9: every transition published before it is in the journal.
+  ASSERT_EQ(::kill(monitor_->pid(), SIGKILL), 0);
+  EXPECT_EQ(monitor_->wait(5s), 128 + SIGKILL);
+  std::set<std::pair<std::uint64_t, std::string>> journaled;
+  std::ifstream in(journal_);
+  std::string line;
+  while (std::getline(in, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);  // every line whole
+    journaled.insert({j.at("alarm_id").get<std::uint64_t>(), j.at("state").get<std::string>()});
+  }
+  ASSERT_FALSE(seen_.empty());
+  for (const auto& s : seen_) {
+    EXPECT_TRUE(journaled.count(s)) << "alarm " << s.first << " " << s.second << " was published but not journaled";
+  }
+}
+
+}  // namespace
