@@ -14,6 +14,7 @@ target_link_libraries(windpitch_services_common PUBLIC windpitch_bus CLI11::CLI1
 
 add_executable(windpitch
   main.cpp
+  console/console_service.cpp
   controller/controller_service.cpp
   echo/echo.cpp
   monitor/alarm_log.cpp
@@ -36,6 +37,11 @@ find_program(WINDPITCH_PLOT_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT WINDPITCH_PLOT_PYTHON)
   set(WINDPITCH_PLOT_PYTHON python3)
 endif()
+# The console's page, served from the source tree (WINDPITCH_CONSOLE_WEB overrides).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+target_link_libraries(windpitch PRIVATE PkgConfig::CPP_HTTPLIB)
+target_compile_definitions(windpitch PRIVATE WINDPITCH_CONSOLE_WEB="${CMAKE_CURRENT_SOURCE_DIR}/console/web")
 target_compile_definitions(windpitch PRIVATE WINDPITCH_PLOT_TOOL="${PROJECT_SOURCE_DIR}/tools/plot/windpitch_plot.py"
                                              WINDPITCH_PLOT_PYTHON="${WINDPITCH_PLOT_PYTHON}")
 install(TARGETS windpitch RUNTIME DESTINATION bin)

@@ -19,6 +19,7 @@ set_tests_properties(idlgen_rejects_what_breaks_interop PROPERTIES LABELS "unit"
 add_subdirectory(plant)
 add_subdirectory(control)
 add_subdirectory(monitor)
+add_subdirectory(console)
 
 add_test(NAME montecarlo_reduced_study
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/montecarlo_test.py $<TARGET_FILE:windpitch>
