@@ -28,7 +28,8 @@ add_executable(windpitch
   sim/run_files.cpp
   sim/sim_command.cpp
   sim/tune_command.cpp
-  topics/topics.cpp)
+  topics/topics.cpp
+  up/up_command.cpp)
 target_link_libraries(windpitch PRIVATE windpitch_services_common windpitch_plant windpitch_control windpitch_monitor
                                         windpitch_warnings)
 # The plotting tool `windpitch sim --plot` runs (WINDPITCH_PLOT_TOOL overrides),

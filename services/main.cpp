@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   windpitch::services::add_inject_command(app, exit_code);
   windpitch::services::add_alarms_command(app, exit_code);
   windpitch::services::add_console_command(app, exit_code);
+  windpitch::services::add_up_command(app, exit_code);
   windpitch::services::add_echo_command(app, exit_code);
   windpitch::services::add_topics_command(app, exit_code);
 

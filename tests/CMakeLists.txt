@@ -35,3 +35,8 @@ add_test(NAME sim_plot_draws_the_papers_figures
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/plot_test.py $<TARGET_FILE:windpitch>
                  ${CMAKE_CURRENT_BINARY_DIR}/plot_test)
 set_tests_properties(sim_plot_draws_the_papers_figures PROPERTIES LABELS "unit")
+
+add_test(NAME up_starts_and_stops_the_system
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/up/up_test.py $<TARGET_FILE:windpitch>
+                 ${CMAKE_CURRENT_BINARY_DIR}/up_test 87 18487)
+set_tests_properties(up_starts_and_stops_the_system PROPERTIES LABELS "multiprocess" TIMEOUT 120)

@@ -16,6 +16,7 @@ void add_monitor_command(CLI::App& app, int& exit_code);
 void add_inject_command(CLI::App& app, int& exit_code);
 void add_alarms_command(CLI::App& app, int& exit_code);
 void add_console_command(CLI::App& app, int& exit_code);
+void add_up_command(CLI::App& app, int& exit_code);
 void add_controller_command(CLI::App& app, int& exit_code);
 
 }  // namespace windpitch::services

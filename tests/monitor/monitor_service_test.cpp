@@ -1,7 +1,8 @@
 // The monitor service with a real plant (no controller: it holds, then
 // feathers): alarms reach a reader of the other vendor; a late-joining
 // `windpitch alarms` lists those still active; `windpitch alarms --ack`
-// acknowledges one; the journal survives a kill -9 of the monitor with every
+// acknowledges one; `windpitch inject` refuses an order without its value
+// and sends one with it; the journal survives a kill -9 of the monitor with every
 // transition that had been published before it.
 
 #include <gtest/gtest.h>
@@ -91,6 +92,14 @@ TEST_F(MonitorService, LateAlarmsListAckAndAJournalThatSurvivesKill9) {
   const std::string acked = run_tool({"alarms", "--ack", std::to_string(id), "--by", "test"});
   EXPECT_NE(acked.find("ALARM_ACTIVE_ACKED"), std::string::npos) << acked;
   ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_PLANT_SAFE_MODE, msg::AlarmState::ALARM_ACTIVE_ACKED));
+
+  // The operator's fault order: refused without its value, sent with it.
+  {
+    test::ChildProcess refused({WINDPITCH_PATH, "inject", "pitch_bias", "--domain", std::to_string(kDomain)});
+    EXPECT_EQ(refused.wait(10s), 2);
+  }
+  const std::string injected = run_tool({"inject", "pitch_bias", "--bias-deg", "5", "--blades", "1"});
+  EXPECT_NE(injected.find("injected pitch_bias on turbine 1"), std::string::npos) << injected;
 
   // kill -9: every transition published before it is in the journal.
   ASSERT_EQ(::kill(monitor_->pid(), SIGKILL), 0);

@@ -1,0 +1,255 @@
+// windpitch up: the whole system on this machine. Starts plant, controller,
+// monitor and console as separate processes (each its own DDS participant,
+// each on the vendor asked for), prefixes every line they print with their
+// name, restarts nothing, and on Ctrl-C or SIGTERM (or after --duration)
+// stops them all and says how each ended.
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "../common/bus_options.hpp"
+#include "../common/shutdown.hpp"
+#include "../common/subcommands.hpp"
+#include "windpitch/config/yaml_reader.hpp"
+#include "windpitch/control/law_config.hpp"
+
+extern char** environ;
+
+namespace windpitch::services {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+const std::vector<std::string> kServices{"plant", "controller", "monitor", "console"};
+
+struct UpOptions {
+  std::string dds = "fastdds";  // one vendor, or service=vendor,... for each
+  int domain = 0;
+  std::string scenario = "scenarios/fault_free.yaml";
+  std::uint32_t turbines = 1;
+  std::string law = "mnacc";
+  int port = 8080;
+  double speed = 1;
+  double duration_s = 0;         // 0: until Ctrl-C
+  std::string run_dir = "out/up";  // the monitor's journal and report
+};
+
+// "fastdds" for all, or "plant=fastdds,controller=cyclonedds,..." (the
+// services not named take fastdds).
+std::map<std::string, std::string> vendors_of(const std::string& spec) {
+  std::map<std::string, std::string> v;
+  for (const std::string& s : kServices) v[s] = "fastdds";
+  if (spec.find('=') == std::string::npos) {
+    if (spec != "fastdds" && spec != "cyclonedds") throw config::ConfigError("--dds: unknown vendor '" + spec + "'");
+    for (auto& [s, vendor] : v) vendor = spec;
+    return v;
+  }
+  std::size_t start = 0;
+  while (start <= spec.size()) {
+    const std::size_t end = std::min(spec.find(',', start), spec.size());
+    const std::string item = spec.substr(start, end - start);
+    const std::size_t eq = item.find('=');
+    const std::string service = item.substr(0, eq), vendor = eq == std::string::npos ? "" : item.substr(eq + 1);
+    if (v.count(service) == 0) throw config::ConfigError("--dds: unknown service '" + service + "' in '" + spec + "'");
+    if (vendor != "fastdds" && vendor != "cyclonedds") {
+      throw config::ConfigError("--dds: unknown vendor '" + vendor + "' for " + service);
+    }
+    v[service] = vendor;
+    start = end + 1;
+  }
+  return v;
+}
+
+struct Child {
+  std::string name;
+  pid_t pid = -1;
+  int out = -1;           // its stdout and stderr, merged
+  std::string partial;    // a line not yet ended
+  bool running = false;
+  int status = 0;
+};
+
+Child spawn_child(const std::string& name, const std::vector<std::string>& args) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe: " + std::string(std::strerror(errno)));
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  Child c;
+  c.name = name;
+  const int rc = posix_spawn(&c.pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[1]);
+  if (rc != 0) {
+    ::close(fds[0]);
+    throw std::runtime_error("cannot start " + name + ": " + std::strerror(rc));
+  }
+  c.out = fds[0];
+  c.running = true;
+  return c;
+}
+
+void print_lines(Child& c, const char* data, std::size_t n) {
+  c.partial.append(data, n);
+  std::size_t nl;
+  while ((nl = c.partial.find('\n')) != std::string::npos) {
+    std::printf("[%s] %s\n", c.name.c_str(), c.partial.substr(0, nl).c_str());
+    c.partial.erase(0, nl + 1);
+  }
+  std::fflush(stdout);
+}
+
+// Reads what the children printed for up to `timeout`; reaps those that ended.
+void pump(std::vector<Child>& children, std::chrono::milliseconds timeout) {
+  std::vector<pollfd> fds;
+  for (const Child& c : children) {
+    if (c.out >= 0) fds.push_back({c.out, POLLIN, 0});
+  }
+  if (!fds.empty() && ::poll(fds.data(), fds.size(), static_cast<int>(timeout.count())) > 0) {
+    for (const pollfd& p : fds) {
+      if ((p.revents & (POLLIN | POLLHUP)) == 0) continue;
+      for (Child& c : children) {
+        if (c.out != p.fd) continue;
+        char buf[4096];
+        const ssize_t n = ::read(c.out, buf, sizeof buf);
+        if (n > 0) {
+          print_lines(c, buf, static_cast<std::size_t>(n));
+        } else {
+          ::close(c.out);
+          c.out = -1;
+        }
+      }
+    }
+  } else if (fds.empty()) {
+    ::usleep(static_cast<useconds_t>(timeout.count() * 1000));
+  }
+  for (Child& c : children) {
+    if (c.running && ::waitpid(c.pid, &c.status, WNOHANG) == c.pid) {
+      c.running = false;
+      if (!c.partial.empty()) print_lines(c, "\n", 1);
+    }
+  }
+}
+
+std::string how_it_ended(const Child& c, bool stopped_by_us) {
+  if (c.running) return "still running";
+  if (WIFEXITED(c.status)) return "exited with status " + std::to_string(WEXITSTATUS(c.status));
+  const int sig = WTERMSIG(c.status);
+  std::string s = std::string("ended by signal ") + std::to_string(sig) + " (" + strsignal(sig) + ")";
+  if (stopped_by_us && sig == SIGTERM) s += ", as asked";
+  return s;
+}
+
+int run(const UpOptions& o) {
+  const std::map<std::string, std::string> vendor = vendors_of(o.dds);
+  char self[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) throw std::runtime_error("cannot find this executable (/proc/self/exe)");
+  const std::string exe(self, static_cast<std::size_t>(n));
+  const std::string domain = std::to_string(o.domain);
+  std::filesystem::create_directories(o.run_dir);
+
+  auto common = [&](const std::string& service, std::vector<std::string> args) {
+    args.insert(args.begin(), {exe, service});
+    args.insert(args.end(), {"--dds", vendor.at(service), "--domain", domain});
+    return args;
+  };
+  const std::map<std::string, std::vector<std::string>> commands{
+      {"monitor", common("monitor", {"--journal", o.run_dir + "/monitor-alarms.jsonl", "--report",
+                                     o.run_dir + "/monitor-report.json"})},
+      {"console", common("console", {"--port", std::to_string(o.port)})},
+      {"controller", common("controller", {"--law", o.law})},
+      {"plant", common("plant", {"--scenario", o.scenario, "--turbines", std::to_string(o.turbines), "--speed",
+                                 std::to_string(o.speed)})},
+  };
+  std::vector<Child> children;
+  children.reserve(kServices.size());
+  // The plant last, so that its first samples are answered and watched.
+  for (const char* name : {"monitor", "console", "controller", "plant"}) {
+    std::printf("[up] starting %s on %s\n", name, vendor.at(name).c_str());
+    children.push_back(spawn_child(name, commands.at(name)));
+    pump(children, std::chrono::milliseconds(300));
+  }
+  std::printf("[up] console: http://127.0.0.1:%d/  (Ctrl-C stops everything)\n", o.port);
+  std::fflush(stdout);
+
+  const auto started = Clock::now();
+  while (!stop_requested() &&
+         (o.duration_s <= 0 || Clock::now() - started < std::chrono::duration<double>(o.duration_s))) {
+    pump(children, std::chrono::milliseconds(100));
+    for (Child& c : children) {
+      if (!c.running && c.pid > 0) {
+        std::printf("[up] %s %s; not restarted\n", c.name.c_str(), how_it_ended(c, false).c_str());
+        c.pid = 0;  // reported
+      }
+    }
+    if (std::none_of(children.begin(), children.end(), [](const Child& c) { return c.running; })) break;
+  }
+
+  std::printf("[up] stopping\n");
+  for (const Child& c : children) {
+    if (c.running) ::kill(c.pid, SIGTERM);
+  }
+  const auto deadline = Clock::now() + std::chrono::seconds(5);
+  while (Clock::now() < deadline &&
+         std::any_of(children.begin(), children.end(), [](const Child& c) { return c.running || c.out >= 0; })) {
+    pump(children, std::chrono::milliseconds(100));
+  }
+  bool clean = true;
+  for (Child& c : children) {
+    if (c.running) {
+      ::kill(c.pid, SIGKILL);
+      ::waitpid(c.pid, &c.status, 0);
+      c.running = false;
+      std::printf("[up] %s did not stop within 5 s: killed\n", c.name.c_str());
+      clean = false;
+      continue;
+    }
+    const bool ok = (WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0) ||
+                    (WIFSIGNALED(c.status) && WTERMSIG(c.status) == SIGTERM);
+    clean = clean && ok;
+    std::printf("[up] %s %s\n", c.name.c_str(), how_it_ended(c, true).c_str());
+  }
+  std::fflush(stdout);
+  return clean ? 0 : 1;
+}
+
+}  // namespace
+
+void add_up_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<UpOptions>();
+  CLI::App* cmd = app.add_subcommand("up", "Start plant, controller, monitor and console on this machine");
+  cmd->add_option("--dds", o->dds,
+                  "One vendor for all, or each: plant=fastdds,controller=cyclonedds,monitor=cyclonedds,console=fastdds")
+      ->capture_default_str();
+  cmd->add_option("--domain", o->domain, "DDS domain")->check(CLI::Range(0, 232))->capture_default_str();
+  cmd->add_option("--scenario", o->scenario, "Scenario file")->capture_default_str();
+  cmd->add_option("--turbines", o->turbines, "Turbines simulated")->check(CLI::Range(1, 64))->capture_default_str();
+  cmd->add_option("--law", o->law, "Pitch law")->check(CLI::IsMember(control::law_names()))->capture_default_str();
+  cmd->add_option("--port", o->port, "The console's port on 127.0.0.1")->check(CLI::Range(1, 65535))
+      ->capture_default_str();
+  cmd->add_option("--speed", o->speed, "Simulation speed (1: real time)")->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--duration", o->duration_s, "Wall-clock seconds to run (0: until Ctrl-C)");
+  cmd->add_option("--run-dir", o->run_dir, "Where the monitor's journal and report go")->capture_default_str();
+  cmd->callback([o, &exit_code] { exit_code = run(*o); });
+}
+
+}  // namespace windpitch::services

@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""windpitch up with mixed vendors and two turbines: the console's JSON API
+reports live data from every service and turbine; every child's lines carry
+its name; SIGTERM stops every child cleanly, each reported, and nothing is
+left running. A bad --dds is refused before anything starts.
+
+usage: up_test.py WINDPITCH WORK_DIR DOMAIN PORT
+"""
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+import urllib.request
+
+
+def state(port):
+    with urllib.request.urlopen(f"http://127.0.0.1:{port}/api/state", timeout=1) as r:
+        return json.load(r)
+
+
+def main():
+    windpitch, work, domain, port = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    failures = []
+
+    bad = subprocess.run([windpitch, "up", "--dds", "plant=opendds", "--domain", domain], capture_output=True,
+                         text=True, timeout=20)
+    if bad.returncode == 0 or "opendds" not in bad.stderr:
+        failures.append(f"an unknown vendor was not refused: {bad.returncode} {bad.stderr!r}")
+
+    vendors = {"plant": "cyclonedds", "controller": "fastdds", "monitor": "cyclonedds", "console": "fastdds"}
+    up = subprocess.Popen([windpitch, "up", "--dds", ",".join(f"{k}={v}" for k, v in vendors.items()),
+                           "--turbines", "2", "--domain", domain, "--port", port, "--run-dir", work],
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    live, pids = False, []
+    deadline = time.time() + 30
+    while time.time() < deadline and not live:
+        time.sleep(0.5)
+        try:
+            s = state(port)
+        except OSError:
+            continue
+        services = {x["service_name"]: x for x in s["services"] if x["alive"]}
+        turbines = [t for t in s["turbines"] if {"truth", "controller", "report"} <= t.keys()]
+        live = set(vendors) <= services.keys() and len(turbines) == 2 and all(
+            services[n]["vendor"] == "VENDOR_" + v.upper() for n, v in vendors.items())
+        pids = [x["process_id"] for x in services.values()]
+    if not live:
+        failures.append("the console never reported every service alive on its vendor with both turbines")
+    else:
+        t1 = state(port)["turbines"][0]["truth"]["sim_time_s"]
+        time.sleep(1)
+        if state(port)["turbines"][0]["truth"]["sim_time_s"] <= t1:
+            failures.append("the turbines' data is not live")
+
+    up.send_signal(signal.SIGTERM)
+    try:
+        out, _ = up.communicate(timeout=20)
+    except subprocess.TimeoutExpired:
+        up.kill()
+        out, _ = up.communicate()
+        failures.append("windpitch up did not stop within 20 s")
+    if up.returncode != 0:
+        failures.append(f"windpitch up ended with {up.returncode}")
+    for name in vendors:
+        if f"[{name}] windpitch {name}" not in out:
+            failures.append(f"no line of {name} prefixed with its name")
+        if not any(l.startswith(f"[up] {name} ") and ("status 0" in l or "as asked" in l) for l in out.splitlines()):
+            failures.append(f"how {name} ended is not reported as clean")
+    if "console: http://127.0.0.1:" + port not in out:
+        failures.append("the console's address is not printed")
+    time.sleep(0.5)
+    for pid in pids:
+        try:
+            os.kill(pid, 0)
+            failures.append(f"process {pid} is still running")
+        except ProcessLookupError:
+            pass
+    if not os.path.exists(os.path.join(work, "monitor-report.json")):
+        failures.append("the monitor's run report was not written")
+
+    for f in failures:
+        print("FAIL:", f)
+    if failures:
+        print(out)
+    print(f"{len(failures)} failures")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
