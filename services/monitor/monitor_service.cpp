@@ -158,6 +158,12 @@ class MonitorService {
       ++cycle;
       tick.wait_for_next_cycle();
     }
+    // What has arrived is judged before the report: a lockstep run's last
+    // samples are not lost to the 200 ms wait for their ControllerState.
+    take_inputs();
+    for (Turbine& t : turbines_) {
+      while (t.pending_count > 0) process_one(t);
+    }
     write_run_report();
     alarms_.wait_for_acknowledgments(std::chrono::seconds(2));
     return 0;
