@@ -40,3 +40,19 @@ add_test(NAME up_starts_and_stops_the_system
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/up/up_test.py $<TARGET_FILE:windpitch>
                  ${CMAKE_CURRENT_BINARY_DIR}/up_test 87 18487)
 set_tests_properties(up_starts_and_stops_the_system PROPERTIES LABELS "multiprocess" TIMEOUT 120)
+
+# The closed loop in real time for 60 s (run alone, so that other tests do not
+# take its CPU).
+foreach(scenario fault_free severe_fault)
+  if(scenario STREQUAL "fault_free")
+    set(file scenarios/fault_free.yaml)
+    set(domain 88)
+  else()
+    set(file ${CMAKE_CURRENT_SOURCE_DIR}/integration/severe_fault.yaml)
+    set(domain 89)
+  endif()
+  add_test(NAME realtime_${scenario}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/integration/realtime_test.py
+                   $<TARGET_FILE:windpitch> ${CMAKE_CURRENT_BINARY_DIR}/realtime_${scenario} ${file} ${domain} 184${domain})
+  set_tests_properties(realtime_${scenario} PROPERTIES LABELS "multiprocess" TIMEOUT 180 RUN_SERIAL TRUE)
+endforeach()

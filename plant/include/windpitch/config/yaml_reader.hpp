@@ -35,7 +35,8 @@ inline Range between(double min, double max) { return {min, max, false}; }
 class YamlMap {
  public:
   // A top-level `inherits: OTHER.yaml` (relative to the file) takes every key
-  // from OTHER that this file does not set; maps merge key by key.
+  // from OTHER that this file does not set; maps merge key by key. Relative
+  // paths in either resolve against this file (the one that inherits).
   static YamlMap load_file(const std::string& path);
   YamlMap(YAML::Node node, std::string file, std::string path);
 
