@@ -56,3 +56,10 @@ foreach(scenario fault_free severe_fault)
                    $<TARGET_FILE:windpitch> ${CMAKE_CURRENT_BINARY_DIR}/realtime_${scenario} ${file} ${domain} 184${domain})
   set_tests_properties(realtime_${scenario} PROPERTIES LABELS "multiprocess" TIMEOUT 180 RUN_SERIAL TRUE)
 endforeach()
+
+# Plant, controller and monitor on three hosts: network namespaces joined by a
+# bridge in a namespace of its own (needs root, as scripts/test runs in CI).
+add_test(NAME netns_three_hosts
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/integration/netns_test.py $<TARGET_FILE:windpitch>
+                 ${CMAKE_CURRENT_BINARY_DIR}/netns_test ${PROJECT_SOURCE_DIR}/config)
+set_tests_properties(netns_three_hosts PROPERTIES LABELS "multiprocess" TIMEOUT 150 RUN_SERIAL TRUE)

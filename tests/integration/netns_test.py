@@ -1,0 +1,124 @@
+#!/usr/bin/env python3
+"""Several hosts: plant, controller and monitor each in a network namespace of
+its own, joined by a bridge in a namespace of its own (veth pairs, the
+10.77.0.0/24 network; the machine's own interfaces are not touched). They find
+each other across it with the DDS configuration in config/dds/netns/, on mixed
+vendors, and close the loop in lockstep: the plant runs all its samples, the
+monitor judges every one of them, and neither sees the other's process by any
+other way than that network.
+
+usage: netns_test.py WINDPITCH WORK_DIR CONFIG_DIR
+"""
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+PREFIX = "wpt"  # every namespace this test makes starts with it
+HOSTS = {"plant": ("10.77.0.1", "cyclonedds"), "controller": ("10.77.0.2", "fastdds"),
+         "monitor": ("10.77.0.3", "cyclonedds")}
+SAMPLES = 1500
+
+
+def sh(*args):
+    subprocess.run(list(args), check=True, capture_output=True, text=True)
+
+
+def teardown():
+    names = subprocess.run(["ip", "netns", "list"], capture_output=True, text=True).stdout.split()
+    for name in names:
+        if name.startswith(PREFIX + "-"):
+            subprocess.run(["ip", "netns", "delete", name], capture_output=True)
+
+
+def build_network():
+    switch = f"{PREFIX}-switch"
+    sh("ip", "netns", "add", switch)
+    sh("ip", "-n", switch, "link", "add", "br0", "type", "bridge", "mcast_snooping", "0")
+    sh("ip", "-n", switch, "link", "set", "br0", "up")
+    for name, (address, _) in HOSTS.items():
+        ns = f"{PREFIX}-{name}"
+        sh("ip", "netns", "add", ns)
+        sh("ip", "link", "add", "wp0", "netns", ns, "type", "veth", "peer", "name", f"to-{name}", "netns", switch)
+        sh("ip", "-n", switch, "link", "set", f"to-{name}", "master", "br0", "up")
+        sh("ip", "-n", ns, "addr", "add", address + "/24", "dev", "wp0")
+        sh("ip", "-n", ns, "link", "set", "wp0", "up")
+        sh("ip", "-n", ns, "link", "set", "lo", "up")
+        sh("ip", "-n", ns, "route", "add", "224.0.0.0/4", "dev", "wp0")
+
+
+def main():
+    windpitch, work, config = sys.argv[1], sys.argv[2], sys.argv[3]
+    if os.geteuid() != 0:
+        print("netns test: needs root to make network namespaces (run scripts/test as root)")
+        return 1
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    failures = []
+    teardown()
+    try:
+        build_network()
+        # No host has a way out of the test's network: no default route, no
+        # interface but its loopback and its veth.
+        for name in HOSTS:
+            routes = subprocess.run(["ip", "-n", f"{PREFIX}-{name}", "route"], capture_output=True, text=True).stdout
+            links = subprocess.run(["ip", "-n", f"{PREFIX}-{name}", "-o", "link"], capture_output=True, text=True).stdout
+            if "default" in routes or len(links.strip().splitlines()) != 2:
+                failures.append(f"{name}'s namespace reaches beyond the test network: {routes} {links}")
+        env = dict(os.environ, FASTRTPS_DEFAULT_PROFILES_FILE=os.path.join(config, "dds/netns/fastdds.xml"),
+                   CYCLONEDDS_URI="file://" + os.path.join(config, "dds/netns/cyclonedds.xml"))
+        args = {
+            "monitor": ["monitor", "--journal", os.path.join(work, "alarms.jsonl"), "--report",
+                        os.path.join(work, "report.json")],
+            "controller": ["controller", "--law", "mnacc"],
+            "plant": ["plant", "--lockstep", "--wait-for-controller", "30", "--wait-for-truth-readers", "1",
+                      "--scenario", "scenarios/single_fault.yaml", "--duration", str(SAMPLES / 100)],
+        }
+        procs = {}
+        for name in ("monitor", "controller", "plant"):
+            log = open(os.path.join(work, name + ".log"), "w")
+            procs[name] = subprocess.Popen(["ip", "netns", "exec", f"{PREFIX}-{name}", windpitch, *args[name],
+                                            "--dds", HOSTS[name][1], "--domain", "0"],
+                                           stdout=log, stderr=subprocess.STDOUT, env=env)
+        try:
+            plant_rc = procs["plant"].wait(timeout=90)
+        except subprocess.TimeoutExpired:
+            plant_rc = None
+            failures.append("the plant did not finish within 90 s: the hosts did not find each other")
+        if plant_rc not in (None, 0):
+            failures.append(f"the plant ended with {plant_rc}")
+        for name in ("controller", "monitor"):
+            procs[name].terminate()
+            try:
+                procs[name].wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                procs[name].kill()
+        for p in procs.values():
+            if p.poll() is None:
+                p.kill()
+        plant_log = open(os.path.join(work, "plant.log")).read()
+        if f"{SAMPLES} samples" not in plant_log or "commands applied" not in plant_log:
+            failures.append("the plant's log does not show the lockstep run: " + plant_log[-500:])
+        try:
+            report = json.load(open(os.path.join(work, "report.json")))
+            samples = report["turbines"][0]["samples"]
+            if samples != SAMPLES:
+                failures.append(f"the monitor judged {samples} samples, not {SAMPLES}")
+        except (OSError, KeyError, IndexError, ValueError) as e:
+            failures.append(f"no monitor report with the turbine: {e}")
+    finally:
+        teardown()
+    left = [n for n in subprocess.run(["ip", "netns", "list"], capture_output=True, text=True).stdout.split()
+            if n.startswith(PREFIX + "-")]
+    if left:
+        failures.append(f"namespaces left behind: {left}")
+    for f in failures:
+        print("FAIL:", f)
+    print(f"{len(failures)} failures; logs in {work}")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
