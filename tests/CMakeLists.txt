@@ -63,3 +63,10 @@ add_test(NAME netns_three_hosts
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/integration/netns_test.py $<TARGET_FILE:windpitch>
                  ${CMAKE_CURRENT_BINARY_DIR}/netns_test ${PROJECT_SOURCE_DIR}/config)
 set_tests_properties(netns_three_hosts PROPERTIES LABELS "multiprocess" TIMEOUT 150 RUN_SERIAL TRUE)
+
+# docker-compose on a real engine: builds the image, so it runs alone and long.
+add_test(NAME compose_on_a_real_engine
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docker/compose_test.py ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/compose_test 18490)
+set_tests_properties(compose_on_a_real_engine PROPERTIES LABELS "multiprocess" TIMEOUT 1500 RUN_SERIAL TRUE
+                     SKIP_RETURN_CODE 77)

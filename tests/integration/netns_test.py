@@ -2,7 +2,7 @@
 """Several hosts: plant, controller and monitor each in a network namespace of
 its own, joined by a bridge in a namespace of its own (veth pairs, the
 10.77.0.0/24 network; the machine's own interfaces are not touched). They find
-each other across it with the DDS configuration in config/dds/netns/, on mixed
+each other across it with the DDS configuration in config/dds/network/, on mixed
 vendors, and close the loop in lockstep: the plant runs all its samples, the
 monitor judges every one of them, and neither sees the other's process by any
 other way than that network.
@@ -67,8 +67,8 @@ def main():
             links = subprocess.run(["ip", "-n", f"{PREFIX}-{name}", "-o", "link"], capture_output=True, text=True).stdout
             if "default" in routes or len(links.strip().splitlines()) != 2:
                 failures.append(f"{name}'s namespace reaches beyond the test network: {routes} {links}")
-        env = dict(os.environ, FASTRTPS_DEFAULT_PROFILES_FILE=os.path.join(config, "dds/netns/fastdds.xml"),
-                   CYCLONEDDS_URI="file://" + os.path.join(config, "dds/netns/cyclonedds.xml"))
+        env = dict(os.environ, FASTRTPS_DEFAULT_PROFILES_FILE=os.path.join(config, "dds/network/fastdds.xml"),
+                   CYCLONEDDS_URI="file://" + os.path.join(config, "dds/network/cyclonedds.xml"))
         args = {
             "monitor": ["monitor", "--journal", os.path.join(work, "alarms.jsonl"), "--report",
                         os.path.join(work, "report.json")],

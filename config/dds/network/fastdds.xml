@@ -1,10 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- windpitch on a network the project makes itself (tests/integration/
-     netns_test.py: one network namespace per host, joined by a bridge in a
-     namespace of its own). Only UDPv4: the shared-memory transport is off, as
-     it would carry traffic between namespaces of one machine past the
-     network under test. Discovery by multicast on that network, which is
-     the namespaces' only one besides their own loopback. -->
+<!-- windpitch on a network the project makes itself: the network namespaces
+     of tests/integration/netns_test.py, or the compose network of
+     docker/docker-compose.yml. Only UDPv4: shared memory is off, as it
+     would carry traffic between namespaces of one machine past the network
+     under test, and between containers it needs shared IPC. Discovery by
+     multicast on that network, the only one besides loopback there. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>

@@ -1,0 +1,148 @@
+#!/usr/bin/env python3
+"""docker-compose on a real engine: build the image, bring up plant,
+controller, monitor and console on one compose network with mixed vendors,
+wait until the console's JSON API reports live data from every service, check
+that no constraint alarm is raised in steady state, inject a fault from a
+container and see its alarm, stop the controller's container and see the
+plant's safe mode and the monitor's alarm, take it all down, and leave
+nothing running.
+
+Starts dockerd itself where none runs (as root, with Debian's docker.io) and
+makes the base image with docker/make-base-image where no registry can be
+reached. Skipped, with the reason printed, only where no engine can be had.
+
+usage: compose_test.py REPO WORK_DIR PORT
+"""
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+import urllib.request
+
+DOCKER = "/usr/bin/docker" if os.path.exists("/usr/bin/docker") else "docker"
+PROJECT = "windpitch-test"
+SKIP = 77  # ctest's SKIP_RETURN_CODE
+
+
+def run(*args, check=True, timeout=600, env=None):
+    r = subprocess.run(list(args), capture_output=True, text=True, timeout=timeout, env=env)
+    if check and r.returncode != 0:
+        raise RuntimeError(f"{' '.join(args)} failed ({r.returncode}): {r.stderr[-2000:]}")
+    return r
+
+
+def engine_up():
+    return subprocess.run([DOCKER, "info"], capture_output=True).returncode == 0
+
+
+def ensure_engine(work):
+    if engine_up():
+        return True
+    if shutil.which("dockerd") is None or os.geteuid() != 0:
+        return False
+    log = open(os.path.join(work, "dockerd.log"), "w")
+    subprocess.Popen(["dockerd"], stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    for _ in range(60):
+        if engine_up():
+            return True
+        time.sleep(1)
+    return False
+
+
+def api(port, path="/api/state"):
+    with urllib.request.urlopen(f"http://127.0.0.1:{port}{path}", timeout=2) as r:
+        return json.load(r)
+
+
+def wait_for(what, predicate, timeout_s):
+    deadline = time.time() + timeout_s
+    while time.time() < deadline:
+        try:
+            if predicate():
+                return True
+        except OSError:
+            pass
+        time.sleep(1)
+    return False
+
+
+def active_alarms(port, kind):
+    return [a for a in api(port)["alarms"] if a["kind"] == kind and a["state"].startswith("ALARM_ACTIVE")]
+
+
+def main():
+    repo, work, port = sys.argv[1], sys.argv[2], sys.argv[3]
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    if not ensure_engine(work):
+        print("SKIPPED: no Docker engine can be had here (no dockerd, or not root)")
+        return SKIP
+    failures = []
+    compose_file = os.path.join(repo, "docker", "docker-compose.yml")
+    env = dict(os.environ, WINDPITCH_CONSOLE_PORT=port)
+    compose = ["docker-compose", "-p", PROJECT, "-f", compose_file] if shutil.which("docker-compose") else \
+              [DOCKER, "compose", "-p", PROJECT, "-f", compose_file]
+
+    def c(*args, check=True, timeout=900):
+        return run(*compose, *args, check=check, timeout=timeout, env=env)
+
+    try:
+        run(os.path.join(repo, "docker", "make-base-image"), timeout=900)
+        c("down", "--remove-orphans", check=False)
+        c("build")
+        c("up", "-d")
+
+        def every_service_live():
+            s = api(port)
+            alive = {x["service_name"]: x for x in s["services"] if x["alive"]}
+            vendors = {n: alive[n]["vendor"] for n in ("plant", "controller", "monitor", "console") if n in alive}
+            live = any("truth" in t and "controller" in t and "report" in t for t in s["turbines"])
+            return live and vendors == {"plant": "VENDOR_CYCLONEDDS", "controller": "VENDOR_FASTDDS",
+                                        "monitor": "VENDOR_CYCLONEDDS", "console": "VENDOR_FASTDDS"}
+        if not wait_for("every service", every_service_live, 90):
+            failures.append("the console never reported every service live on its vendor: " +
+                            json.dumps(api(port).get("services", []))[:1500])
+        else:
+            t0 = api(port)["turbines"][0]["truth"]["sim_time_s"]
+            time.sleep(10)  # steady state
+            s = api(port)
+            if s["turbines"][0]["truth"]["sim_time_s"] <= t0:
+                failures.append("the turbine's data is not live")
+            constraint = [a for a in s["alarms"] if a["kind"] in ("ALARM_E1_CONSTRAINT", "ALARM_E2_CONSTRAINT")]
+            if constraint:
+                failures.append(f"constraint alarms in steady state: {constraint}")
+
+            # A fault injected from a container.
+            c("exec", "-T", "monitor", "windpitch", "inject", "pitch_effectiveness", "--effectiveness", "0.05",
+              "--duration", "15", "--dds", "cyclonedds", timeout=60)
+            if not wait_for("an alarm", lambda: active_alarms(port, "ALARM_ROTOR_SPEED_LIMIT") or
+                            active_alarms(port, "ALARM_PITCH_AT_LIMIT"), 30):
+                failures.append("the injected fault raised no alarm on the console")
+
+            # The controller's container goes: safe mode and the monitor's alarm.
+            c("stop", "controller", timeout=60)
+            if not wait_for("safe mode", lambda: active_alarms(port, "ALARM_PLANT_SAFE_MODE") and
+                            active_alarms(port, "ALARM_CONTROLLER_LOST"), 30):
+                failures.append("no safe-mode and controller-lost alarms after the controller's container stopped")
+            if api(port)["turbines"][0]["truth"]["mode"] != "PLANT_SAFE_FEATHERING":
+                failures.append("the plant is not feathering without its controller")
+    except (RuntimeError, subprocess.TimeoutExpired) as e:
+        failures.append(str(e))
+    finally:
+        logs = c("logs", "--no-color", check=False, timeout=60)
+        open(os.path.join(work, "compose.log"), "w").write(logs.stdout + logs.stderr)
+        c("down", "--remove-orphans", check=False, timeout=120)
+        left = run(DOCKER, "ps", "-q", "--filter", f"label=com.docker.compose.project={PROJECT}", check=False).stdout
+        if left.strip():
+            failures.append(f"containers left running: {left.split()}")
+    for f in failures:
+        print("FAIL:", f)
+    print(f"{len(failures)} failures; compose logs in {work}/compose.log")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
