@@ -54,11 +54,13 @@ const std::array<Entry, 9>& table() {
            "The control loop's output, answering one Measurement: as Measurement. Shared ownership today; "
            "exclusive ownership with a strength per controller gives hot standby.")},
       {"windpitch/PlantTruth",
-       qos(R::reliable, D::volatile_, H::keep_last, 1000, kStreamDeadline, kLiveliness,
+       qos(R::reliable, D::transient_local, H::keep_last, 1000, kStreamDeadline, kLiveliness,
            "Every sample counts for the monitor's statistics: reliable with 10 s of history at 100 Hz, so a "
-           "reader that falls behind for a moment loses nothing and the plant never blocks.")},
+           "reader that falls behind for a moment loses nothing and the plant never blocks. Transient-local "
+           "with that history: discovery is not symmetric, and a reader the plant has matched may match the "
+           "plant a moment later; it still gets every sample from the first (and a late console the last 10 s).")},
       {"windpitch/ControllerState",
-       qos(R::reliable, D::volatile_, H::keep_last, 1000, kStreamDeadline, kLiveliness,
+       qos(R::reliable, D::transient_local, H::keep_last, 1000, kStreamDeadline, kLiveliness,
            "Every step is checked against its constraints: as PlantTruth.")},
       {"windpitch/FaultCommand",
        qos(R::reliable, D::volatile_, H::keep_last, 32, std::chrono::nanoseconds(0), std::chrono::nanoseconds(0),

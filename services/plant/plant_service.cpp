@@ -101,6 +101,13 @@ class PlantService {
         // for a moment after both ends match locally, so wait for it as long
         // as for the controller itself.
         await_answers(k == 0 ? options_.wait_for_peers_s : options_.command_timeout_s);
+        // Paced to its truth readers too: a monitor that falls a history
+        // (1000 samples) behind would lose samples, and lockstep is for runs
+        // that must be exact. Every 250 samples, wait until they have them.
+        if (options_.truth_readers > 0 && k % 250 == 249) {
+          truths_.wait_for_acknowledgments(std::chrono::duration_cast<std::chrono::nanoseconds>(
+              std::chrono::duration<double>(options_.command_timeout_s)));
+        }
       } else {
         schedule.wait_for_next_cycle();
         take_commands();
@@ -270,7 +277,8 @@ void add_plant_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--wait-for-controller", o->wait_for_peers_s, "Lockstep: how long to wait for a controller [s]")
       ->capture_default_str();
   cmd->add_option("--wait-for-truth-readers", o->truth_readers,
-                  "Lockstep: also wait for this many PlantTruth readers (monitors) before the first sample")
+                  "Lockstep: also wait for this many PlantTruth readers (monitors) before the first sample, "
+                  "and pace the run to them")
       ->capture_default_str();
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
   o->bus.add_to(*cmd);

@@ -39,17 +39,19 @@ def engine_up():
 
 
 def ensure_engine(work):
+    """The engine's process if this test started it, True if one ran, None if none can be had."""
     if engine_up():
         return True
     if shutil.which("dockerd") is None or os.geteuid() != 0:
-        return False
+        return None
     log = open(os.path.join(work, "dockerd.log"), "w")
-    subprocess.Popen(["dockerd"], stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    daemon = subprocess.Popen(["dockerd"], stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     for _ in range(60):
         if engine_up():
-            return True
+            return daemon
         time.sleep(1)
-    return False
+    daemon.terminate()
+    return None
 
 
 def api(port, path="/api/state"):
@@ -77,8 +79,9 @@ def main():
     repo, work, port = sys.argv[1], sys.argv[2], sys.argv[3]
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
-    if not ensure_engine(work):
-        print("SKIPPED: no Docker engine can be had here (no dockerd, or not root)")
+    engine = ensure_engine(work)
+    if engine is None:
+        print("SKIPPED: no Docker engine can be had here (no dockerd that starts, or not root)")
         return SKIP
     failures = []
     compose_file = os.path.join(repo, "docker", "docker-compose.yml")
@@ -138,6 +141,9 @@ def main():
         left = run(DOCKER, "ps", "-q", "--filter", f"label=com.docker.compose.project={PROJECT}", check=False).stdout
         if left.strip():
             failures.append(f"containers left running: {left.split()}")
+        if engine is not True:  # the engine this test started goes too
+            engine.terminate()
+            engine.wait(timeout=30)
     for f in failures:
         print("FAIL:", f)
     print(f"{len(failures)} failures; compose logs in {work}/compose.log")
