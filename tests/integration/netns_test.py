@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""Several hosts: plant, controller and monitor each in a network namespace of
-its own, joined by a bridge in a namespace of its own (veth pairs, the
+"""Several hosts: plant, controller, monitor and console each in a network
+namespace of its own, joined by a bridge in a namespace of its own (veth pairs, the
 10.77.0.0/24 network; the machine's own interfaces are not touched). They find
 each other across it with the DDS configuration in config/dds/network/, on mixed
 vendors, and close the loop in lockstep: the plant runs all its samples, the
 monitor judges every one of them, and neither sees the other's process by any
-other way than that network.
+other way than that network; the console, on its host, hears them all.
 
 usage: netns_test.py WINDPITCH WORK_DIR CONFIG_DIR
 """
@@ -18,7 +18,8 @@ import sys
 
 PREFIX = "wpt"  # every namespace this test makes starts with it
 HOSTS = {"plant": ("10.77.0.1", "cyclonedds"), "controller": ("10.77.0.2", "fastdds"),
-         "monitor": ("10.77.0.3", "cyclonedds")}
+         "monitor": ("10.77.0.3", "cyclonedds"), "console": ("10.77.0.4", "fastdds")}
+CONSOLE_PORT = 18491
 SAMPLES = 1500
 
 
@@ -73,11 +74,12 @@ def main():
             "monitor": ["monitor", "--journal", os.path.join(work, "alarms.jsonl"), "--report",
                         os.path.join(work, "report.json")],
             "controller": ["controller", "--law", "mnacc"],
+            "console": ["console", "--port", str(CONSOLE_PORT)],
             "plant": ["plant", "--lockstep", "--wait-for-controller", "30", "--wait-for-truth-readers", "1",
                       "--scenario", "scenarios/single_fault.yaml", "--duration", str(SAMPLES / 100)],
         }
         procs = {}
-        for name in ("monitor", "controller", "plant"):
+        for name in ("console", "monitor", "controller", "plant"):
             log = open(os.path.join(work, name + ".log"), "w")
             procs[name] = subprocess.Popen(["ip", "netns", "exec", f"{PREFIX}-{name}", windpitch, *args[name],
                                             "--dds", HOSTS[name][1], "--domain", "0"],
@@ -89,7 +91,21 @@ def main():
             failures.append("the plant did not finish within 90 s: the hosts did not find each other")
         if plant_rc not in (None, 0):
             failures.append(f"the plant ended with {plant_rc}")
-        for name in ("controller", "monitor"):
+        # The console, on its own host, has heard every service and the turbine.
+        query = ("import json, urllib.request; print(json.dumps(json.load(urllib.request.urlopen("
+                 f"'http://127.0.0.1:{CONSOLE_PORT}/api/state', timeout=5))))")
+        got = subprocess.run(["ip", "netns", "exec", f"{PREFIX}-console", sys.executable, "-c", query],
+                             capture_output=True, text=True)
+        try:
+            state = json.loads(got.stdout)
+            heard = {x["service_name"] for x in state["services"]}
+            if not {"plant", "controller", "monitor", "console"} <= heard:
+                failures.append(f"the console heard only {sorted(heard)}")
+            if not state["turbines"] or "report" not in state["turbines"][0] or "truth" not in state["turbines"][0]:
+                failures.append("the console has no truth or monitor report of the turbine")
+        except (ValueError, KeyError) as e:
+            failures.append(f"the console's API did not answer in its namespace: {e} {got.stderr[-300:]}")
+        for name in ("controller", "monitor", "console"):
             procs[name].terminate()
             try:
                 procs[name].wait(timeout=15)
