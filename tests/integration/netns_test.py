@@ -24,7 +24,9 @@ SAMPLES = 1500
 
 
 def sh(*args):
-    subprocess.run(list(args), check=True, capture_output=True, text=True)
+    r = subprocess.run(list(args), capture_output=True, text=True)
+    if r.returncode != 0:
+        raise RuntimeError(f"{' '.join(args)}: {r.stderr.strip()}")
 
 
 def teardown():
@@ -60,7 +62,12 @@ def main():
     failures = []
     teardown()
     try:
-        build_network()
+        try:
+            build_network()
+        except RuntimeError as e:
+            failures.append(f"cannot make the test network: {e}")
+            teardown()
+            return finish(failures, work)
         # No host has a way out of the test's network: no default route, no
         # interface but its loopback and its veth.
         for name in HOSTS:
@@ -126,6 +133,10 @@ def main():
             failures.append(f"no monitor report with the turbine: {e}")
     finally:
         teardown()
+    return finish(failures, work)
+
+
+def finish(failures, work):
     left = [n for n in subprocess.run(["ip", "netns", "list"], capture_output=True, text=True).stdout.split()
             if n.startswith(PREFIX + "-")]
     if left:
