@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "../common/bus_options.hpp"
+#include "../common/operator_name.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
 
@@ -74,9 +75,7 @@ int acknowledge(const AlarmsOptions& o, bus::Participant& p, bus::Reader<msg::Al
   ack.turbine_id = target->turbine_id;
   ack.kind = target->kind;
   ack.alarm_id = target->alarm_id;
-  std::string by = o.by;
-  if (by.empty()) by = std::getenv("USER") != nullptr ? std::getenv("USER") : "operator";
-  ack.acknowledged_by.assign(by);
+  ack.acknowledged_by.assign(operator_name(o.by));
   ack.wall_time_ns =
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
           .count();

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../common/bus_options.hpp"
+#include "../common/operator_name.hpp"
 #include "../common/subcommands.hpp"
 #include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/units.hpp"
@@ -84,9 +85,7 @@ msg::FaultCommand command_of(const InjectOptions& o) {
         break;
     }
   }
-  std::string by = o.by;
-  if (by.empty()) by = std::getenv("USER") != nullptr ? std::getenv("USER") : "operator";
-  c.issued_by.assign(by);
+  c.issued_by.assign(operator_name(o.by));
   return c;
 }
 

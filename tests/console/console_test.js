@@ -34,6 +34,11 @@ function check(ok, message) {
 
 const sleep = ms => new Promise(r => setTimeout(r, ms));
 
+// A wait that names itself when it times out.
+async function step(name, promise) {
+  try { return await promise; } catch (e) { throw new Error(`${name}: ${e.message.split("\n")[0]}`); }
+}
+
 async function main() {
   fs.rmSync(work, {recursive: true, force: true});
   fs.mkdirSync(work, {recursive: true});
@@ -57,8 +62,8 @@ async function main() {
 
   // Live, changing values.
   const speed = page.locator("#turbine-1 .rotor-speed");
-  await page.waitForFunction(() => /\d/.test(document.querySelector("#turbine-1 .rotor-speed")?.textContent || ""),
-                             null, {timeout: 10000});
+  await step("waiting for the turbine's values", page.waitForFunction(
+      () => /\d/.test(document.querySelector("#turbine-1 .rotor-speed")?.textContent || ""), null, {timeout: 10000}));
   const first = await speed.textContent();
   const seen = new Set([first]);
   for (let i = 0; i < 10; i++) { await sleep(200); seen.add(await speed.textContent()); }
@@ -78,11 +83,11 @@ async function main() {
   await page.selectOption("#fault-kind", "FAULT_PITCH_EFFECTIVENESS");
   await page.fill("#fault-value", "0.05");
   await page.click("#inject");
-  await page.waitForFunction(() => /injected/.test(document.querySelector("#fault-result").textContent), null,
-                             {timeout: 5000});
-  await page.waitForFunction(old => [...document.querySelectorAll("#alarms tr.ALARM_ACTIVE_UNACKED")]
-                                        .some(tr => !old.includes(tr.dataset.kind)),
-                             [...before], {timeout: 15000});
+  await step("waiting for the order to be sent", page.waitForFunction(
+      () => /injected/.test(document.querySelector("#fault-result").textContent), null, {timeout: 5000}));
+  await step("waiting for the fault's alarm", page.waitForFunction(
+      old => [...document.querySelectorAll("#alarms tr.ALARM_ACTIVE_UNACKED")].some(tr => !old.includes(tr.dataset.kind)),
+      [...before], {timeout: 15000}));
   const raised = (await activeKinds()).find(k => !before.has(k));
   check(raised !== undefined, `the injected fault raised an alarm on the page (${raised})`);
   await page.screenshot({path: path.join(work, "console.png"), fullPage: true});
@@ -90,10 +95,12 @@ async function main() {
   // Acknowledge it from the page.
   const row = page.locator(`#alarms tr[data-kind="${raised}"]`);
   await row.locator("button.ack").click();
-  await page.waitForFunction(kind => {
+  // Acknowledged: active_acked, or gone from the list if it had already
+  // returned (acknowledged and returned is cleared).
+  await step("waiting for the acknowledgement", page.waitForFunction(kind => {
     const state = document.querySelector(`#alarms tr[data-kind="${kind}"] .state`);
-    return state && /acked|cleared/.test(state.textContent) && !/unacked/.test(state.textContent);
-  }, raised, {timeout: 10000});
+    return !state || (/acked/.test(state.textContent) && !/unacked/.test(state.textContent));
+  }, raised, {timeout: 10000}));
   check(true, `acknowledged from the page: ${await row.locator(".state").textContent().catch(() => "cleared")}`);
 
   // Every participant, its role and vendor.
@@ -107,8 +114,8 @@ async function main() {
 
   // The controller goes: the page goes on, and shows it gone.
   controller.kill("SIGTERM");
-  await page.waitForFunction(() => /gone/.test(document.querySelector("#services tbody").textContent), null,
-                             {timeout: 10000});
+  await step("waiting for the controller to show gone", page.waitForFunction(
+      () => /gone/.test(document.querySelector("#services tbody").textContent), null, {timeout: 10000}));
   const speedBefore = await speed.textContent();
   await sleep(1000);
   check((await page.locator("#link").textContent()) === "live", "the page stays live without a controller");
