@@ -20,7 +20,7 @@ Summary RunningStatistics::summary() const {
   return {n_, max_, min_, mean_, std::sqrt(m2_ / static_cast<double>(n_))};
 }
 
-WindowStatistics::WindowStatistics(std::size_t capacity) : ring_(capacity) {
+WindowStatistics::WindowStatistics(std::size_t capacity) : ring_(capacity), sorted_(capacity) {
   if (capacity == 0) throw std::invalid_argument("a sliding window needs at least one sample");
 }
 
@@ -42,6 +42,15 @@ Summary WindowStatistics::summary() const {
   double m2 = 0;
   for (std::size_t i = 0; i < count_; ++i) m2 += (ring_[i] - mean) * (ring_[i] - mean);
   return {count_, max, min, mean, std::sqrt(m2 / static_cast<double>(count_))};
+}
+
+double WindowStatistics::percentile(double p) {
+  if (count_ == 0) return 0;
+  const auto n = static_cast<std::ptrdiff_t>(count_);
+  std::copy(ring_.begin(), ring_.begin() + n, sorted_.begin());
+  const auto k = static_cast<std::ptrdiff_t>(std::clamp(p, 0.0, 1.0) * static_cast<double>(count_ - 1));
+  std::nth_element(sorted_.begin(), sorted_.begin() + k, sorted_.begin() + n);
+  return sorted_[static_cast<std::size_t>(k)];
 }
 
 }  // namespace windpitch::monitor

@@ -47,6 +47,15 @@ TEST(Statistics, WholeRunAndSlidingWindowMatchADirectComputation) {
   expect_equal(window.summary(), direct(std::vector<double>(all.end() - 100, all.end())));
 }
 
+TEST(Statistics, PercentilesOfTheWindowAreThoseOfItsSortedSamples) {
+  WindowStatistics w(5);
+  EXPECT_EQ(w.percentile(0.5), 0.0);
+  for (double x : {9.0, 1.0, 7.0, 3.0, 5.0, 2.0}) w.add(x);  // the window: 1 7 3 5 2
+  EXPECT_EQ(w.percentile(0.5), 3.0);
+  EXPECT_EQ(w.percentile(0.0), 1.0);
+  EXPECT_EQ(w.percentile(1.0), 7.0);
+}
+
 TEST(Statistics, EmptyIsZeroAndAWindowNeedsASample) {
   EXPECT_EQ(RunningStatistics().summary().count, 0u);
   EXPECT_THROW(WindowStatistics(0), std::invalid_argument);

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "windpitch/units.hpp"
+
 namespace windpitch::plant {
 namespace {
 
@@ -27,7 +29,7 @@ FaultSchedule::FaultSchedule(std::vector<Fault> faults) {
   for (const Fault& f : faults) add(f);
 }
 
-void FaultSchedule::add(const Fault& f) {
+void check_fault(const Fault& f) {
   const std::string what = std::string(to_string(f.kind)) + " fault: ";
   if (!std::isfinite(f.start_s) || std::isnan(f.end_s) || f.end_s < f.start_s) {
     throw std::invalid_argument(what + "needs a finite start and an end not before it");
@@ -48,8 +50,13 @@ void FaultSchedule::add(const Fault& f) {
       if (!(f.value > 0 && f.value <= 1)) throw std::invalid_argument(what + "the factor must be in (0, 1]");
       break;
     case FaultKind::pitch_bias:
+      if (std::abs(f.value) > kPi / 2) throw std::invalid_argument(what + "the bias must be within +-90 deg");
       break;
   }
+}
+
+void FaultSchedule::add(const Fault& f) {
+  check_fault(f);
   const auto position = std::upper_bound(faults_.begin(), faults_.end(), f.start_s,
                                          [](double t, const Fault& g) { return t < g.start_s; });
   faults_.insert(position, f);

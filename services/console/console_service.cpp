@@ -12,11 +12,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <thread>
 
@@ -25,6 +24,7 @@
 #include "../common/service_status.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
+#include "../plant/plant_messages.hpp"
 
 namespace windpitch::services {
 namespace {
@@ -98,13 +98,6 @@ class ConsoleState {
   std::mutex mutex_;
 };
 
-std::string read_file(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 class ConsoleService {
  public:
   explicit ConsoleService(const ConsoleOptions& o)
@@ -118,7 +111,7 @@ class ConsoleService {
         faults_(participant_->create_writer<msg::FaultCommand>()),
         acks_(participant_->create_writer<msg::AlarmAck>()),
         status_(*participant_, o.name, msg::ServiceRole::ROLE_CONSOLE, msg::ControlLaw::LAW_NONE, 0) {
-    if (read_file(web_dir() + "/index.html").empty()) {
+    if (!std::filesystem::exists(web_dir() + "/index.html")) {
       throw std::runtime_error("the console's page is not in " + web_dir() + " (set WINDPITCH_CONSOLE_WEB)");
     }
     routes();
@@ -239,17 +232,16 @@ class ConsoleService {
       c.alpha_f2 = body.value("alpha_f2", 0.0);
       c.aero_torque_scale = body.value("aero_torque_scale", 1.0);
       c.drivetrain_efficiency = body.value("drivetrain_efficiency", 0.97);
-      const bool in_range = c.blade_mask <= 7 && std::abs(c.pitch_bias_rad) <= 1.6 && c.pitch_effectiveness > 0 &&
-                            c.pitch_effectiveness <= 1 && c.alpha_f1 >= 0 && c.alpha_f1 <= 1 && c.alpha_f2 >= 0 &&
-                            c.alpha_f2 <= 1 && c.aero_torque_scale > 0 && c.aero_torque_scale <= 1 &&
-                            c.drivetrain_efficiency > 0 && c.drivetrain_efficiency <= 1 && c.duration_s >= 0;
-      if (!in_range) return reply_error(res, 400, "a fault value is out of its range");
+      if (!(c.duration_s >= 0)) return reply_error(res, 400, "duration_s must not be negative");
+      if (!c.clear) plant::check_fault(to_fault(c));  // the plant's own rule, checked before sending
       c.issued_by.assign(body.value("by", std::string("console")));
       if (faults_.status().matched_readers == 0) return reply_error(res, 503, "no plant is listening");
       if (!faults_.write(c)) return reply_error(res, 503, "the order could not be sent");
       res.set_content(json{{"sent", true}, {"command_id", c.command_id}}.dump(), "application/json");
     } catch (const json::exception& e) {
       reply_error(res, 400, std::string("expected {turbine_id, kind, ...}: ") + e.what());
+    } catch (const std::invalid_argument& e) {
+      reply_error(res, 400, e.what());
     }
   }
 

@@ -81,28 +81,6 @@ const char* message_format(AlarmKind k) {
   return "";
 }
 
-// A small ring of the latest command latencies, for the median and the 99th
-// percentile; sorted into a buffer of its own, so nothing allocates.
-class LatencyWindow {
- public:
-  void add(double s) {
-    ring_[next_] = s;
-    next_ = (next_ + 1) % ring_.size();
-    count_ = std::min(count_ + 1, ring_.size());
-  }
-  double percentile(double p) {
-    if (count_ == 0) return 0;
-    std::copy(ring_.begin(), ring_.begin() + static_cast<std::ptrdiff_t>(count_), sorted_.begin());
-    const auto k = static_cast<std::ptrdiff_t>(p * static_cast<double>(count_ - 1));
-    std::nth_element(sorted_.begin(), sorted_.begin() + k, sorted_.begin() + static_cast<std::ptrdiff_t>(count_));
-    return sorted_[static_cast<std::size_t>(k)];
-  }
-
- private:
-  std::array<double, 1000> ring_{}, sorted_{};
-  std::size_t next_ = 0, count_ = 0;
-};
-
 struct Turbine {
   Turbine(std::uint32_t id, const monitor::MonitorConfig& c, std::uint64_t* occurrences)
       : turbine_id(id), monitor(c.limits, c.rules, occurrences) {}
@@ -121,7 +99,7 @@ struct Turbine {
   double last_sim_time_s = 0;
   std::array<std::int64_t, monitor::kAlarmKindCount> raised_wall_ns{};
   std::array<std::uint64_t, monitor::kAlarmKindCount> raised_count{};
-  LatencyWindow latency;
+  monitor::WindowStatistics latency{1000};             // the latest command latencies [s]
   std::uint64_t late_commands = 0;
 };
 

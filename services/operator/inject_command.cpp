@@ -14,6 +14,7 @@
 #include "../common/bus_options.hpp"
 #include "../common/operator_name.hpp"
 #include "../common/subcommands.hpp"
+#include "../plant/plant_messages.hpp"
 #include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/units.hpp"
 
@@ -43,13 +44,10 @@ const std::map<std::string, msg::FaultKind>& kinds() {
   return k;
 }
 
-// The value a kind needs, checked against its range; a clear needs none.
-double required(double value, const char* option, double low, double high) {
+// The value a kind needs (a clear needs none); its range is the plant's
+// (plant::check_fault), checked in command_of.
+double required(double value, const char* option) {
   if (std::isnan(value)) throw config::ConfigError(std::string("this fault needs ") + option);
-  if (value < low || value > high) {
-    throw config::ConfigError(std::string(option) + " must be in [" + std::to_string(low) + ", " +
-                              std::to_string(high) + "]");
-  }
   return value;
 }
 
@@ -68,24 +66,31 @@ msg::FaultCommand command_of(const InjectOptions& o) {
   if (!o.clear) {
     switch (c.kind) {
       case msg::FaultKind::FAULT_PITCH_BIAS:
-        c.pitch_bias_rad = deg_to_rad(required(o.bias_deg, "--bias-deg", -90, 90));
+        c.pitch_bias_rad = deg_to_rad(required(o.bias_deg, "--bias-deg"));
         break;
       case msg::FaultKind::FAULT_PITCH_EFFECTIVENESS:
-        c.pitch_effectiveness = required(o.effectiveness, "--effectiveness", 0, 1);
+        c.pitch_effectiveness = required(o.effectiveness, "--effectiveness");
         break;
       case msg::FaultKind::FAULT_PITCH_DYNAMICS:
-        c.alpha_f1 = required(o.alpha_f1, "--alpha-f1", 0, 1);
-        c.alpha_f2 = required(o.alpha_f2, "--alpha-f2", 0, 1);
+        c.alpha_f1 = required(o.alpha_f1, "--alpha-f1");
+        c.alpha_f2 = required(o.alpha_f2, "--alpha-f2");
         break;
       case msg::FaultKind::FAULT_BLADE_AERO_PROFILE:
-        c.aero_torque_scale = required(o.aero_torque_scale, "--aero-torque-scale", 0, 1);
+        c.aero_torque_scale = required(o.aero_torque_scale, "--aero-torque-scale");
         break;
       case msg::FaultKind::FAULT_DRIVETRAIN_EFFICIENCY:
-        c.drivetrain_efficiency = required(o.efficiency, "--efficiency", 0, 1);
+        c.drivetrain_efficiency = required(o.efficiency, "--efficiency");
         break;
     }
   }
   c.issued_by.assign(operator_name(o.by));
+  if (!o.clear) {
+    try {
+      plant::check_fault(to_fault(c));  // the plant's own rule, checked before sending
+    } catch (const std::invalid_argument& e) {
+      throw config::ConfigError(e.what());
+    }
+  }
   return c;
 }
 

@@ -32,10 +32,13 @@ class WindowStatistics {
   explicit WindowStatistics(std::size_t capacity);
   void add(double x);
   Summary summary() const;
+  // The p-quantile (0 to 1) of the window; 0 when empty. Sorts into a buffer
+  // of its own, allocated with the ring.
+  double percentile(double p);
   std::size_t capacity() const { return ring_.size(); }
 
  private:
-  std::vector<double> ring_;
+  std::vector<double> ring_, sorted_;
   std::size_t next_ = 0, count_ = 0;
 };
 

@@ -40,12 +40,17 @@ struct FaultState {
   std::uint32_t active_mask = 0;  // bit (1 << kind)
 };
 
+// Throws std::invalid_argument saying which fault is wrong and why: the one
+// statement of a fault's valid sizes, for the schedule and for the tools that
+// check an order before they send it.
+void check_fault(const Fault& fault);
+
 class FaultSchedule {
  public:
   FaultSchedule() = default;
   explicit FaultSchedule(std::vector<Fault> faults);
 
-  // Throws std::invalid_argument saying which fault is wrong and why.
+  // Throws as check_fault.
   void add(const Fault& fault);
   // Ends every fault of this kind on these blades that is active at `time_s`.
   void clear(FaultKind kind, std::uint32_t blade_mask, double time_s);
