@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "../common/bus_options.hpp"
+#include "../common/per_turbine.hpp"
 #include "../common/service_status.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
@@ -86,13 +87,10 @@ class ControllerService {
 
  private:
   Instance* instance_for(std::uint32_t turbine_id) {
-    for (Instance& i : instances_) {
-      if (i.turbine_id == turbine_id) return &i;
-    }
-    if (instances_.size() >= options_.max_turbines) return nullptr;
-    instances_.push_back({turbine_id, control::make_law(options_.law, law_file_, turbine_), 0, {}, false});
-    std::fprintf(stderr, "windpitch controller: serving turbine %u\n", turbine_id);
-    return &instances_.back();
+    return entry_of_turbine(instances_, options_.max_turbines, turbine_id, [&] {
+      std::fprintf(stderr, "windpitch controller: serving turbine %u\n", turbine_id);
+      return Instance{turbine_id, control::make_law(options_.law, law_file_, turbine_), 0, {}, false};
+    });
   }
 
   void answer(const msg::Measurement& m) {

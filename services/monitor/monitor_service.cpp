@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "../common/bus_options.hpp"
+#include "../common/per_turbine.hpp"
 #include "../common/periodic.hpp"
 #include "../common/service_status.hpp"
 #include "../common/shutdown.hpp"
@@ -149,13 +150,10 @@ class MonitorService {
 
  private:
   Turbine* turbine(std::uint32_t id) {
-    for (Turbine& t : turbines_) {
-      if (t.turbine_id == id) return &t;
-    }
-    if (turbines_.size() >= options_.max_turbines) return nullptr;
-    turbines_.emplace_back(id, config_, &occurrences_);
-    std::fprintf(stderr, "windpitch monitor: watching turbine %u\n", id);
-    return &turbines_.back();
+    return entry_of_turbine(turbines_, options_.max_turbines, id, [&] {
+      std::fprintf(stderr, "windpitch monitor: watching turbine %u\n", id);
+      return Turbine(id, config_, &occurrences_);
+    });
   }
 
   void take_inputs() {

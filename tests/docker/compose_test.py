@@ -22,6 +22,9 @@ import sys
 import time
 import urllib.request
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
+from script_test import fresh_directory, verdict  # noqa: E402
+
 DOCKER = "/usr/bin/docker" if os.path.exists("/usr/bin/docker") else "docker"
 PROJECT = "windpitch-test"
 SKIP = 77  # ctest's SKIP_RETURN_CODE
@@ -77,8 +80,7 @@ def active_alarms(port, kind):
 
 def main():
     repo, work, port = sys.argv[1], sys.argv[2], sys.argv[3]
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    fresh_directory(work)
     engine = ensure_engine(work)
     if engine is None:
         print("SKIPPED: no Docker engine can be had here (no dockerd that starts, or not root)")
@@ -144,10 +146,7 @@ def main():
         if engine is not True:  # the engine this test started goes too
             engine.terminate()
             engine.wait(timeout=30)
-    for f in failures:
-        print("FAIL:", f)
-    print(f"{len(failures)} failures; compose logs in {work}/compose.log")
-    return 1 if failures else 0
+    return verdict(failures, f"compose logs in {work}/compose.log")
 
 
 if __name__ == "__main__":

@@ -12,9 +12,11 @@ usage: netns_test.py WINDPITCH WORK_DIR CONFIG_DIR
 
 import json
 import os
-import shutil
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
+from script_test import fresh_directory, verdict  # noqa: E402
 
 PREFIX = "wpt"  # every namespace this test makes starts with it
 HOSTS = {"plant": ("10.77.0.1", "cyclonedds"), "controller": ("10.77.0.2", "fastdds"),
@@ -57,8 +59,7 @@ def main():
     if os.geteuid() != 0:
         print("netns test: needs root to make network namespaces (run scripts/test as root)")
         return 1
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    fresh_directory(work)
     failures = []
     teardown()
     try:
@@ -141,10 +142,7 @@ def finish(failures, work):
             if n.startswith(PREFIX + "-")]
     if left:
         failures.append(f"namespaces left behind: {left}")
-    for f in failures:
-        print("FAIL:", f)
-    print(f"{len(failures)} failures; logs in {work}")
-    return 1 if failures else 0
+    return verdict(failures, f"logs in {work}")
 
 
 if __name__ == "__main__":

@@ -13,9 +13,11 @@ usage: realtime_test.py WINDPITCH WORK_DIR SCENARIO DOMAIN PORT
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
+from script_test import fresh_directory, verdict  # noqa: E402
 
 DURATION_S = 62
 
@@ -27,8 +29,7 @@ def journal(path):
 
 def main():
     windpitch, work, scenario, domain, port = sys.argv[1:6]
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    fresh_directory(work)
     failures = []
     up = subprocess.run([windpitch, "up", "--scenario", scenario, "--duration", str(DURATION_S), "--domain", domain,
                          "--port", port, "--run-dir", work,
@@ -69,10 +70,7 @@ def main():
             if not back:
                 failures.append(f"{kind} did not return after the fault")
 
-    for f in failures:
-        print("FAIL:", f)
-    print(f"{len(failures)} failures; logs in {work}")
-    return 1 if failures else 0
+    return verdict(failures, f"logs in {work}")
 
 
 if __name__ == "__main__":

@@ -11,9 +11,11 @@ import csv
 import json
 import math
 import os
-import shutil
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
+from script_test import fresh_directory, verdict  # noqa: E402
 
 PM_FROM_S = 5.0
 SETS, CASES, RUNS = (1, 2), ("C1", "C2"), 2
@@ -46,8 +48,7 @@ def pm_statistics(series_file):
 def main():
     windpitch, work = sys.argv[1], sys.argv[2]
     out = os.path.join(work, "study")
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    fresh_directory(work)
 
     # Mistakes stop the study before it writes anything.
     for bad in (["--cases", "C3"], ["--runs", "0"], ["--sets", "4"],
@@ -122,10 +123,7 @@ def main():
     b, _, _ = expected(1, "C1", "maximum")
     check(f"{b:.3f} (1.038)" in md, "table.md: our Set 1 C1 best maximum beside the paper's")
 
-    for f in failures:
-        print("FAIL:", f)
-    print(f"{len(failures)} failures")
-    return 1 if failures else 0
+    return verdict(failures)
 
 
 if __name__ == "__main__":

@@ -6,9 +6,11 @@ usage: plot_test.py WINDPITCH WORK_DIR
 """
 
 import os
-import shutil
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
+from script_test import fresh_directory, verdict  # noqa: E402
 
 FIGURES = ["fig3_wind", "fig4_e1", "fig5_e2", "fig6_rotor_speed", "fig7_generator_speed", "fig8_power",
            "fig9_reference_pitch", "fig10_pitch_difference"]
@@ -21,8 +23,7 @@ def sim(windpitch, *args):
 
 def main():
     windpitch, work = sys.argv[1], sys.argv[2]
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    fresh_directory(work)
     failures = []
     other = os.path.join(work, "simultaneous")
     run = os.path.join(work, "single")
@@ -45,10 +46,7 @@ def main():
     if r.returncode == 0 or "--out" not in r.stderr:
         failures.append(f"--plot without --out was accepted: {r.returncode} {r.stderr!r}")
 
-    for f in failures:
-        print("FAIL:", f)
-    print(f"{len(failures)} failures")
-    return 1 if failures else 0
+    return verdict(failures)
 
 
 if __name__ == "__main__":

@@ -7,15 +7,16 @@ usage: tune_test.py WINDPITCH WORK_DIR
 
 import os
 import re
-import shutil
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
+from script_test import fresh_directory, verdict  # noqa: E402
 
 
 def main():
     windpitch, work = sys.argv[1], sys.argv[2]
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    fresh_directory(work)
     failures = []
     tuned = os.path.join(work, "tuned.yaml")
     r = subprocess.run([windpitch, "tune", "--chi", "0.7", "--out", tuned], capture_output=True, text=True)
@@ -41,10 +42,7 @@ def main():
     if r.returncode == 0 or "choose a smaller --chi" not in r.stderr or os.path.exists(refused):
         failures.append(f"an infeasible OP was not refused cleanly: {r.returncode} {r.stderr!r}")
 
-    for f in failures:
-        print("FAIL:", f)
-    print(f"{len(failures)} failures")
-    return 1 if failures else 0
+    return verdict(failures)
 
 
 if __name__ == "__main__":

@@ -9,12 +9,14 @@ usage: up_test.py WINDPITCH WORK_DIR DOMAIN PORT
 
 import json
 import os
-import shutil
 import signal
 import subprocess
 import sys
 import time
 import urllib.request
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
+from script_test import fresh_directory, verdict  # noqa: E402
 
 
 def state(port):
@@ -24,8 +26,7 @@ def state(port):
 
 def main():
     windpitch, work, domain, port = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    fresh_directory(work)
     failures = []
 
     bad = subprocess.run([windpitch, "up", "--dds", "plant=opendds", "--domain", domain], capture_output=True,
@@ -84,12 +85,9 @@ def main():
     if not os.path.exists(os.path.join(work, "monitor-report.json")):
         failures.append("the monitor's run report was not written")
 
-    for f in failures:
-        print("FAIL:", f)
     if failures:
         print(out)
-    print(f"{len(failures)} failures")
-    return 1 if failures else 0
+    return verdict(failures)
 
 
 if __name__ == "__main__":
