@@ -40,6 +40,7 @@ max_reference_deg: 90.0
 torque_pitch_bound_nm_per_rad: 5.0e7   # L of eq. 10: |dT_a/dbeta| <= L in full load
 max_generator_torque_nm: 3.3e4         # T_g,max of eq. 10
 regressed_rotor_speed: true  # e1 from the regression's omega_r (its posterior mean), not the raw sample
+rotor_observer_pole_rad_s: 0.0  # > 0: omega_r and its acceleration from a drive-train observer instead (mnacc_set3.yaml)
 rotor_speed_gp:            # the Gaussian-process regression of omega_r,s
   window: 60              # 0.6 s: noise gain 0.0084 rad/s^2 for sigma 0.002, lag about 0.07 s
   length_scale_s: 0.4

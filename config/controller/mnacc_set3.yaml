@@ -1,12 +1,13 @@
 # MNACC for Table 4's noise Set 3 (rotor speed sigma 0.008 rad/s, pitch 2
-# deg): the best estimators found, which do not regulate every run
-# (docs/results.md). `windpitch sim` and `windpitch montecarlo` take it for
-# --noise-set 3.
+# deg). Here no regression of the measured rotor speed is both quiet enough
+# for e2's bound and fast enough for the loop (docs/results.md), so omega_r
+# and its acceleration come from an observer of the drive train, driven by
+# the actuator model's noise-free pitch and the measured generator torque.
+# `windpitch sim` and `windpitch montecarlo` take this file for --noise-set 3.
 inherits: mnacc.yaml
-actuator_observer_pole_rad_s: 30.0
-rotor_speed_gp:
-  window: 100               # 1 s
-  length_scale_s: 0.6
-  noise_std: 0.008          # Table 4, Set 3
+kappa2: 16.0                        # the observer's estimate lags less than the regression: more gain on e2
+actuator_observer_pole_rad_s: 15.0  # slower: the pitch sensors are ten times noisier than Set 1's
+rotor_observer_pole_rad_s: 5.0      # double pole; 7 and faster lose the loop (docs/results.md)
+nominal_torque_pitch_slope_nm_per_deg: -5.9e5  # dT_a/dbeta at 17.84 m/s, 11.2 deg (plant_test)
 pitch_gp:
-  noise_std: 0.035          # 2 deg
+  noise_std: 0.035                  # 2 deg (not used while the observer runs)

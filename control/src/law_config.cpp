@@ -74,6 +74,15 @@ MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& t
   p.rotor_speed_gp = read_gp(top.map("rotor_speed_gp"));
   p.regressed_rotor_speed = top.boolean_or("regressed_rotor_speed", false);
   p.pitch_gp = read_gp(top.map("pitch_gp"));
+  p.rotor_observer_pole_rad_s = top.number_or("rotor_observer_pole_rad_s", 0.0, at_least(0));
+  p.nominal_torque_pitch_slope_nm_per_rad =
+      top.number_or("nominal_torque_pitch_slope_nm_per_deg", 0.0, between(-1e8, 0)) / kRadPerDeg;
+  if (p.rotor_observer_pole_rad_s > 0 && p.output != MnaccOutput::model_incremental) {
+    top.fail("rotor_observer_pole_rad_s", "needs output: model_incremental (the observer uses its actuator model)");
+  }
+  if (p.rotor_observer_pole_rad_s > 0 && p.nominal_torque_pitch_slope_nm_per_rad == 0) {
+    top.fail("nominal_torque_pitch_slope_nm_per_deg", "the rotor-speed observer needs dT_a/dbeta (negative)");
+  }
   const plant::DriveTrainParameters& d = turbine.turbine.drivetrain;
   p.plant = mnacc_plant_constants(d.rotor_inertia_kg_m2, d.generator_inertia_kg_m2, d.torsion_damping_nm_s_per_rad,
                                   d.rotor_friction_nm_s_per_rad, d.generator_friction_nm_s_per_rad, d.gear_ratio,

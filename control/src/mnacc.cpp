@@ -18,6 +18,7 @@ MnaccPlantConstants mnacc_plant_constants(double jr, double jg, double bdt, doub
   c.c3 = a1 * a3;
   c.c4 = a2 * b3;
   c.a3 = a3;
+  c.drivetrain_inertia_kg_m2 = jr + n * n * jg;
   c.gear_ratio = n;
   c.drivetrain_efficiency = eta;
   return c;
@@ -55,10 +56,10 @@ T Mnacc::alpha1(T e1, T t) const {
 template double Mnacc::alpha1<double>(double, double) const;
 template Dual Mnacc::alpha1<Dual>(Dual, Dual) const;
 
-double Mnacc::core_function(const ControllerInput& in, double pitch_acceleration) const {
+double Mnacc::core_function(const ControllerInput& in, double pitch, double pitch_acceleration) const {
   const MnaccPlantConstants& c = p_.plant;
   const double wn = c.actuator_natural_frequency_rad_s, z = c.actuator_damping_ratio;
-  const double f1 = c.a3 * wn * collective_pitch(in.pitch_rad) / (2 * z) + c.a3 * pitch_acceleration / (2 * wn * z);
+  const double f1 = c.a3 * wn * pitch / (2 * z) + c.a3 * pitch_acceleration / (2 * wn * z);
   return std::abs(c.c1 * in.rotor_speed_rad_s) + std::abs(c.c2 * in.generator_speed_rad_s) +
          std::abs(c.c3 * c.gear_ratio * c.max_generator_torque_nm / c.drivetrain_efficiency) +
          std::abs(c.c4 * in.generator_torque_nm) + c.torque_pitch_bound_nm_per_rad * std::abs(f1) + 1.0;
@@ -76,6 +77,8 @@ void Mnacc::reset(const ControllerInput& first) {
   observed_pitch_ = model_pitch_;
   observed_rate_ = 0;
   input_offset_ = 0;
+  observed_rotor_speed_ = first.rotor_speed_rad_s;
+  unknown_torque_ = shaft_torque(first) - p_.nominal_torque_pitch_slope_nm_per_rad * model_pitch_;  // at rest
   warm_up_left_ = p_.warm_up_samples;
   if (warm_up_left_ <= 0) start_constraints(first.time_s, first.rotor_speed_rad_s - p_.rotor_speed_reference_rad_s, 0.0);
 }
@@ -133,6 +136,44 @@ void Mnacc::advance_actuator_model(double reference, double measured_pitch, bool
                              p_.actuator_offset_limit_rad);
 }
 
+// The generator's torque on the rotor's side of the gearbox [N m].
+double Mnacc::shaft_torque(const ControllerInput& in) const {
+  return p_.plant.gear_ratio / p_.plant.drivetrain_efficiency * in.generator_torque_nm;
+}
+
+// The rotor-speed observer (rotor_observer_pole_rad_s): predict with the
+// model, correct by the measured speed's innovation; its error obeys
+// s^2 + l1 s + l2 / J = (s + p)^2.
+void Mnacc::advance_rotor_observer(const ControllerInput& in, double dt) {
+  const double pole = p_.rotor_observer_pole_rad_s, inertia = p_.plant.drivetrain_inertia_kg_m2;
+  observed_rotor_speed_ += dt * observed_rotor_acceleration(in);
+  const double innovation = in.rotor_speed_rad_s - observed_rotor_speed_;
+  observed_rotor_speed_ += dt * 2 * pole * innovation;
+  unknown_torque_ += dt * pole * pole * inertia * innovation;
+}
+
+double Mnacc::observed_rotor_acceleration(const ControllerInput& in) const {
+  return (unknown_torque_ + p_.nominal_torque_pitch_slope_nm_per_rad * model_pitch_ - shaft_torque(in)) /
+         p_.plant.drivetrain_inertia_kg_m2;
+}
+
+// omega_r and its acceleration, and the pitch and its acceleration for f_1:
+// regressions of the measured signals, or, with the rotor-speed observer,
+// the observer's and the actuator model's, which carry no sensor noise.
+Mnacc::Estimates Mnacc::estimate(const ControllerInput& in, double measured_pitch, double dt) {
+  if (p_.rotor_observer_pole_rad_s > 0) {
+    advance_rotor_observer(in, dt);
+    const MnaccPlantConstants& c = p_.plant;
+    const double wn = c.actuator_natural_frequency_rad_s, z = c.actuator_damping_ratio;
+    const double model_acceleration = wn * wn * (reference_ + input_offset_ - model_pitch_) - 2 * z * wn * model_rate_;
+    return {observed_rotor_speed_, observed_rotor_acceleration(in), model_pitch_, model_acceleration};
+  }
+  const double acceleration = rotor_acceleration_.update(in.rotor_speed_rad_s);
+  const double regressed_speed = rotor_speed_.update(in.rotor_speed_rad_s);
+  return {p_.regressed_rotor_speed ? regressed_speed : in.rotor_speed_rad_s, acceleration, measured_pitch,
+          pitch_acceleration_.update(measured_pitch)};
+}
+
 // The reference for the law's output u = N(zeta_1) alpha_2, by the selected
 // reading of eq. 18 (mnacc.hpp).
 double Mnacc::unclamped_reference(double measured_pitch, double u, double dt) const {
@@ -160,10 +201,8 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   const double pitch = collective_pitch(in.pitch_rad);
 
   // 1. Tracking error and the rotor acceleration (eq. 11).
-  const double acceleration = rotor_acceleration_.update(in.rotor_speed_rad_s);
-  const double regressed_speed = rotor_speed_.update(in.rotor_speed_rad_s);
-  const double rotor_speed = p_.regressed_rotor_speed ? regressed_speed : in.rotor_speed_rad_s;
-  const double pitch_acceleration = pitch_acceleration_.update(pitch);
+  const Estimates x = estimate(in, pitch, dt);
+  const double rotor_speed = x.rotor_speed_rad_s, acceleration = x.rotor_acceleration_rad_s2;
   double e1 = rotor_speed - p_.rotor_speed_reference_rad_s;
   if (warm_up_left_ > 0) {
     s.rotor_acceleration_estimate_rad_s2 = acceleration;
@@ -190,7 +229,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   const double sec2_e2 = sec2_of_error(e2, e2_bound_.bound(e2, t));
 
   // 4.-5. The core function (eq. 10) and alpha_2 (eq. 42).
-  const double phi = core_function(in, pitch_acceleration);
+  const double phi = core_function(in, x.pitch_rad, x.pitch_acceleration_rad_s2);
   const double alpha2 = theta_ * e2 * sec2_e2 * phi * phi + p_.kappa2 * e2 - a1.d + e2_bound_.alpha_bar(e2, t);
 
   // 7. The Nussbaum gain and the reference (eqs. 33, 18).

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
+#include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/control/closed_loop.hpp"
 #include "windpitch/control/law_config.hpp"
 #include "windpitch/control/nussbaum.hpp"
@@ -29,9 +31,10 @@ struct Outcome {
 };
 
 Outcome simulate(const std::string& law, const control::MnaccParameters* mnacc, std::uint64_t samples,
-                 const std::string& scenario = "fault_free", const std::string& fault_model = "") {
+                 const std::string& scenario = "fault_free", const std::string& fault_model = "", int noise_set = -1) {
   plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/" + scenario + ".yaml");
   if (!fault_model.empty()) plant::set_actuator_fault_model(s, fault_model);
+  if (noise_set >= 0) s.noise_set = noise_set;
   plant::PlantRuntime p(s, plant::make_wind(s, 0.01), s.noise_seed);
   std::unique_ptr<control::PitchLaw> l =
       mnacc ? std::make_unique<control::Mnacc>(*mnacc, 0.01)
@@ -62,9 +65,9 @@ Outcome simulate(const std::string& law, const control::MnaccParameters* mnacc, 
   return r;
 }
 
-control::MnaccParameters shipped() {
+control::MnaccParameters shipped(const std::string& file = "mnacc.yaml") {
   const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/fault_free.yaml");
-  return control::load_mnacc(WINDPITCH_CONFIG_DIR "/controller/mnacc.yaml", s.turbine);
+  return control::load_mnacc(WINDPITCH_CONFIG_DIR "/controller/" + file, s.turbine);
 }
 
 TEST(MnaccOnTheBenchmark, RegulatesTheFaultFreeRunWithNoiseSet1BetterThanBothBaselines) {
@@ -141,6 +144,48 @@ TEST(MnaccOnTheBenchmark, StartingWithTheWrongSignOfTheGainStillRegulates) {
   ASSERT_TRUE(r.summary.finite);
   EXPECT_GT(r.final_nussbaum_gain, 0.0);  // the Nussbaum gain found the right sign
   EXPECT_LT(r.pm_mean_after_100_s, 0.5);
+}
+
+// Noise Set 3 (rotor speed sigma 0.008 rad/s, pitch 2 deg), Table 2's faults:
+// with the rotor-speed observer of mnacc_set3.yaml the law regulates, the
+// rotor below its limit after the start and the power within 2 % of rated;
+// the same law with the rotor speed regressed instead loses the rotor.
+TEST(MnaccOnTheBenchmark, RegulatesNoiseSet3WithTheRotorSpeedObserver) {
+  control::MnaccParameters p = shipped("mnacc_set3.yaml");
+  ASSERT_GT(p.rotor_observer_pole_rad_s, 0.0);
+  const Outcome observed = simulate("mnacc", &p, 100000, "single_fault", "", 3);
+  ASSERT_TRUE(observed.summary.finite);
+  EXPECT_LT(observed.peak_rotor_speed_after_start, kRotorSpeedLimit);
+  EXPECT_LT(observed.pm_max_after_10_s, 2.0);
+  EXPECT_LT(observed.summary.pm_mean_percent, 0.3);
+  EXPECT_LT(observed.summary.constraint_violation_samples, 200u);  // of 100 000, at the bias's end (300 s)
+
+  p.rotor_observer_pole_rad_s = 0;
+  const Outcome regressed = simulate("mnacc", &p, 100000, "single_fault", "", 3);
+  EXPECT_GT(regressed.peak_rotor_speed_after_start, kRotorSpeedLimit);
+}
+
+// The observer's file errors name the key: it needs the actuator model
+// (model_incremental) and a negative dT_a/dbeta.
+TEST(MnaccLawFile, RefusesARotorObserverWithoutWhatItNeeds) {
+  const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/fault_free.yaml");
+  const std::string path = ::testing::TempDir() + "observer.yaml";
+  const auto refusal = [&](const std::string& extra) -> std::string {
+    std::ofstream(path) << "inherits: " WINDPITCH_CONFIG_DIR "/controller/mnacc.yaml\nrotor_observer_pole_rad_s: 5\n"
+                        << extra;
+    try {
+      control::load_mnacc(path, s.turbine);
+    } catch (const config::ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(refusal("").find("nominal_torque_pitch_slope_nm_per_deg"), std::string::npos);
+  EXPECT_NE(refusal("nominal_torque_pitch_slope_nm_per_deg: 5.0e5\n").find("nominal_torque_pitch_slope"),
+            std::string::npos);
+  EXPECT_NE(refusal("nominal_torque_pitch_slope_nm_per_deg: -5.9e5\noutput: incremental\n").find("model_incremental"),
+            std::string::npos);
+  EXPECT_EQ(refusal("nominal_torque_pitch_slope_nm_per_deg: -5.9e5\n"), "");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // 3 to 6), as a pipeline in the order of the equations:
 //
 //   1. e1 = omega_r,s - omega_r,d; the rotor acceleration by GP regression  (eq. 11)
+//      (or both from the rotor-speed observer, for noisy speed sensors)
 //   2. the constraint on e1 and alpha_1, with alpha_bar_1                  (eqs. 40, 41)
 //   3. e2 = d omega_r/dt - alpha_1, its constraint                          (eqs. 11, 40)
 //   4. alpha_1' (exact, by dual numbers), the core function phi_F            (eq. 10)
@@ -45,6 +46,7 @@ namespace windpitch::control {
 // The plant constants of eq. 3 and eq. 10, from the turbine's parameters.
 struct MnaccPlantConstants {
   double c1 = 0, c2 = 0, c3 = 0, c4 = 0, a3 = 0;
+  double drivetrain_inertia_kg_m2 = 0;       // J_r + N_g^2 J_g: the drive train as one mass, rotor side
   double torque_pitch_bound_nm_per_rad = 0;  // L: |T_a,beta| <= L
   double actuator_natural_frequency_rad_s = 11.11;
   double actuator_damping_ratio = 0.6;
@@ -112,6 +114,14 @@ struct MnaccParameters {
   // amplifies the measurement noise (sec^2), and one noisy sample throws
   // alpha_1 to its limit and the reference across its range.
   bool regressed_rotor_speed = false;
+  // The double pole [rad/s] of an observer of omega_r and an unknown torque d
+  // on the drive train as one mass, J omega_r' = d + K beta_hat - (N_g / eta) T_g,s,
+  // with beta_hat the actuator model's noise-free pitch and K a nominal
+  // dT_a/dbeta: omega_r and its acceleration then come from it, not from the
+  // regression, and the pitch's effect on the acceleration shows at once
+  // instead of after the regression's lag. 0: none.
+  double rotor_observer_pole_rad_s = 0;
+  double nominal_torque_pitch_slope_nm_per_rad = 0;  // K [N m/rad], negative in full load
   GpSettings pitch_gp{20, 0.2, 0.02, 0.0035, 2};
   MnaccPlantConstants plant;
 };
@@ -128,7 +138,7 @@ class Mnacc final : public PitchLaw {
   template <class T>
   T alpha1(T e1, T t) const;
   // phi_F of eq. 10.
-  double core_function(const ControllerInput& in, double pitch_acceleration_rad_s2) const;
+  double core_function(const ControllerInput& in, double pitch_rad, double pitch_acceleration_rad_s2) const;
   const TimeVaryingConstraint& e1_constraint() const { return e1_bound_; }
   const TimeVaryingConstraint& e2_constraint() const { return e2_bound_; }
 
@@ -138,6 +148,13 @@ class Mnacc final : public PitchLaw {
   void start_constraints(double time_s, double e1, double acceleration);
   void advance_actuator_model(double reference, double measured_pitch, bool saturated, double dt);
   double unclamped_reference(double measured_pitch, double u, double dt) const;
+  struct Estimates {
+    double rotor_speed_rad_s, rotor_acceleration_rad_s2, pitch_rad, pitch_acceleration_rad_s2;
+  };
+  Estimates estimate(const ControllerInput& in, double measured_pitch_rad, double dt);
+  void advance_rotor_observer(const ControllerInput& in, double dt);
+  double observed_rotor_acceleration(const ControllerInput& in) const;
+  double shaft_torque(const ControllerInput& in) const;
 
   MnaccParameters p_;
   GpDerivative rotor_speed_, rotor_acceleration_;
@@ -149,6 +166,8 @@ class Mnacc final : public PitchLaw {
   // offset [1/s].
   double observed_pitch_ = 0, observed_rate_ = 0, input_offset_ = 0;
   double observer_gain_[3] = {0, 0, 0};
+  // The rotor-speed observer's states [rad/s, N m].
+  double observed_rotor_speed_ = 0, unknown_torque_ = 0;
   TimeVaryingConstraint e1_bound_, e2_bound_;
   double start_s_ = 0;
   double zeta1_ = 0, theta_ = 0;
