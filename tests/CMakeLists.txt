@@ -21,48 +21,35 @@ add_subdirectory(control)
 add_subdirectory(monitor)
 add_subdirectory(console)
 
-add_test(NAME montecarlo_reduced_study
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/montecarlo_test.py $<TARGET_FILE:windpitch>
-                 ${CMAKE_CURRENT_BINARY_DIR}/montecarlo_test)
-set_tests_properties(montecarlo_reduced_study PROPERTIES LABELS "unit")
+# A script of tests/ run by python3 on the windpitch binary and a work
+# directory of its own (build/tests/NAME), then ARGS:
+#   windpitch_script_test(NAME SCRIPT [ARGS ...] [PROPERTIES ...])
+function(windpitch_script_test name script)
+  cmake_parse_arguments(T "" "" "ARGS;PROPERTIES" ${ARGN})
+  add_test(NAME ${name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:windpitch>
+                   ${CMAKE_CURRENT_BINARY_DIR}/${name} ${T_ARGS})
+  set_tests_properties(${name} PROPERTIES ${T_PROPERTIES})
+endfunction()
 
-add_test(NAME tune_writes_a_file_the_controller_accepts
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/tune_test.py $<TARGET_FILE:windpitch>
-                 ${CMAKE_CURRENT_BINARY_DIR}/tune_test)
-set_tests_properties(tune_writes_a_file_the_controller_accepts PROPERTIES LABELS "unit")
-
-add_test(NAME sim_plot_draws_the_papers_figures
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/plot_test.py $<TARGET_FILE:windpitch>
-                 ${CMAKE_CURRENT_BINARY_DIR}/plot_test)
-set_tests_properties(sim_plot_draws_the_papers_figures PROPERTIES LABELS "unit")
-
-add_test(NAME up_starts_and_stops_the_system
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/up/up_test.py $<TARGET_FILE:windpitch>
-                 ${CMAKE_CURRENT_BINARY_DIR}/up_test 87 18487)
-set_tests_properties(up_starts_and_stops_the_system PROPERTIES LABELS "multiprocess" TIMEOUT 120)
+windpitch_script_test(montecarlo_reduced_study sim/montecarlo_test.py PROPERTIES LABELS "unit")
+windpitch_script_test(tune_writes_a_file_the_controller_accepts sim/tune_test.py PROPERTIES LABELS "unit")
+windpitch_script_test(sim_plot_draws_the_papers_figures sim/plot_test.py PROPERTIES LABELS "unit")
+windpitch_script_test(up_starts_and_stops_the_system up/up_test.py ARGS 87 18487
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 120)
 
 # The closed loop in real time for 60 s (run alone, so that other tests do not
 # take its CPU).
-foreach(scenario fault_free severe_fault)
-  if(scenario STREQUAL "fault_free")
-    set(file scenarios/fault_free.yaml)
-    set(domain 88)
-  else()
-    set(file ${CMAKE_CURRENT_SOURCE_DIR}/integration/severe_fault.yaml)
-    set(domain 89)
-  endif()
-  add_test(NAME realtime_${scenario}
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/integration/realtime_test.py
-                   $<TARGET_FILE:windpitch> ${CMAKE_CURRENT_BINARY_DIR}/realtime_${scenario} ${file} ${domain} 184${domain})
-  set_tests_properties(realtime_${scenario} PROPERTIES LABELS "multiprocess" TIMEOUT 180 RUN_SERIAL TRUE)
-endforeach()
+windpitch_script_test(realtime_fault_free integration/realtime_test.py ARGS scenarios/fault_free.yaml 88 18488
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 180 RUN_SERIAL TRUE)
+windpitch_script_test(realtime_severe_fault integration/realtime_test.py
+                      ARGS ${CMAKE_CURRENT_SOURCE_DIR}/integration/severe_fault.yaml 89 18489
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 180 RUN_SERIAL TRUE)
 
 # Plant, controller and monitor on three hosts: network namespaces joined by a
 # bridge in a namespace of its own (needs root, as scripts/test runs in CI).
-add_test(NAME netns_three_hosts
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/integration/netns_test.py $<TARGET_FILE:windpitch>
-                 ${CMAKE_CURRENT_BINARY_DIR}/netns_test ${PROJECT_SOURCE_DIR}/config)
-set_tests_properties(netns_three_hosts PROPERTIES LABELS "multiprocess" TIMEOUT 150 RUN_SERIAL TRUE)
+windpitch_script_test(netns_three_hosts integration/netns_test.py ARGS ${PROJECT_SOURCE_DIR}/config
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 150 RUN_SERIAL TRUE)
 
 # docker-compose on a real engine: builds the image, so it runs alone and long.
 add_test(NAME compose_on_a_real_engine
