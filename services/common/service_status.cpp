@@ -9,7 +9,7 @@ msg::DdsVendor to_msg(bus::Vendor vendor) {
 }
 
 StatusAnnouncer::StatusAnnouncer(bus::Participant& participant, const std::string& service_name,
-                                 msg::ServiceRole role, msg::ControlLaw law, std::uint32_t turbine_count)
+                                 msg::ServiceRole role, msg::ControlLaw law)
     : writer_(participant.create_writer<msg::ServiceStatus>()),
       started_(std::chrono::steady_clock::now()),
       next_(started_) {
@@ -21,16 +21,17 @@ StatusAnnouncer::StatusAnnouncer(bus::Participant& participant, const std::strin
   ::gethostname(host, sizeof host - 1);
   status_.host_name.assign(host);
   status_.law = law;
-  status_.turbine_count = turbine_count;
 }
 
-void StatusAnnouncer::tick(std::uint64_t samples_handled, std::uint64_t deadline_overruns) {
+void StatusAnnouncer::tick(std::uint64_t samples_handled, std::uint64_t deadline_overruns,
+                           std::size_t turbine_count) {
   const auto now = std::chrono::steady_clock::now();
   if (now < next_) return;
   next_ = now + std::chrono::seconds(1);
   status_.uptime_s = std::chrono::duration<double>(now - started_).count();
   status_.samples_handled = samples_handled;
   status_.deadline_overruns = deadline_overruns;
+  status_.turbine_count = static_cast<std::uint32_t>(turbine_count);
   writer_.write(status_);
 }
 

@@ -3,6 +3,7 @@
 // console lists them; a service that stops announcing is gone).
 
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -13,10 +14,11 @@ namespace windpitch::services {
 class StatusAnnouncer {
  public:
   StatusAnnouncer(bus::Participant& participant, const std::string& service_name, msg::ServiceRole role,
-                  msg::ControlLaw law, std::uint32_t turbine_count);
+                  msg::ControlLaw law);
 
   // Publishes when a second has passed since the last time. Never blocks.
-  void tick(std::uint64_t samples_handled, std::uint64_t deadline_overruns);
+  // turbine_count: the turbines the service serves or watches now.
+  void tick(std::uint64_t samples_handled, std::uint64_t deadline_overruns, std::size_t turbine_count);
 
  private:
   bus::Writer<msg::ServiceStatus> writer_;

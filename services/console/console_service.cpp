@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -66,11 +67,15 @@ class ConsoleState {
     f(*this);
   }
 
-  json snapshot() {
+  // Every turbine's state, or only that of `only` (0: all), with its alarms.
+  json snapshot(std::uint32_t only = 0) {
     const std::lock_guard<std::mutex> lock(mutex_);
     const Clock::time_point now = Clock::now();
     json turbines = json::array();
+    json known = json::array();
     for (const auto& [id, t] : turbines_) {
+      known.push_back(id);
+      if (only != 0 && id != only) continue;
       json v = {{"turbine_id", id}};
       if (t.has_truth) v["truth"] = to_json(t.truth);
       if (t.has_controller) v["controller"] = to_json(t.controller);
@@ -78,7 +83,9 @@ class ConsoleState {
       turbines.push_back(v);
     }
     json alarms = json::array();
-    for (const auto& [key, a] : alarms_) alarms.push_back(to_json(a));
+    for (const auto& [key, a] : alarms_) {
+      if (only == 0 || a.turbine_id == only) alarms.push_back(to_json(a));
+    }
     json services = json::array();
     for (const auto& [name, s] : services_) {
       json v = to_json(s.status);
@@ -86,7 +93,8 @@ class ConsoleState {
       v["alive"] = now - s.seen < std::chrono::seconds(3);
       services.push_back(v);
     }
-    return {{"turbines", turbines}, {"alarms", alarms}, {"services", services}, {"updates", updates_}};
+    return {{"turbines", turbines},          {"alarms", alarms},   {"services", services},
+            {"known_turbines", known},        {"updates", updates_}};
   }
 
   std::map<std::uint32_t, TurbineView> turbines_;
@@ -110,7 +118,7 @@ class ConsoleService {
         statuses_(participant_->create_reader<msg::ServiceStatus>()),
         faults_(participant_->create_writer<msg::FaultCommand>()),
         acks_(participant_->create_writer<msg::AlarmAck>()),
-        status_(*participant_, o.name, msg::ServiceRole::ROLE_CONSOLE, msg::ControlLaw::LAW_NONE, 0) {
+        status_(*participant_, o.name, msg::ServiceRole::ROLE_CONSOLE, msg::ControlLaw::LAW_NONE) {
     if (!std::filesystem::exists(web_dir() + "/index.html")) {
       throw std::runtime_error("the console's page is not in " + web_dir() + " (set WINDPITCH_CONSOLE_WEB)");
     }
@@ -130,7 +138,7 @@ class ConsoleService {
     while (!stop_requested() &&
            (options_.duration_s <= 0 || Clock::now() - started < std::chrono::duration<double>(options_.duration_s))) {
       take_samples();
-      status_.tick(0, 0);
+      status_.tick(0, 0, turbines_shown_);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     stopping_ = true;
@@ -159,6 +167,7 @@ class ConsoleService {
       }
       while (alarms_.take(alarm_)) s.alarms_[{alarm_.turbine_id, static_cast<int>(alarm_.kind)}] = alarm_;
       while (statuses_.take(service_)) s.services_[std::string(service_.service_name.view())] = {service_, Clock::now()};
+      turbines_shown_ = s.turbines_.size();
       ++s.updates_;
     });
   }
@@ -168,23 +177,45 @@ class ConsoleService {
     res.set_content(json{{"error", message}}.dump(), "application/json");
   }
 
+  // ?turbine=ID narrows a view to one turbine (a farm's page need not carry
+  // every turbine); false, with a 400 sent, when ID is not a turbine id.
+  static bool turbine_filter(const httplib::Request& req, httplib::Response& res, std::uint32_t& only) {
+    only = 0;
+    if (!req.has_param("turbine")) return true;
+    const std::string text = req.get_param_value("turbine");
+    const bool digits = !text.empty() && text.size() <= 10 &&
+                        text.find_first_not_of("0123456789") == std::string::npos;
+    const unsigned long long id = digits ? std::stoull(text) : 0;
+    if (id == 0 || id > UINT32_MAX) {
+      reply_error(res, 400, "turbine must be a turbine id (1 to 4294967295), got '" + text + "'");
+      return false;
+    }
+    only = static_cast<std::uint32_t>(id);
+    return true;
+  }
+
   void routes() {
     server_.set_mount_point("/", web_dir());
-    server_.Get("/api/state", [this](const httplib::Request&, httplib::Response& res) {
-      res.set_content(state_.snapshot().dump(), "application/json");
+    server_.Get("/api/state", [this](const httplib::Request& req, httplib::Response& res) {
+      std::uint32_t only = 0;
+      if (turbine_filter(req, res, only)) res.set_content(state_.snapshot(only).dump(), "application/json");
     });
-    server_.Get("/api/alarms", [this](const httplib::Request&, httplib::Response& res) {
-      res.set_content(state_.snapshot()["alarms"].dump(), "application/json");
+    server_.Get("/api/alarms", [this](const httplib::Request& req, httplib::Response& res) {
+      std::uint32_t only = 0;
+      if (turbine_filter(req, res, only)) res.set_content(state_.snapshot(only)["alarms"].dump(), "application/json");
     });
     server_.Get("/api/services", [this](const httplib::Request&, httplib::Response& res) {
       res.set_content(state_.snapshot()["services"].dump(), "application/json");
     });
-    // Server push: the whole state every 50 ms, as server-sent events.
-    server_.Get("/events", [this](const httplib::Request&, httplib::Response& res) {
+    // Server push: the state (?turbine=ID: one turbine's) every 50 ms, as
+    // server-sent events.
+    server_.Get("/events", [this](const httplib::Request& req, httplib::Response& res) {
+      std::uint32_t only = 0;
+      if (!turbine_filter(req, res, only)) return;
       res.set_header("Cache-Control", "no-cache");
-      res.set_chunked_content_provider("text/event-stream", [this](std::size_t, httplib::DataSink& sink) {
+      res.set_chunked_content_provider("text/event-stream", [this, only](std::size_t, httplib::DataSink& sink) {
         if (stopping_) return false;
-        const std::string event = "data: " + state_.snapshot().dump() + "\n\n";
+        const std::string event = "data: " + state_.snapshot(only).dump() + "\n\n";
         if (!sink.write(event.data(), event.size())) return false;
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
         return true;
@@ -259,6 +290,7 @@ class ConsoleService {
   httplib::Server server_;
   std::atomic<bool> stopping_{false};
   std::uint64_t commands_ = 0;
+  std::size_t turbines_shown_ = 0;
   msg::PlantTruth truth_{};
   msg::ControllerState controller_{};
   msg::MonitorReport report_{};

@@ -59,7 +59,7 @@ class ControllerService {
         measurements_(participant_->create_reader<msg::Measurement>()),
         commands_(participant_->create_writer<msg::PitchCommand>()),
         states_(participant_->create_writer<msg::ControllerState>()),
-        status_(*participant_, o.name, msg::ServiceRole::ROLE_CONTROLLER, law_id(o.law), 0) {
+        status_(*participant_, o.name, msg::ServiceRole::ROLE_CONTROLLER, law_id(o.law)) {
     control::make_law(o.law, law_file_, turbine_);  // fail at start, not at the first sample
     instances_.reserve(o.max_turbines);
     command_.law = state_.law = law_id(o.law);
@@ -74,7 +74,7 @@ class ControllerService {
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                           std::chrono::duration<double>(options_.duration_s));
     while (!stop_requested() && (options_.duration_s <= 0 || Clock::now() < until)) {
-      status_.tick(answered_, 0);
+      status_.tick(answered_, 0, instances_.size());
       if (!measurements_.wait(std::chrono::milliseconds(100))) continue;
       while (measurements_.take(measurement_)) answer(measurement_);
     }

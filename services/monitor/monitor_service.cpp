@@ -118,7 +118,7 @@ class MonitorService {
         alarms_(participant_->create_writer<msg::Alarm>()),
         reports_(participant_->create_writer<msg::MonitorReport>()),
         journal_(o.journal, alarms_),
-        status_(*participant_, o.name, msg::ServiceRole::ROLE_MONITOR, msg::ControlLaw::LAW_NONE, 0),
+        status_(*participant_, o.name, msg::ServiceRole::ROLE_MONITOR, msg::ControlLaw::LAW_NONE),
         stream_deadline_(bus::topic_qos(msg::TopicTraits<msg::Measurement>::descriptor()).deadline) {
     turbines_.reserve(o.max_turbines);
   }
@@ -133,7 +133,7 @@ class MonitorService {
       take_inputs();
       process_pending();
       if (cycle % 10 == 0) check_links_and_report();
-      status_.tick(samples_, tick.overruns());
+      status_.tick(samples_, tick.overruns(), turbines_.size());
       ++cycle;
       tick.wait_for_next_cycle();
     }

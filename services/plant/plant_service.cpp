@@ -66,7 +66,7 @@ class PlantService {
         truths_(participant_->create_writer<msg::PlantTruth>()),
         commands_(participant_->create_reader<msg::PitchCommand>()),
         faults_(participant_->create_reader<msg::FaultCommand>()),
-        status_(*participant_, o.name, msg::ServiceRole::ROLE_PLANT, msg::ControlLaw::LAW_NONE, o.turbines) {
+        status_(*participant_, o.name, msg::ServiceRole::ROLE_PLANT, msg::ControlLaw::LAW_NONE) {
     const auto wind = plant::make_wind(scenario_, scenario_.turbine.turbine.sample_time_s);
     const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario_.noise_seed;
     for (std::uint32_t i = 0; i < o.turbines; ++i) {
@@ -114,7 +114,7 @@ class PlantService {
       }
       take_fault_commands();
       for (Served& s : served_) s.runtime->step();
-      status_.tick(k + 1, schedule.overruns());
+      status_.tick(k + 1, schedule.overruns(), served_.size());
     }
     report(k, schedule.overruns());
     // Let reliable readers (a monitor, a recorder) receive the last samples.

@@ -4,8 +4,10 @@
 // - the page shows live values that change, at least 10 updates a second;
 // - a fault injected from the page raises an alarm that appears on the page,
 //   and acknowledging it from the page changes its state;
-// - every participant is listed with its role and DDS vendor, and when the
+// - every participant is listed with its role, DDS vendor and turbines, and when the
 //   controller goes the page goes on and shows it gone;
+// - ?turbine=2 (and the page's selector) shows one turbine of the two, its
+//   alarms only; a bad id is refused with its reason, on the page too;
 // - a screenshot is kept: WORK_DIR/console.png.
 //
 // usage: node console_test.js WINDPITCH WORK_DIR DOMAIN PORT
@@ -46,7 +48,7 @@ async function main() {
                     "--report", path.join(work, "report.json")]);
   const controller = start("controller", ["controller", "--law", "mnacc", "--dds", "fastdds"]);
   await sleep(1000);
-  start("plant", ["plant", "--dds", "cyclonedds"]);
+  start("plant", ["plant", "--turbines", "2", "--dds", "cyclonedds"]);
   await sleep(3000);  // the rotor passes its speed limit at the start: an alarm before the console exists
   start("console", ["console", "--port", port, "--dds", "fastdds"]);
   await sleep(1500);
@@ -72,12 +74,12 @@ async function main() {
   check(rate >= 10, `at least 10 updates a second (${rate})`);
 
   // The late-joining console lists the alarm raised before it started.
-  const early = page.locator('#alarms tr[data-kind="ALARM_ROTOR_SPEED_LIMIT"]');
+  const early = page.locator('#alarms tr[data-kind="ALARM_ROTOR_SPEED_LIMIT"][data-turbine="1"]');
   check(await early.count() === 1, "the alarm raised before the console started is listed");
 
   // Inject a fault from the page: an actuator at 5 % effectiveness cannot
   // pitch the blades far enough, and the rotor overspeeds.
-  const activeKinds = () => page.locator("#alarms tr.ALARM_ACTIVE_UNACKED").evaluateAll(
+  const activeKinds = () => page.locator('#alarms tr.ALARM_ACTIVE_UNACKED[data-turbine="1"]').evaluateAll(
       trs => trs.map(tr => tr.dataset.kind));
   const before = new Set(await activeKinds());
   await page.selectOption("#fault-kind", "FAULT_PITCH_EFFECTIVENESS");
@@ -86,19 +88,20 @@ async function main() {
   await step("waiting for the order to be sent", page.waitForFunction(
       () => /injected/.test(document.querySelector("#fault-result").textContent), null, {timeout: 5000}));
   await step("waiting for the fault's alarm", page.waitForFunction(
-      old => [...document.querySelectorAll("#alarms tr.ALARM_ACTIVE_UNACKED")].some(tr => !old.includes(tr.dataset.kind)),
+      old => [...document.querySelectorAll('#alarms tr.ALARM_ACTIVE_UNACKED[data-turbine="1"]')]
+                 .some(tr => !old.includes(tr.dataset.kind)),
       [...before], {timeout: 15000}));
   const raised = (await activeKinds()).find(k => !before.has(k));
   check(raised !== undefined, `the injected fault raised an alarm on the page (${raised})`);
   await page.screenshot({path: path.join(work, "console.png"), fullPage: true});
 
   // Acknowledge it from the page.
-  const row = page.locator(`#alarms tr[data-kind="${raised}"]`);
+  const row = page.locator(`#alarms tr[data-kind="${raised}"][data-turbine="1"]`);
   await row.locator("button.ack").click();
   // Acknowledged: active_acked, or gone from the list if it had already
   // returned (acknowledged and returned is cleared).
   await step("waiting for the acknowledgement", page.waitForFunction(kind => {
-    const state = document.querySelector(`#alarms tr[data-kind="${kind}"] .state`);
+    const state = document.querySelector(`#alarms tr[data-kind="${kind}"][data-turbine="1"] .state`);
     return !state || (/acked/.test(state.textContent) && !/unacked/.test(state.textContent));
   }, raised, {timeout: 10000}));
   check(true, `acknowledged from the page: ${await row.locator(".state").textContent().catch(() => "cleared")}`);
@@ -110,7 +113,37 @@ async function main() {
                                       ["monitor", "monitor", "cyclonedds"], ["console", "console", "fastdds"]]) {
     const row = rows.find(r => r[0] === name);
     check(row && row[1] === role && row[2] === vendor, `participant ${name}: role ${role}, vendor ${vendor}`);
+    if (name !== "console") check(row && row[4] === "2", `participant ${name} serves or watches 2 turbines (${row && row[4]})`);
   }
+
+  // One turbine of the farm: ?turbine=2 carries only turbine 2 and its alarms.
+  const farm = await browser.newPage({viewport: {width: 1400, height: 1000}});
+  farm.on("pageerror", e => failures.push("page error: " + e.message));
+  await farm.goto(`http://127.0.0.1:${port}/?turbine=2`);
+  await step("waiting for turbine 2 alone", farm.waitForFunction(
+      () => /\d/.test(document.querySelector("#turbine-2 .rotor-speed")?.textContent || ""), null, {timeout: 10000}));
+  await sleep(500);
+  check(await farm.locator("#turbine-1").count() === 0, "?turbine=2 shows no other turbine");
+  const alarmTurbines = await farm.locator("#alarms tbody tr[data-turbine]").evaluateAll(
+      trs => [...new Set(trs.map(tr => tr.dataset.turbine))]);
+  check(alarmTurbines.length > 0 && alarmTurbines.every(t => t === "2"),
+        `?turbine=2 lists turbine 2's alarms only (${alarmTurbines})`);
+  const options = await farm.locator("#turbine-filter option").evaluateAll(os => os.map(o => o.value));
+  check(options.includes("1") && options.includes("2") && await farm.inputValue("#turbine-filter") === "2",
+        `the selector knows both turbines and shows 2 (${options})`);
+  check(await farm.inputValue("#fault-turbine") === "2", "the fault panel aims at the turbine shown");
+  await farm.selectOption("#turbine-filter", "");
+  await step("waiting for every turbine again", farm.waitForFunction(
+      () => document.querySelector("#turbine-1") && document.querySelector("#turbine-2"), null, {timeout: 10000}));
+  check(!farm.url().includes("turbine="), "choosing every turbine leaves the filter");
+  const refused = await farm.request.get(`http://127.0.0.1:${port}/api/state?turbine=abc`);
+  check(refused.status() === 400 && /turbine must be/.test((await refused.json()).error),
+        `a bad turbine id is refused with its reason (${refused.status()})`);
+  await farm.goto(`http://127.0.0.1:${port}/?turbine=abc`);
+  await step("waiting for the page to say why", farm.waitForFunction(
+      () => /turbine must be/.test(document.querySelector("#link").textContent), null, {timeout: 10000}));
+  check(true, "the page says why a bad turbine id shows nothing");
+  await farm.close();
 
   // The controller goes: the page goes on, and shows it gone.
   controller.kill("SIGTERM");

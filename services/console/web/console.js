@@ -147,7 +147,7 @@ function showAlarms(alarms) {
                      .sort((a, b) => b.alarm_id - a.alarm_id)
                      .map(a => {
     const unacked = a.state === "ALARM_ACTIVE_UNACKED" || a.state === "ALARM_RETURNED_UNACKED";
-    return `<tr class="${a.severity} ${a.state}" data-alarm-id="${a.alarm_id}" data-kind="${a.kind}">
+    return `<tr class="${a.severity} ${a.state}" data-alarm-id="${a.alarm_id}" data-kind="${a.kind}" data-turbine="${a.turbine_id}">
       <td>${a.turbine_id}</td><td>${a.kind.replace("ALARM_", "").toLowerCase()}</td><td>${a.alarm_id}</td>
       <td class="severity">${a.severity.replace("SEVERITY_", "").toLowerCase()}</td>
       <td class="state">${a.state.replace("ALARM_", "").toLowerCase()}</td>
@@ -199,19 +199,50 @@ document.getElementById("fault-kind").addEventListener("change", ev => {
   document.getElementById("fault-value").value = ev.target.selectedOptions[0].dataset.default;
 });
 
-const events = new EventSource("/events");
+// ?turbine=ID shows one turbine: the server sends only its data and alarms
+// (a farm's page need not carry every turbine). The selector reloads the
+// page with it, so a view can be bookmarked.
+const onlyTurbine = new URLSearchParams(location.search).get("turbine") || "";
+const filter = document.getElementById("turbine-filter");
+function showKnownTurbines(ids) {
+  for (const id of ids) {
+    if (filter.querySelector(`option[value="${id}"]`)) continue;
+    const option = document.createElement("option");
+    option.value = String(id);
+    option.textContent = "turbine " + id;
+    filter.appendChild(option);
+  }
+  filter.value = onlyTurbine;
+}
+filter.addEventListener("change", () => {
+  location.search = filter.value ? "?turbine=" + encodeURIComponent(filter.value) : "";
+});
+if (onlyTurbine) document.getElementById("fault-turbine").value = onlyTurbine;
+
+const events = new EventSource("/events" + (onlyTurbine ? "?turbine=" + encodeURIComponent(onlyTurbine) : ""));
 events.onmessage = ev => {
   const state = JSON.parse(ev.data);
+  showKnownTurbines(state.known_turbines);
   state.turbines.forEach(showTurbine);
   showAlarms(state.alarms);
   showServices(state.services);
   lastUpdate = performance.now();
   updates++;
 };
+// A refused view (?turbine=abc) says why instead of retrying for ever.
+let viewError = "";
+events.onerror = async () => {
+  if (!onlyTurbine) return;
+  const res = await fetch("/api/state?turbine=" + encodeURIComponent(onlyTurbine)).catch(() => null);
+  if (res && res.status === 400) {
+    events.close();
+    viewError = (await res.json()).error;
+  }
+};
 setInterval(() => {
   const link = document.getElementById("link");
   const up = performance.now() - lastUpdate < 1000;
-  link.textContent = up ? "live" : "disconnected";
+  link.textContent = viewError || (up ? "live" : "disconnected");
   link.className = "link " + (up ? "up" : "down");
   const now = performance.now();
   document.getElementById("rate").textContent = fmt(updates / ((now - rateWindowStart) / 1000), 1) + " updates/s";
