@@ -9,8 +9,8 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -93,8 +93,8 @@ class ConsoleState {
       v["alive"] = now - s.seen < std::chrono::seconds(3);
       services.push_back(v);
     }
-    return {{"turbines", turbines},          {"alarms", alarms},   {"services", services},
-            {"known_turbines", known},        {"updates", updates_}};
+    return {{"turbines", turbines}, {"alarms", alarms},         {"services", services},
+            {"known_turbines", known}, {"updates", updates_}};
   }
 
   std::map<std::uint32_t, TurbineView> turbines_;
