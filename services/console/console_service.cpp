@@ -25,6 +25,7 @@
 #include "../common/service_status.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
+#include "../common/wall_clock.hpp"
 #include "../plant/plant_messages.hpp"
 
 namespace windpitch::services {
@@ -235,9 +236,7 @@ class ConsoleService {
       a.kind = *kind;
       a.alarm_id = body.at("alarm_id").get<std::uint64_t>();
       a.acknowledged_by.assign(body.value("by", std::string("console")));
-      a.wall_time_ns =
-          std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-              .count();
+      a.wall_time_ns = wall_time_ns();
       if (!acks_.write(a)) return reply_error(res, 503, "the acknowledgement could not be sent");
       res.set_content(json{{"sent", true}}.dump(), "application/json");
     } catch (const json::exception& e) {

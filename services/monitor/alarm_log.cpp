@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "../common/sample_json.hpp"
+#include "../common/wall_clock.hpp"
 
 namespace windpitch::services {
 
@@ -38,8 +39,7 @@ bool AlarmJournal::push(const msg::Alarm& alarm) {
 
 void AlarmJournal::write_one(const msg::Alarm& alarm) {
   nlohmann::json line = to_json(alarm);
-  line["journal_wall_time_ns"] =
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  line["journal_wall_time_ns"] = wall_time_ns();
   const std::string text = line.dump() + "\n";
   std::size_t done = 0;
   while (done < text.size()) {

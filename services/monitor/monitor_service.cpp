@@ -21,6 +21,7 @@
 #include "../common/service_status.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
+#include "../common/wall_clock.hpp"
 #include "alarm_log.hpp"
 #include "windpitch/bus/qos.hpp"
 #include "windpitch/config_path.hpp"
@@ -46,11 +47,6 @@ struct MonitorOptions {
 };
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-std::int64_t wall_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 msg::AlarmState to_msg(monitor::AlarmState s) {
   switch (s) {
@@ -271,7 +267,7 @@ class MonitorService {
       const int k = static_cast<int>(e.kind);
       const monitor::AlarmTracker& tracker = t.monitor.alarm(e.kind);
       if (e.transition.from == monitor::AlarmState::normal) {
-        t.raised_wall_ns[k] = wall_ns();
+        t.raised_wall_ns[k] = wall_time_ns();
         ++t.raised_count[k];
       }
       alarm_.turbine_id = t.turbine_id;

@@ -16,6 +16,7 @@
 #include "../common/operator_name.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
+#include "../common/wall_clock.hpp"
 
 namespace windpitch::services {
 namespace {
@@ -76,9 +77,7 @@ int acknowledge(const AlarmsOptions& o, bus::Participant& p, bus::Reader<msg::Al
   ack.kind = target->kind;
   ack.alarm_id = target->alarm_id;
   ack.acknowledged_by.assign(operator_name(o.by));
-  ack.wall_time_ns =
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-          .count();
+  ack.wall_time_ns = wall_time_ns();
   const AlarmKey key{target->turbine_id, static_cast<int>(target->kind)};
   const msg::AlarmState before = target->state;
   writer.write(ack);

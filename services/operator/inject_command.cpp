@@ -14,6 +14,7 @@
 #include "../common/bus_options.hpp"
 #include "../common/operator_name.hpp"
 #include "../common/subcommands.hpp"
+#include "../common/wall_clock.hpp"
 #include "../plant/plant_messages.hpp"
 #include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/units.hpp"
@@ -54,9 +55,7 @@ double required(double value, const char* option) {
 msg::FaultCommand command_of(const InjectOptions& o) {
   msg::FaultCommand c{};
   c.turbine_id = o.turbine;
-  c.command_id = static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
-          .count());
+  c.command_id = static_cast<std::uint64_t>(wall_time_ns() / 1000);  // unique per invocation [us]
   c.kind = kinds().at(o.kind);
   c.clear = o.clear;
   for (int b : o.blades) c.blade_mask |= 1u << b;
