@@ -48,10 +48,12 @@ windpitch_script_test(realtime_severe_fault integration/realtime_test.py
 
 # Plant, controller and monitor on three hosts: network namespaces joined by a
 # bridge in a namespace of its own (needs root, as scripts/test runs in CI).
+# Skipped (77, with the reason) only where not root.
 windpitch_script_test(netns_three_hosts integration/netns_test.py ARGS ${PROJECT_SOURCE_DIR}/config
-                      PROPERTIES LABELS "multiprocess" TIMEOUT 150 RUN_SERIAL TRUE)
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 150 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 
 # docker-compose on a real engine: builds the image, so it runs alone and long.
+# Skipped (77, with the reason) only where no engine can run at all.
 add_test(NAME compose_on_a_real_engine
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docker/compose_test.py ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/compose_test 18490)

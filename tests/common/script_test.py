@@ -1,8 +1,11 @@
-"""What every windpitch test script shares: a fresh work directory, and the
-verdict printed the same way (each failure, then the count) as an exit code."""
+"""What every windpitch test script shares: a fresh work directory, the
+verdict printed the same way (each failure, then the count) as an exit code,
+and the one way to skip (a reason, and ctest's SKIP_RETURN_CODE)."""
 
 import os
 import shutil
+
+SKIP = 77  # ctest's SKIP_RETURN_CODE for the script tests that may skip
 
 
 def fresh_directory(path):
@@ -16,3 +19,10 @@ def verdict(failures, where=None):
         print("FAIL:", f)
     print(f"{len(failures)} failures" + (f"; {where}" if where else ""))
     return 1 if failures else 0
+
+
+def skip(reason):
+    """Only for what this machine cannot run at all (not root, say); the reason
+    is printed on a line scripts/test's summary finds."""
+    print("SKIPPED:", reason)
+    return SKIP

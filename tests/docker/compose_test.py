@@ -9,7 +9,9 @@ nothing running.
 
 Starts dockerd itself where none runs (as root, with Debian's docker.io) and
 makes the base image with docker/make-base-image where no registry can be
-reached. Skipped, with the reason printed, only where no engine can be had.
+reached. Skipped, with the reason printed, only where this machine cannot run
+an engine at all (not root, no cgroups); an engine that does not come up is a
+failure, with the end of its log.
 
 usage: compose_test.py REPO WORK_DIR PORT
 """
@@ -23,11 +25,11 @@ import time
 import urllib.request
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
-from script_test import fresh_directory, verdict  # noqa: E402
+from script_test import fresh_directory, skip, verdict  # noqa: E402
 
 DOCKER = "/usr/bin/docker" if os.path.exists("/usr/bin/docker") else "docker"
 PROJECT = "windpitch-test"
-SKIP = 77  # ctest's SKIP_RETURN_CODE
+ENGINE_START_S = 90
 
 
 def run(*args, check=True, timeout=600, env=None):
@@ -41,20 +43,44 @@ def engine_up():
     return subprocess.run([DOCKER, "info"], capture_output=True).returncode == 0
 
 
-def ensure_engine(work):
-    """The engine's process if this test started it, True if one ran, None if none can be had."""
+def cgroups_mounted():
+    root = "/sys/fs/cgroup"
+    return os.path.isdir(root) and bool(os.listdir(root))
+
+
+def machine_cannot_run_containers():
+    """Why this machine cannot run a container engine at all, or None."""
+    if engine_up():
+        return None
+    if os.geteuid() != 0:
+        return "no Docker engine runs and only root can start one (CI runs scripts/test as root)"
+    if not cgroups_mounted():
+        return "no cgroup filesystem at /sys/fs/cgroup (a chroot?): no container engine can run here"
+    return None
+
+
+def start_engine(work):
+    """True if an engine ran already, else the dockerd this test started. A
+    dockerd that is missing or does not come up is a failure (RuntimeError),
+    with its log."""
     if engine_up():
         return True
-    if shutil.which("dockerd") is None or os.geteuid() != 0:
-        return None
-    log = open(os.path.join(work, "dockerd.log"), "w")
+    if shutil.which("dockerd") is None:
+        raise RuntimeError("dockerd is not installed (scripts/setup installs docker.io)")
+    log_path = os.path.join(work, "dockerd.log")
+    log = open(log_path, "w")
     daemon = subprocess.Popen(["dockerd"], stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
-    for _ in range(60):
+    for _ in range(ENGINE_START_S):
         if engine_up():
             return daemon
+        if daemon.poll() is not None:
+            break
         time.sleep(1)
+    how = f"exited with {daemon.returncode}" if daemon.poll() is not None else f"not up after {ENGINE_START_S} s"
     daemon.terminate()
-    return None
+    daemon.wait(timeout=30)
+    tail = "".join(open(log_path).readlines()[-40:])
+    raise RuntimeError(f"dockerd did not come up ({how}); the end of {log_path}:\n{tail}")
 
 
 def api(port, path="/api/state"):
@@ -81,10 +107,13 @@ def active_alarms(port, kind):
 def main():
     repo, work, port = sys.argv[1], sys.argv[2], sys.argv[3]
     fresh_directory(work)
-    engine = ensure_engine(work)
-    if engine is None:
-        print("SKIPPED: no Docker engine can be had here (no dockerd that starts, or not root)")
-        return SKIP
+    why_not = machine_cannot_run_containers()
+    if why_not:
+        return skip(why_not)
+    try:
+        engine = start_engine(work)
+    except RuntimeError as e:
+        return verdict([str(e)])
     failures = []
     compose_file = os.path.join(repo, "docker", "docker-compose.yml")
     env = dict(os.environ, WINDPITCH_CONSOLE_PORT=port)

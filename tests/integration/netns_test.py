@@ -16,7 +16,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
-from script_test import fresh_directory, verdict  # noqa: E402
+from script_test import fresh_directory, skip, verdict  # noqa: E402
 
 PREFIX = "wpt"  # every namespace this test makes starts with it
 HOSTS = {"plant": ("10.77.0.1", "cyclonedds"), "controller": ("10.77.0.2", "fastdds"),
@@ -57,8 +57,7 @@ def build_network():
 def main():
     windpitch, work, config = sys.argv[1], sys.argv[2], sys.argv[3]
     if os.geteuid() != 0:
-        print("netns test: needs root to make network namespaces (run scripts/test as root)")
-        return 1
+        return skip("network namespaces need root (CI runs scripts/test as root)")
     fresh_directory(work)
     failures = []
     teardown()
