@@ -20,6 +20,16 @@ void assign_distinct_compound(std::array<E, N>& values, int n);
 template <std::size_t N>
 void assign_distinct_compound(msg::FixedString<N>& text, int n);
 
+// n plus a pattern that needs every byte of T: a field narrowed by one vendor
+// (64 to 32 bits, 32 to 16, ...) loses its upper bytes and no longer compares.
+template <class T>
+T needs_every_byte(int n) {
+  if constexpr (sizeof(T) >= 8) return static_cast<T>(0x0102030405060000ULL + static_cast<unsigned>(n));
+  if constexpr (sizeof(T) == 4) return static_cast<T>(0x01020000U + static_cast<unsigned>(n));
+  if constexpr (sizeof(T) == 2) return static_cast<T>(0x0100U + static_cast<unsigned>(n));
+  return static_cast<T>(n + 100);
+}
+
 template <class T>
 void assign_distinct(T& value, int n) {
   if constexpr (std::is_same_v<T, bool>) {
@@ -27,12 +37,13 @@ void assign_distinct(T& value, int n) {
   } else if constexpr (msg::IsIdlEnum<T>::value) {
     value = static_cast<T>(1 + n % static_cast<int>(msg::enum_count<T>() - 1));
   } else if constexpr (std::is_floating_point_v<T>) {
-    value = static_cast<T>(n) + static_cast<T>(0.25);  // exact in binary
+    // n + 1/3 fills the whole mantissa: a double carried as a float (or a
+    // float as a half) is rounded and no longer compares equal.
+    value = static_cast<T>(n) + static_cast<T>(1) / static_cast<T>(3);
   } else if constexpr (std::is_integral_v<T> && std::is_signed_v<T>) {
-    value = static_cast<T>(-(static_cast<std::int64_t>(n) * 1000 + 7));
+    value = static_cast<T>(-needs_every_byte<T>(n));
   } else if constexpr (std::is_integral_v<T>) {
-    // Wide types get a value that needs every byte, to catch a narrowed field.
-    value = sizeof(T) >= 8 ? static_cast<T>(0x0102030405060000ULL + n) : static_cast<T>(n + 100);
+    value = needs_every_byte<T>(n);
   } else {
     assign_distinct_compound(value, n);
   }
