@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include "windpitch/config/yaml_reader.hpp"
+#include "windpitch/plant/aero_table.hpp"
+#include "windpitch/plant/drivetrain.hpp"
 #include "windpitch/plant/plant_runtime.hpp"
 
 namespace {
@@ -30,13 +34,53 @@ TEST(Scenarios, ThePapersScenariosLoadWithItsInitialCondition) {
   EXPECT_DOUBLE_EQ(f.actuator[2].alpha_f1, 0.63);
 }
 
+// The lowest hub wind [m/s] at which the rotor at nominal speed can still be
+// given the aerodynamic torque that holds it there (pitch anywhere in the
+// blade's range): below it the turbine leaves full load. From the aero table
+// and the drive train's equilibrium, not from the wind model.
+double rated_wind_m_s(const TurbineSetup& t) {
+  const TurbineConfig& c = t.turbine;
+  const double wr = nominal_rotor_speed_rad_s(c.drivetrain, c.generator);
+  const double needed =
+      drivetrain_equilibrium(c.drivetrain, c.drivetrain.efficiency, wr, nominal_generator_torque_nm(c.generator))
+          .aerodynamic_torque_nm;
+  const auto best_torque = [&](double wind) {
+    double best = -1e300;
+    for (double pitch_deg = -2; pitch_deg <= 30; pitch_deg += 0.05) {
+      best = std::max(best, c.rotor.blade_count * blade_torque_nm(*t.aero, c.rotor.air_density_kg_m3, c.rotor.radius_m,
+                                                                   c.rotor.blade_count, wr, wind, pitch_deg * kDeg));
+    }
+    return best;
+  };
+  double lo = 5, hi = 25;
+  for (int i = 0; i < 40; ++i) (best_torque(0.5 * (lo + hi)) < needed ? lo : hi) = 0.5 * (lo + hi);
+  return 0.5 * (lo + hi);
+}
+
+// The default wind, as the plant samples it, has the paper's mean and
+// standard deviation (computed here from the samples) and stays above the
+// rated wind the turbine's own aero table gives, as the paper's experiments
+// stay in full load (mnacc-notes item 6).
 TEST(Scenarios, TheDefaultWindHasThePapersStatisticsAndStaysInFullLoad) {
   const Scenario s = load_scenario(kScenarios + "single_fault.yaml");
-  const auto wind = make_wind(s, 0.01);
-  EXPECT_NEAR(wind->mean(), 17.84, 1e-9);
-  EXPECT_NEAR(wind->standard_deviation(), 1.94, 1e-9);
-  EXPECT_GT(wind->minimum(), 13.0);  // above rated wind for the whole run
-  EXPECT_NEAR(wind->minimum(), 13.61, 0.01);
+  const double dt = s.turbine.turbine.sample_time_s;
+  const auto wind = make_wind(s, dt);
+  const auto samples = static_cast<int>(std::lround(s.duration_s / dt));
+  double sum = 0, sum2 = 0, lowest = 1e9;
+  for (int k = 0; k < samples; ++k) {
+    const double v = wind->at(k * dt);
+    sum += v;
+    sum2 += v * v;
+    lowest = std::min(lowest, v);
+  }
+  const double mean = sum / samples, std_dev = std::sqrt(sum2 / samples - mean * mean);
+  // The paper's Figure 3 wind: mean 17.84 m/s, standard deviation 1.94 m/s,
+  // to the half unit of the last digit it prints.
+  EXPECT_NEAR(mean, 17.84, 0.005);
+  EXPECT_NEAR(std_dev, 1.94, 0.005);
+  const double rated = rated_wind_m_s(s.turbine);
+  EXPECT_NEAR(rated, 13.0, 1.0);  // benchmark.md: rated wind near 13 m/s
+  EXPECT_GT(lowest, rated) << "the default wind leaves full load";
 }
 
 std::string write(const std::string& name, const std::string& text) {

@@ -72,15 +72,85 @@ TEST(Turbine, BladeAeroProfileChangeScalesTheAerodynamicTorqueExactly) {
   EXPECT_LT(faulty.truth().drivetrain.rotor_speed_rad_s, healthy.truth().drivetrain.rotor_speed_rad_s);
 }
 
-TEST(Turbine, DrivetrainEfficiencyLossActsThroughTheGeneratorEquation) {
+// The generator equation of benchmark.md, written out here (not the
+// library's drivetrain_rates): J_g dw_g/dt = (eta K / N) th + (eta B_dt / N) w_r
+// - (eta B_dt / N^2 + B_g) w_g - T_g.
+double benchmark_generator_acceleration(double eta, const TurbineTruth& x) {
+  const double jg = 390.0, k = 2.7e9, b = 775.49, bg = 45.6, n = 95.0;
+  const double wr = x.drivetrain.rotor_speed_rad_s, wg = x.drivetrain.generator_speed_rad_s;
+  return (eta * k / n * x.drivetrain.torsion_angle_rad + eta * b / n * wr - (eta * b / (n * n) + bg) * wg -
+          x.generator_torque_nm) /
+         jg;
+}
+
+// The generator's acceleration over one 1 us step of the whole turbine, from
+// the paper's x(0), with the drive-train efficiency the schedule gives.
+double generator_acceleration_over_one_microsecond(const FaultSchedule& faults, TurbineTruth* start) {
   const auto wind = std::make_shared<const WindSeries>(WindSeries::constant(17.84));
-  FaultSchedule loss({{FaultKind::drivetrain_efficiency, 0, 1e9, 0, 0.97 * 0.95, 0}});
-  Turbine t(TurbineConfig{}, table(), wind, loss, InitialCondition{});
-  EXPECT_DOUBLE_EQ(t.truth().faults.drivetrain_efficiency, 0.97 * 0.95);
-  const auto& x = t.truth().drivetrain;
-  const DriveTrainParameters p;
-  const auto expected = drivetrain_rates(p, 0.97 * 0.95, x, t.truth().aerodynamic_torque_nm, t.truth().generator_torque_nm);
-  EXPECT_DOUBLE_EQ(t.truth().rotor_acceleration_rad_s2, expected.rotor_acceleration_rad_s2);
+  TurbineConfig c;
+  c.sample_time_s = 1e-6;
+  c.substeps = 1;
+  Turbine t(c, table(), wind, faults, InitialCondition{});
+  *start = t.truth();
+  t.step(collective(3 * kDeg));
+  return (t.truth().drivetrain.generator_speed_rad_s - start->drivetrain.generator_speed_rad_s) / c.sample_time_s;
+}
+
+// The efficiency fault (the paper's 5 % loss) changes the generator's
+// acceleration by what the generator equation says, through Turbine::step;
+// eta is not in the rotor's equation, so the rotor does not see it at once.
+TEST(Turbine, DrivetrainEfficiencyLossActsThroughTheGeneratorEquation) {
+  const double healthy_eta = 0.97, faulty_eta = 0.97 * 0.95;
+  TurbineTruth healthy_start, faulty_start;
+  const double healthy = generator_acceleration_over_one_microsecond({}, &healthy_start);
+  const double faulty = generator_acceleration_over_one_microsecond(
+      FaultSchedule({{FaultKind::drivetrain_efficiency, 0, 1e9, 0, faulty_eta, 0}}), &faulty_start);
+  EXPECT_DOUBLE_EQ(faulty_start.faults.drivetrain_efficiency, faulty_eta);
+  // Over 1 us the finite difference is the derivative to within
+  // d2w_g/dt2 h / 2, about 1e-4 rad/s^2 here (T_g settles at 50 rad/s).
+  EXPECT_NEAR(healthy, benchmark_generator_acceleration(healthy_eta, healthy_start), 1e-3);
+  EXPECT_NEAR(faulty, benchmark_generator_acceleration(faulty_eta, faulty_start), 1e-3);
+  // The loss takes about 5 rad/s^2 off the generator's acceleration: far more
+  // than the tolerance, so a generator equation without eta fails above.
+  EXPECT_LT(faulty - healthy, -1.0);
+  EXPECT_DOUBLE_EQ(faulty_start.rotor_acceleration_rad_s2, healthy_start.rotor_acceleration_rad_s2);
+}
+
+// Turbine::step as a whole (drive train, generator, three actuators, the
+// aerodynamics, the wind at the sub-step times) converges at RK4's fourth
+// order: halving the sub-step divides the error by about 16. Off equilibrium
+// (the paper's x(0)), with a small pitch step that keeps the blades below
+// their rate limit (its clamp is not smooth), in uniform wind (the tower
+// shadow is not smooth in azimuth either: with it the rotor speed converges
+// at about second order). The generator torque's transient from x(0) is over
+// within 0.2 s, so its error is at rounding level after 2 s and is not used.
+State<4> turbine_after(int substeps, const TurbineConfig& base) {
+  const auto wind = std::make_shared<const WindSeries>(WindSeries::constant(17.84));
+  TurbineConfig c = base;
+  c.substeps = substeps;
+  Turbine t(c, table(), wind, {}, InitialCondition{});
+  for (int i = 0; i < 200; ++i) t.step(collective(3.5 * kDeg));  // 2 s
+  const TurbineTruth& x = t.truth();
+  return {x.drivetrain.rotor_speed_rad_s, x.drivetrain.generator_speed_rad_s, x.drivetrain.torsion_angle_rad,
+          x.blades[0].pitch_rad};
+}
+
+TEST(Turbine, TheWholeStepConvergesAtFourthOrder) {
+  const TurbineConfig uniform = uniform_wind_config();
+  const State<4> fine = turbine_after(80, uniform);
+  const State<4> coarse = turbine_after(2, uniform), half = turbine_after(4, uniform);
+  const char* names[] = {"rotor speed", "generator speed", "torsion", "pitch"};
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double coarse_error = std::abs(coarse[i] - fine[i]), half_error = std::abs(half[i] - fine[i]);
+    ASSERT_GT(coarse_error, 0.0) << names[i];
+    EXPECT_GT(coarse_error / half_error, 12.0) << names[i];
+    EXPECT_LT(coarse_error / half_error, 20.0) << names[i];
+  }
+  // The shipped 1 ms sub-step with the shipped wind geometry: the generator
+  // speed within 1e-5 rad/s of a 0.1 ms solution, five orders below the
+  // paper's smallest sensor noise (0.5 rad/s).
+  const TurbineConfig shipped;
+  EXPECT_LT(std::abs(turbine_after(10, shipped)[1] - turbine_after(100, shipped)[1]), 1e-5);
 }
 
 struct Recording {

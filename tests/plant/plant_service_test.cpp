@@ -84,35 +84,44 @@ class PlantServiceInLockstep : public PlantService {
   void SetUp() override { start(true); }
 };
 
+// Samples 0 to 39 answered once each (a measurement the plant writes again,
+// unanswered at start-up, is not answered twice): the even ones with NaN, the
+// odd ones with 10 rad. The truth of sample 40, published after the last of
+// them was taken, counts exactly 20 rejected and 20 clamped, none applied as
+// sent, none late.
 TEST_F(PlantServiceInLockstep, NeverAppliesACommandThatIsNotFiniteAndClampsOneOutOfRange) {
+  constexpr std::uint64_t kAnswers = 40;
+  constexpr double kMaxReferenceRad = 90 * 0.017453292519943295;  // the turbine file's pitch_reference.max_deg
   auto commands = participant_->create_writer<msg::PitchCommand>();
   auto measurements = participant_->create_reader<msg::Measurement>();
   ASSERT_TRUE(commands.wait_for_readers(1, 10s));
   msg::Measurement m{};
   msg::PitchCommand c{};
-  int answered = 0;
+  std::uint64_t next = 0;  // the next sample to answer
   const auto until = std::chrono::steady_clock::now() + 10s;
-  while (answered < 40 && std::chrono::steady_clock::now() < until) {
+  while (next < kAnswers && std::chrono::steady_clock::now() < until) {
     if (!measurements.wait(100ms)) continue;
     while (measurements.take(m)) {
-      if (m.turbine_id != 1) continue;
+      if (m.turbine_id != 1 || m.sample_sequence != next || next == kAnswers) continue;
       c.turbine_id = 1;
       c.measurement_sequence = m.sample_sequence;
-      const double v = answered % 2 == 0 ? std::numeric_limits<double>::quiet_NaN() : 10.0;  // 10 rad: far too big
+      const double v = next % 2 == 0 ? std::numeric_limits<double>::quiet_NaN() : 10.0;  // 10 rad: far too big
       c.pitch_reference_rad = {v, v, v};
       commands.write(c);
-      ++answered;
+      ++next;
     }
   }
-  ASSERT_EQ(answered, 40);
-  ASSERT_TRUE(wait_for([](const msg::PlantTruth& t) { return t.commands_rejected + t.commands_clamped >= 39; }));
-  EXPECT_GT(last_.commands_rejected, 0u);
-  EXPECT_GT(last_.commands_clamped, 0u);
+  ASSERT_EQ(next, kAnswers);
+  ASSERT_TRUE(wait_for([](const msg::PlantTruth& t) { return t.sample_sequence == kAnswers; }));
+  EXPECT_EQ(last_.commands_rejected, kAnswers / 2);
+  EXPECT_EQ(last_.commands_clamped, kAnswers / 2);
+  EXPECT_EQ(last_.commands_applied, 0u);
+  EXPECT_EQ(last_.commands_late, 0u);
+  for (double r : last_.pitch_reference_applied_rad) EXPECT_DOUBLE_EQ(r, kMaxReferenceRad);  // sample 39's, clamped
   for (double p : last_.pitch_rad) {
     EXPECT_TRUE(std::isfinite(p));
-    EXPECT_LE(p, 90 * 0.017453292519943295 + 1e-12);
+    EXPECT_LE(p, kMaxReferenceRad + 1e-12);
   }
-  for (double r : last_.pitch_reference_applied_rad) EXPECT_LE(r, 90 * 0.017453292519943295 + 1e-12);
 }
 
 TEST_F(PlantService, HoldsThenFeathersWhenNoControllerAnswers) {
