@@ -37,13 +37,11 @@ void check_law(const YamlMap& top, const std::string& expected) {
 
 }  // namespace
 
-std::string default_law_file(const std::string& law) {
-  return "controller/" + std::string(law == "mnacc_as_printed" ? "mnacc" : law) + ".yaml";
-}
+std::string default_law_file(const std::string& law) { return "controller/" + law + ".yaml"; }
 
-MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& turbine) {
+MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& turbine, const std::string& law) {
   const YamlMap top = YamlMap::load_file(path);
-  check_law(top, "mnacc");
+  check_law(top, law);
   MnaccParameters p;
   p.kappa1 = top.number("kappa1", positive());
   p.kappa2 = top.number("kappa2", positive());
@@ -101,14 +99,7 @@ MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& t
 
 std::unique_ptr<PitchLaw> make_law(const std::string& law, const std::string& path, const plant::TurbineSetup& t) {
   const double dt = t.turbine.sample_time_s;
-  if (law == "mnacc" || law == "mnacc_as_printed") {
-    MnaccParameters p = load_mnacc(path, t);
-    if (law == "mnacc_as_printed") {
-      p.output = MnaccOutput::as_printed;
-      p.guard = false;
-    }
-    return std::make_unique<Mnacc>(p, dt);
-  }
+  if (law == "mnacc" || law == "mnacc_as_printed") return std::make_unique<Mnacc>(load_mnacc(path, t, law), dt);
   const YamlMap top = YamlMap::load_file(path);
   check_law(top, law);
   if (law == "pi") {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -10,6 +11,7 @@
 #include "windpitch/control/closed_loop.hpp"
 #include "windpitch/control/law_config.hpp"
 #include "windpitch/control/nussbaum.hpp"
+#include "windpitch/plant/aero_table.hpp"
 #include "windpitch/units.hpp"
 
 namespace {
@@ -163,6 +165,70 @@ TEST(MnaccOnTheBenchmark, RegulatesNoiseSet3WithTheRotorSpeedObserver) {
   p.rotor_observer_pole_rad_s = 0;
   const Outcome regressed = simulate("mnacc", &p, 100000, "single_fault", "", 3);
   EXPECT_GT(regressed.peak_rotor_speed_after_start, kRotorSpeedLimit);
+}
+
+// The law exactly as the paper prints it (config/controller/mnacc_as_printed.yaml:
+// eq. 18's output, zeta_1(0) = 0, a = e(0), no guard) fails the way
+// mnacc-notes items 1 and 4 predict, from the paper's x(0) with noise Set 1:
+// with N(0) = 0 it gives no pitch action, e1 of the true state reaches its
+// bound within a second, past it sec^2 means nothing and the Nussbaum gain
+// explodes, the output bangs between the blade's limits and the rotor is
+// lost (below half its nominal speed: the turbine no longer produces).
+TEST(MnaccAsPrinted, LosesTheRotorWithinSecondsAsTheNotesPredict) {
+  const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/fault_free.yaml");
+  plant::PlantRuntime p(s, plant::make_wind(s, 0.01), s.noise_seed);
+  auto law = control::make_law("mnacc_as_printed", WINDPITCH_CONFIG_DIR "/controller/mnacc_as_printed.yaml",
+                               s.turbine);
+  double first_breach_s = -1, largest_gain_in_first_second = 0, lowest_rotor_speed = 1e9;
+  const control::RunSummary r = control::run_closed_loop(p, *law, 3000, {}, [&](const control::SampleRecord& x) {
+    const control::ControllerSignals& c = x.output->signals;
+    const double e1 = x.truth->drivetrain.rotor_speed_rad_s - 162.0 / 95.0;
+    if (first_breach_s < 0 && (e1 >= c.e1_upper_rad_s || e1 <= c.e1_lower_rad_s)) first_breach_s = x.time_s;
+    if (x.time_s < 1.0) largest_gain_in_first_second = std::max(largest_gain_in_first_second, std::abs(c.nussbaum_gain));
+    lowest_rotor_speed = std::min(lowest_rotor_speed, x.truth->drivetrain.rotor_speed_rad_s);
+  });
+  EXPECT_EQ(r.samples, 3000u);
+  EXPECT_GT(first_breach_s, 0.0);
+  EXPECT_LT(first_breach_s, 1.0);
+  // 1e6 rad per rad/s^3: a millionth of a rad/s^3 of alpha_2 then asks for a
+  // radian of pitch; the shipped law's gain stays near N(0.4) = 0.15.
+  EXPECT_GT(largest_gain_in_first_second, 1e6);
+  EXPECT_GT(r.saturated_samples, 0.9 * 3000);
+  EXPECT_LT(lowest_rotor_speed, 0.5 * 162.0 / 95.0);
+}
+
+// eq. 10's bounds, which the paper does not give (docs/mnacc.md): L bounds
+// |dT_a/dbeta| where the turbine runs (at nominal rotor speed, the pitch that
+// holds it, every wind of the default sequence), and T_g,max every generator
+// torque it sees (the paper's x(0) and the full-load torque).
+TEST(MnaccLawFile, Eq10sBoundsHoldOnTheBenchmark) {
+  const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/single_fault.yaml");
+  const control::MnaccParameters p = shipped();
+  const plant::TurbineConfig& c = s.turbine.turbine;
+  const double wr = plant::nominal_rotor_speed_rad_s(c.drivetrain, c.generator);
+  const double tg = plant::nominal_generator_torque_nm(c.generator);
+  const double needed = plant::drivetrain_equilibrium(c.drivetrain, c.drivetrain.efficiency, wr, tg).aerodynamic_torque_nm;
+  const auto torque = [&](double wind, double pitch) {
+    return c.rotor.blade_count * plant::blade_torque_nm(*s.turbine.aero, c.rotor.air_density_kg_m3, c.rotor.radius_m,
+                                                        c.rotor.blade_count, wr, wind, pitch);
+  };
+  const auto wind = plant::make_wind(s, c.sample_time_s);
+  double low = 1e9, high = 0;
+  for (int k = 0; k * c.sample_time_s < s.duration_s; ++k) {
+    low = std::min(low, wind->at(k * c.sample_time_s));
+    high = std::max(high, wind->at(k * c.sample_time_s));
+  }
+  double steepest = 0;
+  for (double v = low; v <= high; v += 0.1) {
+    double lo = deg_to_rad(-2), hi = deg_to_rad(40);  // T_a falls with pitch here
+    for (int i = 0; i < 60; ++i) (torque(v, 0.5 * (lo + hi)) > needed ? lo : hi) = 0.5 * (lo + hi);
+    const double b = 0.5 * (lo + hi), h = deg_to_rad(0.05);
+    steepest = std::max(steepest, std::abs(torque(v, b + h) - torque(v, b - h)) / (2 * h));
+  }
+  EXPECT_GT(steepest, 1e7);  // the slope is real: -5.9e5 N m/deg = -3.4e7 N m/rad at 17.84 m/s
+  EXPECT_LE(steepest, p.plant.torque_pitch_bound_nm_per_rad);
+  EXPECT_GE(p.plant.max_generator_torque_nm, s.initial.generator_torque_nm);
+  EXPECT_GE(p.plant.max_generator_torque_nm, tg);
 }
 
 // The observer's file errors name the key: it needs the actuator model

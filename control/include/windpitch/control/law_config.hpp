@@ -19,15 +19,17 @@ inline const std::vector<std::string>& law_names() {
 }
 
 // "mnacc", "mnacc_as_printed", "pi" or "gspi"; the law's file is read from
-// `config_file` (its `law:` must agree, except that mnacc_as_printed reads
-// mnacc's file and sets the as-printed variant).
+// `config_file` (its `law:` must agree). mnacc_as_printed is the same Mnacc
+// class with the paper's law as printed in its file
+// (config/controller/mnacc_as_printed.yaml).
 std::unique_ptr<PitchLaw> make_law(const std::string& law, const std::string& config_file,
                                    const plant::TurbineSetup& turbine);
 
-// Where a law's parameters are, relative to config/: "controller/LAW.yaml"
-// (mnacc_as_printed reads mnacc's).
+// Where a law's parameters are, relative to config/: "controller/LAW.yaml".
 std::string default_law_file(const std::string& law);
 
-MnaccParameters load_mnacc(const std::string& config_file, const plant::TurbineSetup& turbine);
+// An MNACC parameter file whose `law:` is `law` (mnacc or mnacc_as_printed).
+MnaccParameters load_mnacc(const std::string& config_file, const plant::TurbineSetup& turbine,
+                           const std::string& law = "mnacc");
 
 }  // namespace windpitch::control

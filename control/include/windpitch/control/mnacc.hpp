@@ -32,7 +32,8 @@
 // and a guard, on by default (docs/mnacc.md): the normalised errors chi_i are
 // held below 1 (sec^2 means nothing past the bound; mnacc-notes item 4),
 // |alpha_1| below the rotor acceleration limit, theta_F frozen and zeta_1
-// slowed past a bound. mnacc_as_printed turns both off.
+// slowed past a bound. mnacc_as_printed (config/controller/mnacc_as_printed.yaml)
+// is the law as printed: output as_printed, no guard.
 
 #include <array>
 
