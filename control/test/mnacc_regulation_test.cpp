@@ -10,6 +10,7 @@
 #include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/control/closed_loop.hpp"
 #include "windpitch/control/law_config.hpp"
+#include "windpitch/control/montecarlo.hpp"
 #include "windpitch/control/nussbaum.hpp"
 #include "windpitch/plant/aero_table.hpp"
 #include "windpitch/units.hpp"
@@ -18,18 +19,34 @@ namespace {
 
 using namespace windpitch;
 
-constexpr double kRotorSpeedLimit = 1.736;  // delta_omega_r [rad/s]
+constexpr double kRotorSpeedLimit = 1.736;  // delta_omega_r [rad/s], the paper's requirement (ii)
+constexpr double kRotorSpeedReference = 162.0 / 95.0;  // omega_r,d [rad/s]
+// The power band the speed limit implies at the full-load torque (the
+// constraints of the paper's Figure 8): |P_g - P_g,N| / P_g,N below
+// delta_omega_r / omega_r,d - 1 = 1.80 %.
+constexpr double kPowerBandPercent = 100 * (kRotorSpeedLimit / kRotorSpeedReference - 1);
+// The PM statistics start here (the paper's x(0) gives PM(0) = 8.07 %,
+// above all of Table 5; docs/mnacc.md): the start must be over by then.
+constexpr double kPmFromS = 10.0;
+
+// The paper's Table 5 for a noise set, case C2 (the single-fault scenario
+// without BAPC and efficiency loss, as the shipped scenarios are).
+double paper_best(int noise_set, control::PmStatistic s) {
+  return *control::paper_table5(noise_set, control::StudyCase::c2, s).best;
+}
+double paper_average(int noise_set, control::PmStatistic s) {
+  return *control::paper_table5(noise_set, control::StudyCase::c2, s).average;
+}
 
 struct Outcome {
-  control::RunSummary summary;
-  double pm_max_after_10_s = 0;
-  double peak_rotor_speed_after_10_s = 0;
+  control::RunSummary summary;               // PM statistics from kPmFromS on
   double start_end_s = -1;                   // when the rotor first fell below its limit
   double peak_rotor_speed_after_start = 0;   // [rad/s], from then on
   double actuator_offset_at_250_s = 0;       // [rad]
   double pm_mean_after_100_s = 0;
   double max_abs_e1_after_10_s = 0;
   double final_nussbaum_gain = 0;
+  double first_violation_s = -1, last_violation_s = -1;  // of the true state
 };
 
 Outcome simulate(const std::string& law, const control::MnaccParameters* mnacc, std::uint64_t samples,
@@ -45,23 +62,25 @@ Outcome simulate(const std::string& law, const control::MnaccParameters* mnacc, 
   bool above_once = false;
   double pm_sum = 0;
   int pm_count = 0;
-  r.summary = control::run_closed_loop(p, *l, samples, {kRotorSpeedLimit, 0.0}, [&](const control::SampleRecord& x) {
+  r.summary = control::run_closed_loop(p, *l, samples, {kRotorSpeedLimit, kPmFromS}, [&](const control::SampleRecord& x) {
     const double speed = x.truth->drivetrain.rotor_speed_rad_s;
-    const double e1 = speed - 162.0 / 95.0;
+    const double e1 = speed - kRotorSpeedReference;
     if (speed > kRotorSpeedLimit) above_once = true;
     if (r.start_end_s < 0 && above_once && speed < kRotorSpeedLimit) r.start_end_s = x.time_s;
     if (r.start_end_s >= 0) r.peak_rotor_speed_after_start = std::max(r.peak_rotor_speed_after_start, speed);
     if (x.sample == 25000) r.actuator_offset_at_250_s = x.output->signals.actuator_offset_estimate_rad;
-    if (x.time_s > 10) {
-      r.max_abs_e1_after_10_s = std::max(r.max_abs_e1_after_10_s, std::abs(e1));
-      r.pm_max_after_10_s = std::max(r.pm_max_after_10_s, x.pm_percent);
-      r.peak_rotor_speed_after_10_s = std::max(r.peak_rotor_speed_after_10_s, x.truth->drivetrain.rotor_speed_rad_s);
-    }
+    if (x.time_s > kPmFromS) r.max_abs_e1_after_10_s = std::max(r.max_abs_e1_after_10_s, std::abs(e1));
     if (x.time_s > 100) {
       pm_sum += x.pm_percent;
       ++pm_count;
     }
-    r.final_nussbaum_gain = x.output->signals.nussbaum_gain;
+    const control::ControllerSignals& c = x.output->signals;
+    const double e2 = x.truth->rotor_acceleration_rad_s2 - c.alpha1_rad_s2;
+    const bool outside = c.e1_upper_rad_s != 0 && (e1 >= c.e1_upper_rad_s || e1 <= c.e1_lower_rad_s ||
+                                                   e2 >= c.e2_upper_rad_s2 || e2 <= c.e2_lower_rad_s2);
+    if (outside && r.first_violation_s < 0) r.first_violation_s = x.time_s;
+    if (outside) r.last_violation_s = x.time_s;
+    r.final_nussbaum_gain = c.nussbaum_gain;
   });
   r.pm_mean_after_100_s = pm_count ? pm_sum / pm_count : 0;
   return r;
@@ -72,22 +91,42 @@ control::MnaccParameters shipped(const std::string& file = "mnacc.yaml") {
   return control::load_mnacc(WINDPITCH_CONFIG_DIR "/controller/" + file, s.turbine);
 }
 
+// What docs/mnacc.md claims of every noise Set 1 run from the paper's x(0):
+// e1 and e2 of the true state inside their constraints for the whole run (the
+// paper's Theorem), the start over before the PM statistics begin, the rotor
+// below its limit from then on, and a PM mean after the start below the PI's.
+void expect_constrained_and_better_than_the_pi(const Outcome& mnacc, const Outcome& pi) {
+  ASSERT_TRUE(mnacc.summary.finite);
+  EXPECT_EQ(mnacc.summary.samples, 100000u);
+  EXPECT_EQ(mnacc.summary.constraint_violation_samples, 0u);
+  EXPECT_GT(mnacc.start_end_s, 0.0);
+  EXPECT_LT(mnacc.start_end_s, kPmFromS);
+  EXPECT_LT(mnacc.peak_rotor_speed_after_start, kRotorSpeedLimit);
+  EXPECT_LT(mnacc.summary.pm_mean_percent, pi.summary.pm_mean_percent);
+}
+
+// Fault-free: all of the above, a PM mean below the gain-scheduled PI's too
+// (not the maximum: the benchmark's PI has the lower one here, 0.61 against
+// 0.64 %, docs/mnacc.md), e1 inside the paper's final bounds (b_1 = 0.02
+// rad/s) after the start, and PM maximum and mean below the best of the
+// paper's 100 single-fault runs (Table 5, Set 1, C2), which had faults to
+// handle besides.
 TEST(MnaccOnTheBenchmark, RegulatesTheFaultFreeRunWithNoiseSet1BetterThanBothBaselines) {
   const control::MnaccParameters p = shipped();
   const Outcome mnacc = simulate("mnacc", &p, 100000);
   const Outcome pi = simulate("pi", nullptr, 100000);
   const Outcome gspi = simulate("gspi", nullptr, 100000);
-  ASSERT_TRUE(mnacc.summary.finite);
-  EXPECT_EQ(mnacc.summary.samples, 100000u);
-  EXPECT_LT(mnacc.max_abs_e1_after_10_s, 0.02);  // inside the paper's final e1 bounds
-  EXPECT_LT(mnacc.summary.pm_mean_percent, pi.summary.pm_mean_percent);
+  expect_constrained_and_better_than_the_pi(mnacc, pi);
   EXPECT_LT(mnacc.summary.pm_mean_percent, gspi.summary.pm_mean_percent);
+  EXPECT_LT(mnacc.max_abs_e1_after_10_s, 0.02);
+  EXPECT_LT(mnacc.summary.pm_max_percent, paper_best(1, control::PmStatistic::maximum));
+  EXPECT_LT(mnacc.summary.pm_mean_percent, paper_best(1, control::PmStatistic::mean));
 }
 
 // From the paper's x(0) the rotor accelerates at 0.052 rad/s^2 from 1.7355
 // rad/s: it passes its 1.736 rad/s limit within the first sample, before any
 // command can act, even one asking for the blades' full range at once. No law
-// can meet "never above 1.736 rad/s" from there; the tests below ask it of
+// can meet "never above 1.736 rad/s" from there; the tests ask it of
 // everything after this start, which ends when the rotor first falls back
 // below the limit.
 TEST(MnaccOnTheBenchmark, NoLawKeepsTheRotorBelowItsLimitInThePapersFirstSample) {
@@ -99,35 +138,31 @@ TEST(MnaccOnTheBenchmark, NoLawKeepsTheRotorBelowItsLimitInThePapersFirstSample)
   EXPECT_GT(p.truth().drivetrain.rotor_speed_rad_s, kRotorSpeedLimit);
 }
 
-// Table 2's faults one at a time, noise Set 1: e1 and e2 (of the true state)
-// stay inside their constraints for the whole run; after the start the rotor
-// stays below its limit and the power within 1.5 % of rated through every
-// fault, better than the benchmark's PI on both counts.
-void expect_constrained_and_better_than_the_pi(const std::string& scenario, const std::string& fault_model) {
+// Table 2's faults one at a time, noise Set 1 (seed 1 is one of the paper's
+// 100 C2 runs): PM maximum below the PI's, maximum and mean below the best of
+// the paper's Table 5.
+TEST(MnaccOnTheBenchmark, HoldsItsConstraintsThroughEachSingleFaultBetterThanThePiAndThePaper) {
   const control::MnaccParameters p = shipped();
-  const Outcome mnacc = simulate("mnacc", &p, 100000, scenario, fault_model);
-  const Outcome pi = simulate("pi", nullptr, 100000, scenario, fault_model);
-  ASSERT_TRUE(mnacc.summary.finite);
-  EXPECT_EQ(mnacc.summary.samples, 100000u);
-  EXPECT_EQ(mnacc.summary.constraint_violation_samples, 0u);
-  EXPECT_GT(mnacc.start_end_s, 0.0);
-  EXPECT_LT(mnacc.start_end_s, 5.0);
-  EXPECT_LT(mnacc.peak_rotor_speed_after_start, kRotorSpeedLimit);
-  EXPECT_LT(mnacc.pm_max_after_10_s, 1.5);
-  EXPECT_LT(mnacc.pm_max_after_10_s, pi.pm_max_after_10_s);
-  EXPECT_LT(mnacc.summary.pm_mean_percent, pi.summary.pm_mean_percent);
-}
-
-TEST(MnaccOnTheBenchmark, HoldsItsConstraintsThroughEachSingleFaultBetterThanThePi) {
-  expect_constrained_and_better_than_the_pi("single_fault", "");
+  const Outcome mnacc = simulate("mnacc", &p, 100000, "single_fault");
+  const Outcome pi = simulate("pi", nullptr, 100000, "single_fault");
+  expect_constrained_and_better_than_the_pi(mnacc, pi);
+  EXPECT_LT(mnacc.summary.pm_max_percent, pi.summary.pm_max_percent);
+  EXPECT_LT(mnacc.summary.pm_max_percent, paper_best(1, control::PmStatistic::maximum));
+  EXPECT_LT(mnacc.summary.pm_mean_percent, paper_best(1, control::PmStatistic::mean));
 }
 
 // Table 3's overlapping faults, with the benchmark's actuator fault model
 // (with the paper's eq. 49 as printed, the half-effective actuator with high
 // air content answers with the opposite sign at 500 s and the rotor overspeeds
-// while the Nussbaum gain turns: docs/mnacc.md).
+// while the Nussbaum gain turns: docs/mnacc.md). The paper gives no PM
+// figure for it: the power stays inside the band the speed limit implies.
 TEST(MnaccOnTheBenchmark, HoldsItsConstraintsThroughTheSimultaneousFaultsBetterThanThePi) {
-  expect_constrained_and_better_than_the_pi("simultaneous_fault", "benchmark");
+  const control::MnaccParameters p = shipped();
+  const Outcome mnacc = simulate("mnacc", &p, 100000, "simultaneous_fault", "benchmark");
+  const Outcome pi = simulate("pi", nullptr, 100000, "simultaneous_fault", "benchmark");
+  expect_constrained_and_better_than_the_pi(mnacc, pi);
+  EXPECT_LT(mnacc.summary.pm_max_percent, pi.summary.pm_max_percent);
+  EXPECT_LT(mnacc.summary.pm_max_percent, kPowerBandPercent);
 }
 
 // The actuator observer finds Table 2's 10 deg bias (200 to 300 s).
@@ -135,6 +170,8 @@ TEST(MnaccOnTheBenchmark, TheActuatorObserverEstimatesTheBias) {
   const control::MnaccParameters p = shipped();
   ASSERT_GT(p.actuator_observer_pole_rad_s, 0.0);
   const Outcome r = simulate("mnacc", &p, 26000, "single_fault");
+  // Within three times the estimate's sample-to-sample noise, about 0.5 deg
+  // (the pitch sensors' 0.2 deg through a 40 rad/s observer; docs/mnacc.md).
   EXPECT_NEAR(r.actuator_offset_at_250_s, deg_to_rad(10), deg_to_rad(1.5));
 }
 
@@ -145,22 +182,27 @@ TEST(MnaccOnTheBenchmark, StartingWithTheWrongSignOfTheGainStillRegulates) {
   const Outcome r = simulate("mnacc", &p, 30000);
   ASSERT_TRUE(r.summary.finite);
   EXPECT_GT(r.final_nussbaum_gain, 0.0);  // the Nussbaum gain found the right sign
-  EXPECT_LT(r.pm_mean_after_100_s, 0.5);
+  // Once it has, as well regulated as the paper's best run (Table 5, Set 1).
+  EXPECT_LT(r.pm_mean_after_100_s, paper_best(1, control::PmStatistic::mean));
 }
 
 // Noise Set 3 (rotor speed sigma 0.008 rad/s, pitch 2 deg), Table 2's faults:
 // with the rotor-speed observer of mnacc_set3.yaml the law regulates, the
-// rotor below its limit after the start and the power within 2 % of rated;
-// the same law with the rotor speed regressed instead loses the rotor.
+// rotor below its limit after the start, the power inside the band the limit
+// implies and its PM mean below the paper's average for Set 3 (Table 5, C2);
+// it leaves its constraints only where Table 2's bias ends (300 to 303 s,
+// docs/results.md). The same law with the rotor speed regressed instead
+// loses the rotor.
 TEST(MnaccOnTheBenchmark, RegulatesNoiseSet3WithTheRotorSpeedObserver) {
   control::MnaccParameters p = shipped("mnacc_set3.yaml");
   ASSERT_GT(p.rotor_observer_pole_rad_s, 0.0);
   const Outcome observed = simulate("mnacc", &p, 100000, "single_fault", "", 3);
   ASSERT_TRUE(observed.summary.finite);
   EXPECT_LT(observed.peak_rotor_speed_after_start, kRotorSpeedLimit);
-  EXPECT_LT(observed.pm_max_after_10_s, 2.0);
-  EXPECT_LT(observed.summary.pm_mean_percent, 0.3);
-  EXPECT_LT(observed.summary.constraint_violation_samples, 200u);  // of 100 000, at the bias's end (300 s)
+  EXPECT_LT(observed.summary.pm_max_percent, kPowerBandPercent);
+  EXPECT_LT(observed.summary.pm_mean_percent, paper_average(3, control::PmStatistic::mean));
+  EXPECT_GE(observed.first_violation_s, 300.0);
+  EXPECT_LT(observed.last_violation_s, 303.0);
 
   p.rotor_observer_pole_rad_s = 0;
   const Outcome regressed = simulate("mnacc", &p, 100000, "single_fault", "", 3);
