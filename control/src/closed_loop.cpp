@@ -4,6 +4,25 @@
 #include <cmath>
 
 namespace windpitch::control {
+namespace {
+
+void place_violation(RunSummary& s, double time_s) {
+  if (s.violation_span_count > 0) {
+    ViolationSpan& last = s.violation_spans[s.violation_span_count - 1];
+    if (time_s - last.to_s < kViolationSpanGapS) {
+      last.to_s = time_s;
+      ++last.samples;
+      return;
+    }
+  }
+  if (s.violation_span_count == kMaxViolationSpans) {
+    ++s.unplaced_violation_samples;
+    return;
+  }
+  s.violation_spans[s.violation_span_count++] = {time_s, time_s, 1};
+}
+
+}  // namespace
 
 RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint64_t samples, const RunLimits& limits,
                            const std::function<void(const SampleRecord&)>& observe) {
@@ -38,10 +57,12 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint6
       m2 += delta * (pm - mean);
       s.pm_max_percent = pm_samples == 1 ? pm : std::max(s.pm_max_percent, pm);
       s.pm_min_percent = pm_samples == 1 ? pm : std::min(s.pm_min_percent, pm);
+      s.peak_rotor_speed_after_start_rad_s = std::max(s.peak_rotor_speed_after_start_rad_s, wr);
     }
     s.peak_rotor_speed_rad_s = k == 0 ? wr : std::max(s.peak_rotor_speed_rad_s, wr);
     s.min_rotor_speed_rad_s = k == 0 ? wr : std::min(s.min_rotor_speed_rad_s, wr);
     if (wr > limits.rotor_speed_limit_rad_s) ++s.rotor_speed_over_limit_samples;
+
     const ControllerSignals& c = out.signals;
     const bool has_bounds = c.e1_upper_rad_s != 0 || c.e1_lower_rad_s != 0;
     if (has_bounds) {
@@ -50,6 +71,7 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint6
       };
       if (outside(wr - speed_reference, truth.rotor_acceleration_rad_s2 - c.alpha1_rad_s2)) {
         ++s.constraint_violation_samples;
+        place_violation(s, truth.time_s);
       }
       if (outside(c.e1_rad_s, c.e2_rad_s2)) ++s.estimated_constraint_violation_samples;
     }

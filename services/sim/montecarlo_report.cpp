@@ -42,6 +42,7 @@ struct CellChecks {
   std::size_t runs_with_violations = 0, runs_not_completed = 0;
   std::uint64_t violation_samples = 0, estimated_violation_samples = 0;
   double worst_peak_rotor_speed_rad_s = 0;
+  double worst_peak_after_start_rad_s = 0;  // from the PM statistics' start on
 };
 
 CellChecks checks_of(const Cell& c, const std::vector<RunSummary>& results, std::uint64_t samples) {
@@ -53,8 +54,24 @@ CellChecks checks_of(const Cell& c, const std::vector<RunSummary>& results, std:
     k.violation_samples += r.constraint_violation_samples;
     k.estimated_violation_samples += r.estimated_constraint_violation_samples;
     k.worst_peak_rotor_speed_rad_s = std::max(k.worst_peak_rotor_speed_rad_s, r.peak_rotor_speed_rad_s);
+    k.worst_peak_after_start_rad_s = std::max(k.worst_peak_after_start_rad_s, r.peak_rotor_speed_after_start_rad_s);
   }
   return k;
+}
+
+// Where a run's samples outside are: "FROM-TO:SAMPLES" per span [s], spaces
+// between, "+N unplaced" after the last kept span.
+std::string violation_places(const RunSummary& r) {
+  std::ostringstream out;
+  char span[64];
+  for (std::size_t i = 0; i < r.violation_span_count; ++i) {
+    const control::ViolationSpan& v = r.violation_spans[i];
+    std::snprintf(span, sizeof span, "%s%.2f-%.2f:%llu", i ? " " : "", v.from_s, v.to_s,
+                  static_cast<unsigned long long>(v.samples));
+    out << span;
+  }
+  if (r.unplaced_violation_samples > 0) out << " +" << r.unplaced_violation_samples << " unplaced";
+  return out.str();
 }
 
 std::string exact(double x) {
@@ -79,14 +96,16 @@ std::string runs_csv(const std::vector<StudyRun>& plan, const std::vector<RunSum
                      std::uint64_t samples) {
   std::ostringstream out;
   out << "noise_set,case,run,noise_seed,pm_max_percent,pm_min_percent,pm_mean_percent,pm_std_percent,"
-         "constraint_violation_samples,estimated_constraint_violation_samples,peak_rotor_speed_rad_s,completed\n";
+         "constraint_violation_samples,estimated_constraint_violation_samples,peak_rotor_speed_rad_s,completed,"
+         "peak_rotor_speed_after_start_rad_s,samples_outside_at\n";
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const RunSummary& r = results[i];
     out << plan[i].noise_set << ',' << control::to_string(plan[i].study_case) << ',' << plan[i].run << ','
         << plan[i].noise_seed << ',' << exact(r.pm_max_percent) << ',' << exact(r.pm_min_percent) << ','
         << exact(r.pm_mean_percent) << ',' << exact(r.pm_std_percent) << ',' << r.constraint_violation_samples << ','
         << r.estimated_constraint_violation_samples << ',' << exact(r.peak_rotor_speed_rad_s) << ','
-        << (r.finite && r.samples == samples ? "true" : "false") << '\n';
+        << (r.finite && r.samples == samples ? "true" : "false") << ','
+        << exact(r.peak_rotor_speed_after_start_rad_s) << ',' << violation_places(r) << '\n';
   }
   return out.str();
 }
@@ -129,7 +148,8 @@ nlohmann::json table_json(const StudyDescription& d, const std::vector<StudyRun>
                            {"runs", c.runs.size()},
                            {"pm_percent", statistics},
                            {"runs_not_completed", k.runs_not_completed},
-                           {"worst_peak_rotor_speed_rad_s", k.worst_peak_rotor_speed_rad_s}};
+                           {"worst_peak_rotor_speed_rad_s", k.worst_peak_rotor_speed_rad_s},
+                           {"worst_peak_rotor_speed_after_start_rad_s", k.worst_peak_after_start_rad_s}};
     if (d.law_has_constraints) {
       cell["runs_with_constraint_violations"] = k.runs_with_violations;
       cell["constraint_violation_samples"] = k.violation_samples;
@@ -178,11 +198,13 @@ std::string table_markdown(const StudyDescription& d, const std::vector<StudyRun
   block(PmStatistic::maximum, PmStatistic::minimum, "Max", "Min");
   block(PmStatistic::mean, PmStatistic::std_dev, "Mean", "Std");
   out << "\n| Set | Case | runs | runs outside the constraints | samples outside, true (estimated) | runs not "
-         "completed (a signal not finite) | worst peak rotor speed [rad/s] |\n|---|---|---|---|---|---|---|\n";
+         "completed (a signal not finite) | worst peak rotor speed [rad/s] | from " << d.pm_statistics_from_s
+      << " s on [rad/s] |\n"
+         "|---|---|---|---|---|---|---|---|\n";
   for (const Cell& c : cells) {
     const CellChecks k = checks_of(c, results, samples);
-    char peak[32];
-    std::snprintf(peak, sizeof peak, "%.4f", k.worst_peak_rotor_speed_rad_s);
+    char peak[64];
+    std::snprintf(peak, sizeof peak, "%.4f | %.4f", k.worst_peak_rotor_speed_rad_s, k.worst_peak_after_start_rad_s);
     out << "| Set " << c.noise_set << " | " << control::to_string(c.study_case) << " | " << c.runs.size() << " | ";
     if (d.law_has_constraints) {
       out << k.runs_with_violations << " | " << k.violation_samples << " (" << k.estimated_violation_samples << ")";

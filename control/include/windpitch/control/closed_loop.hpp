@@ -4,6 +4,7 @@
 // does in lockstep with a controller service. Used by `windpitch sim`, the
 // Monte-Carlo study and the tests.
 
+#include <array>
 #include <cstdint>
 #include <functional>
 
@@ -30,6 +31,15 @@ struct RunLimits {
   double pm_statistics_from_s = 0;
 };
 
+// A stretch of the run with samples outside the constraints (true state):
+// samples less than kViolationSpanGapS apart belong to one span.
+struct ViolationSpan {
+  double from_s = 0, to_s = 0;   // the first and the last sample outside [s]
+  std::uint64_t samples = 0;     // samples outside in it
+};
+inline constexpr std::size_t kMaxViolationSpans = 32;
+inline constexpr double kViolationSpanGapS = 1.0;
+
 struct RunSummary {
   std::uint64_t samples = 0;
   // From RunLimits::pm_statistics_from_s on (population standard deviation).
@@ -41,6 +51,15 @@ struct RunSummary {
   // e2's bound; docs/mnacc.md).
   std::uint64_t constraint_violation_samples = 0;
   std::uint64_t estimated_constraint_violation_samples = 0;
+  // Where the samples outside (true state) are, in time order; the samples
+  // of spans beyond kMaxViolationSpans are counted, not placed.
+  std::array<ViolationSpan, kMaxViolationSpans> violation_spans{};
+  std::size_t violation_span_count = 0;
+  std::uint64_t unplaced_violation_samples = 0;
+  // From RunLimits::pm_statistics_from_s on, after the start (from the
+  // paper's x(0) the rotor passes its limit in the first sample, whatever the
+  // law does: docs/mnacc.md).
+  double peak_rotor_speed_after_start_rad_s = 0;
   std::uint64_t rotor_speed_over_limit_samples = 0;
   double peak_rotor_speed_rad_s = 0;
   double min_rotor_speed_rad_s = 0;
