@@ -17,6 +17,7 @@ const char* to_string(AlarmKind k) {
     case AlarmKind::value_invalid: return "value_invalid";
     case AlarmKind::pitch_at_limit: return "pitch_at_limit";
     case AlarmKind::plant_safe_mode: return "plant_safe_mode";
+    case AlarmKind::controller_state_missing: return "controller_state_missing";
   }
   return "?";
 }

@@ -25,6 +25,7 @@ MonitorConfig load_monitor_config(const std::string& path) {
   }
   l.rotor_acceleration_limit_rad_s2 = top.number("rotor_acceleration_limit_rad_s2", positive());
   l.window_s = top.number("window_s", positive());
+  l.pm_statistics_from_s = top.number("pm_statistics_from_s", at_least(0));
   const config::YamlMap alarms = top.map("alarms");
   for (int k = 0; k < kAlarmKindCount; ++k) {
     const config::YamlMap a = alarms.map(to_string(static_cast<AlarmKind>(k)));

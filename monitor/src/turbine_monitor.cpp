@@ -49,7 +49,13 @@ AlarmEvents TurbineMonitor::check_sample(const PlantSample& p, const ControllerS
 
   const double e1 = p.rotor_speed_rad_s - l.rotor_speed_reference_rad_s;
   bool violated = false;
-  if (c.present && c.has_constraints) {
+  observe(AlarmKind::controller_state_missing, flag(!c.state_of_this_sample), t, out);
+  if (!c.state_of_this_sample) {
+    ++samples_without_controller_state_;
+    last_sample_without_controller_state_s_ = t;
+  }
+  if (c.state_of_this_sample && c.has_constraints) {
+    ++constraint_checked_samples_;
     const Observation o1 = inside_band(e1, c.e1_lower_rad_s, c.e1_upper_rad_s);
     const Observation o2 = inside_band(p.rotor_acceleration_rad_s2 - c.alpha1_rad_s2, c.e2_lower_rad_s2, c.e2_upper_rad_s2);
     observe(AlarmKind::e1_constraint, o1, t, out);
@@ -78,7 +84,8 @@ AlarmEvents TurbineMonitor::check_sample(const PlantSample& p, const ControllerS
   observe(AlarmKind::plant_safe_mode, flag(p.safe_mode), t, out);
 
   last_pm_ = 100.0 * std::abs(dp) / l.rated_power_w;  // eq. 48
-  pm_.add(last_pm_);
+  if (t >= l.pm_statistics_from_s - 1e-9) pm_.add(last_pm_);
+  ++samples_;
   pm_window_.add(last_pm_);
   last_time_s_ = t;
   if (violated) ++violation_samples_;
@@ -105,10 +112,14 @@ AlarmEvents TurbineMonitor::acknowledge(AlarmKind kind, std::uint64_t occurrence
 TurbineReport TurbineMonitor::report() const {
   TurbineReport r;
   r.time_s = last_time_s_;
+  r.samples = samples_;
   r.pm_percent = last_pm_;
   r.whole_run = pm_.summary();
   r.window = pm_window_.summary();
   r.violation_samples = violation_samples_;
+  r.constraint_checked_samples = constraint_checked_samples_;
+  r.samples_without_controller_state = samples_without_controller_state_;
+  r.last_sample_without_controller_state_s = last_sample_without_controller_state_s_;
   r.time_in_violation_s = static_cast<double>(violation_samples_) * limits_.sample_time_s;
   for (const AlarmTracker& a : trackers_) r.active_alarms += a.active() ? 1 : 0;
   return r;

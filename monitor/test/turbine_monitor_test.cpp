@@ -33,7 +33,7 @@ PlantSample nominal(double t) {
 
 ControllerSample mnacc() {
   ControllerSample c;
-  c.present = c.has_constraints = true;
+  c.present = c.state_of_this_sample = c.has_constraints = true;
   c.e1_upper_rad_s = 0.02;
   c.e1_lower_rad_s = -0.02;
   c.e2_upper_rad_s2 = 0.05;
@@ -106,6 +106,29 @@ TEST(TurbineMonitor, EachSampleCheckRaisesAndReturnsItsAlarm) {
   expect_raised_and_returned(AlarmKind::plant_safe_mode, [](PlantSample& p, ControllerSample&) {
     p.safe_mode = true;
   });
+  expect_raised_and_returned(AlarmKind::controller_state_missing, [](PlantSample&, ControllerSample& c) {
+    c.state_of_this_sample = false;
+  });
+}
+
+// A sample without the controller's state of it is not a sample whose
+// constraints held: it raises its own alarm and counts as unchecked, even
+// with e1 far outside MNACC's last bounds (a dead controller is no pass).
+TEST(TurbineMonitor, ASampleWithoutItsControllerStateIsUncheckedAndAlarmed) {
+  std::uint64_t ids = 1;
+  TurbineMonitor m(MonitorLimits{}, immediate_rules(), &ids);
+  ControllerSample c = mnacc();
+  for (int i = 0; i < 10; ++i) m.check_sample(nominal(i * 0.01), c);
+  c.state_of_this_sample = false;
+  PlantSample p = nominal(0.1);
+  p.rotor_speed_rad_s = kRef + 0.025;
+  const AlarmEvents e = m.check_sample(p, c);
+  EXPECT_TRUE(has(e, AlarmKind::controller_state_missing, AlarmState::active_unacked));
+  EXPECT_FALSE(m.alarm(AlarmKind::e1_constraint).active());
+  const TurbineReport r = m.report();
+  EXPECT_EQ(r.constraint_checked_samples, 10u);
+  EXPECT_EQ(r.samples_without_controller_state, 1u);
+  EXPECT_DOUBLE_EQ(r.last_sample_without_controller_state_s, 0.1);
 }
 
 TEST(TurbineMonitor, EachLinkCheckRaisesAndReturnsItsAlarm) {
@@ -134,7 +157,7 @@ TEST(TurbineMonitor, NoConstraintAlarmsForALawWithoutConstraintsAndIdsAreSharedA
   PlantSample p = nominal(0);
   p.rotor_speed_rad_s = kRef + 0.025;  // outside MNACC's e1 bound, inside the speed limit
   ControllerSample pi;
-  pi.present = true;
+  pi.present = pi.state_of_this_sample = true;
   pi.pitch_reference_rad = {0.2, 0.2, 0.2};
   a.check_sample(p, pi);
   EXPECT_FALSE(a.alarm(AlarmKind::e1_constraint).active());
@@ -179,6 +202,27 @@ TEST(TurbineMonitor, PmStatisticsAreThoseOfEquation48OverTheSamples) {
   EXPECT_DOUBLE_EQ(r.window.std_dev, window.summary().std_dev);
   EXPECT_EQ(r.window.count, 5u);
   EXPECT_NEAR(r.pm_percent, 100 * std::abs(0.01 * std::sin(0.1 * 199)), 1e-9);
+}
+
+// The whole-run statistics leave out the start (the paper's x(0) gives
+// PM(0) = 8.07 %); every sample is still judged and counted.
+TEST(TurbineMonitor, PmStatisticsStartAtTheirConfiguredTime) {
+  MonitorLimits limits;
+  limits.pm_statistics_from_s = 1.0;
+  std::uint64_t ids = 1;
+  TurbineMonitor m(limits, immediate_rules(), &ids);
+  RunningStatistics after_start;
+  for (int i = 0; i < 200; ++i) {
+    PlantSample p = nominal(i * 0.01);
+    p.electrical_power_w = 4.8e6 * (i < 100 ? 1.08 : 1 + 0.001 * std::sin(0.1 * i));
+    m.check_sample(p, mnacc());
+    if (i >= 100) after_start.add(100 * std::abs(p.electrical_power_w - 4.8e6) / 4.8e6);
+  }
+  const TurbineReport r = m.report();
+  EXPECT_EQ(r.samples, 200u);
+  EXPECT_EQ(r.whole_run.count, 100u);
+  EXPECT_DOUBLE_EQ(r.whole_run.max, after_start.summary().max);
+  EXPECT_LT(r.whole_run.max, 1.0);  // not the start's 8 %
 }
 
 }  // namespace

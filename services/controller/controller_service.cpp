@@ -32,6 +32,12 @@ struct ControllerOptions {
   std::string name = "controller";
   std::uint32_t max_turbines = 64;  // law instances made at most (each made once)
   double duration_s = 0;            // wall time to run; 0: until stopped
+  // Before the first answer, wait (at most wait_for_peers_s) for this many
+  // ControllerState readers (monitors): a lockstep plant runs as fast as the
+  // answers, and a monitor that matches the controller late has judged the
+  // first samples without the state of theirs.
+  std::int32_t state_readers = 0;
+  double wait_for_peers_s = 30.0;
 };
 
 msg::ControlLaw law_id(const std::string& law) {
@@ -73,6 +79,13 @@ class ControllerService {
                  law_file_.c_str(), bus::to_string(participant_->vendor()), participant_->domain_id());
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                           std::chrono::duration<double>(options_.duration_s));
+    if (options_.state_readers > 0 &&
+        !states_.wait_for_readers(options_.state_readers,
+                                  std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                      std::chrono::duration<double>(options_.wait_for_peers_s)))) {
+      std::fprintf(stderr, "windpitch controller: fewer than %d ControllerState reader(s) after %.0f s; answering\n",
+                   options_.state_readers, options_.wait_for_peers_s);
+    }
     while (!stop_requested() && (options_.duration_s <= 0 || Clock::now() < until)) {
       status_.tick(answered_, 0, instances_.size());
       if (!measurements_.wait(std::chrono::milliseconds(100))) continue;
@@ -175,6 +188,13 @@ void add_controller_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-turbines", o->max_turbines, "Most turbines served (a law instance each)")->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "Wall-clock seconds to run (0: until Ctrl-C)");
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
+  cmd->add_option("--wait-for-state-readers", o->state_readers,
+                  "Before the first answer, wait for this many ControllerState readers (monitors; for lockstep runs)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--wait-for-peers", o->wait_for_peers_s, "How long to wait for them [s]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   o->bus.add_to(*cmd);
   cmd->callback([o, &exit_code] { exit_code = ControllerService(*o).run(); });
 }

@@ -33,7 +33,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using monitor::AlarmKind;
 
-static_assert(static_cast<int>(msg::AlarmKind::ALARM_PLANT_SAFE_MODE) == monitor::kAlarmKindCount - 1,
+static_assert(static_cast<int>(msg::AlarmKind::ALARM_CONTROLLER_STATE_MISSING) == monitor::kAlarmKindCount - 1,
               "monitor::AlarmKind follows the IDL's AlarmKind");
 
 struct MonitorOptions {
@@ -74,6 +74,7 @@ const char* message_format(AlarmKind k) {
     case AlarmKind::value_invalid: return "a value of the plant is not finite or out of its physical range";
     case AlarmKind::pitch_at_limit: return "pitch command at the actuator's limit";
     case AlarmKind::plant_safe_mode: return "the plant is feathering: commands lost";
+    case AlarmKind::controller_state_missing: return "samples judged without the controller's state: e1, e2 unchecked";
   }
   return "";
 }
@@ -134,7 +135,7 @@ class MonitorService {
       tick.wait_for_next_cycle();
     }
     // What has arrived is judged before the report: a lockstep run's last
-    // samples are not lost to the 200 ms wait for their ControllerState.
+    // samples are not lost to the wait for their ControllerState.
     take_inputs();
     for (Turbine& t : turbines_) {
       while (t.pending_count > 0) process_one(t);
@@ -184,15 +185,26 @@ class MonitorService {
   }
 
   // A truth is judged with the ControllerState of its own sample once that
-  // has come, or after 200 ms without it (no controller, or one that lost it).
+  // has come, or without it 200 ms after the truth came (no controller, or
+  // one that lost it). Discovery is not symmetric: a monitor that has matched
+  // the plant may match a controller a moment later, whose transient-local
+  // history then brings the states of the first samples. So while no
+  // ControllerState writer is matched the wait is up to 2 s, and the 200 ms
+  // count from the match for the truths that came before it.
   void process_pending() {
     const Clock::time_point now = Clock::now();
+    const bool matched = states_.status().matched_writers > 0;
+    if (matched && !state_writer_matched_) state_writer_matched_at_ = now;
+    state_writer_matched_ = matched;
     for (Turbine& t : turbines_) {
       while (t.pending_count > 0) {
         const msg::PlantTruth& p = t.pending[t.pending_head];
         const msg::ControllerState& s = t.states[p.sample_sequence % Turbine::kPending];
         const bool has_state = s.measurement_sequence == p.sample_sequence && s.turbine_id == p.turbine_id;
-        if (!has_state && now - t.pending_since[t.pending_head] < std::chrono::milliseconds(200)) break;
+        const Clock::time_point came = t.pending_since[t.pending_head];
+        const bool waited = matched ? now - std::max(came, state_writer_matched_at_) >= kStateWait
+                                    : now - came >= kStateWaitUnmatched;
+        if (!has_state && !waited) break;
         process_one(t);
       }
     }
@@ -203,7 +215,8 @@ class MonitorService {
     const msg::ControllerState& s = t.states[p.sample_sequence % Turbine::kPending];
     monitor::ControllerSample& c = t.controller;
     c.present = t.controller_seen;
-    if (s.measurement_sequence == p.sample_sequence && s.turbine_id == p.turbine_id) {
+    c.state_of_this_sample = s.measurement_sequence == p.sample_sequence && s.turbine_id == p.turbine_id;
+    if (c.state_of_this_sample) {
       c.present = true;
       c.has_constraints = s.e1_upper_rad_s != 0 || s.e1_lower_rad_s != 0;
       c.e1_upper_rad_s = s.e1_upper_rad_s;
@@ -292,7 +305,7 @@ class MonitorService {
     msg::MonitorReport m{};
     m.turbine_id = t.turbine_id;
     m.sim_time_s = r.time_s;
-    m.samples = r.whole_run.count;
+    m.samples = r.samples;
     m.pm_percent = r.pm_percent;
     m.pm_max_percent = r.whole_run.max;
     m.pm_min_percent = r.whole_run.min;
@@ -321,11 +334,16 @@ class MonitorService {
         raised[monitor::to_string(static_cast<AlarmKind>(k))] = t.raised_count[k];
       }
       turbines.push_back({{"turbine_id", t.turbine_id},
-                          {"samples", r.whole_run.count},
+                          {"samples", r.samples},
                           {"last_sim_time_s", r.time_s},
-                          {"pm_percent", {{"max", r.whole_run.max}, {"min", r.whole_run.min},
+                          {"pm_percent", {{"from_s", t.monitor.limits().pm_statistics_from_s},
+                                          {"samples", r.whole_run.count},
+                                          {"max", r.whole_run.max}, {"min", r.whole_run.min},
                                           {"mean", r.whole_run.mean}, {"std", r.whole_run.std_dev}}},
                           {"constraint_violation_samples", r.violation_samples},
+                          {"constraint_checked_samples", r.constraint_checked_samples},
+                          {"samples_without_controller_state", r.samples_without_controller_state},
+                          {"last_sample_without_controller_state_s", r.last_sample_without_controller_state_s},
                           {"time_in_violation_s", r.time_in_violation_s},
                           {"alarms_raised", raised},
                           {"alarms_active_at_exit", r.active_alarms}});
@@ -361,6 +379,9 @@ class MonitorService {
   std::uint64_t occurrences_ = 1;
   std::uint64_t samples_ = 0;
   bool plant_seen_ = false, controller_seen_ = false;
+  static constexpr std::chrono::milliseconds kStateWait{200}, kStateWaitUnmatched{2000};
+  bool state_writer_matched_ = false;
+  Clock::time_point state_writer_matched_at_{};
   Clock::time_point started_;
   msg::PlantTruth truth_{};
   msg::ControllerState state_{};

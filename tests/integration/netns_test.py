@@ -80,7 +80,7 @@ def main():
         args = {
             "monitor": ["monitor", "--journal", os.path.join(work, "alarms.jsonl"), "--report",
                         os.path.join(work, "report.json")],
-            "controller": ["controller", "--law", "mnacc"],
+            "controller": ["controller", "--law", "mnacc", "--wait-for-state-readers", "1"],
             "console": ["console", "--port", str(CONSOLE_PORT)],
             "plant": ["plant", "--lockstep", "--wait-for-controller", "30", "--wait-for-truth-readers", "1",
                       "--scenario", "scenarios/single_fault.yaml", "--duration", str(SAMPLES / 100)],
@@ -126,9 +126,12 @@ def main():
             failures.append("the plant's log does not show the lockstep run: " + plant_log[-500:])
         try:
             report = json.load(open(os.path.join(work, "report.json")))
-            samples = report["turbines"][0]["samples"]
-            if samples != SAMPLES:
-                failures.append(f"the monitor judged {samples} samples, not {SAMPLES}")
+            turbine = report["turbines"][0]
+            if turbine["samples"] != SAMPLES:
+                failures.append(f"the monitor judged {turbine['samples']} samples, not {SAMPLES}")
+            if turbine["constraint_checked_samples"] != SAMPLES:
+                failures.append(f"the monitor checked the constraints of {turbine['constraint_checked_samples']} "
+                                f"samples, not {SAMPLES}")
         except (OSError, KeyError, IndexError, ValueError) as e:
             failures.append(f"no monitor report with the turbine: {e}")
     finally:

@@ -2,8 +2,15 @@
 """The closed loop in real time at 100 Hz for 60 s, started by `windpitch up`
 with mixed vendors.
 
-fault_free: no e1 or e2 constraint alarm after the start, and the plant
-reports how many commands came late (fewer than 1 %).
+Both scenarios, from the plant's and the monitor's reports: at least 99 % of
+the samples answered in time by a command that was applied (a soft
+real-time loop may miss one in a hundred, no more), at most 1 % unanswered,
+late or behind the plant's deadline (overruns); the monitor judged every
+sample and checked e1 and e2 against the controller's state of that very
+sample on all of them but those the controller did not answer in time and
+those of the first START_S (while the services discover each other), and
+never went a second without it (no controller_state_missing alarm).
+fault_free: no e1 or e2 constraint alarm.
 severe_fault (tests/integration/severe_fault.yaml): the rotor-speed and
 power-band alarms are raised during the fault and return after it.
 
@@ -20,6 +27,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.p
 from script_test import fresh_directory, verdict  # noqa: E402
 
 DURATION_S = 62
+SAMPLE_TIME_S = 0.01
+START_S = 2.0  # discovery: the monitor may match the plant before the controller
 
 
 def journal(path):
@@ -40,21 +49,50 @@ def main():
         f.write(out)
     if up.returncode != 0:
         failures.append(f"windpitch up ended with {up.returncode}")
-    late = re.search(r"\[plant\] .*?(\d+) samples to t = ([\d.]+) s.*?late (\d+)", out)
-    if not late:
-        failures.append("the plant did not report its late commands")
-    else:
-        samples, sim_time, late_count = int(late.group(1)), float(late.group(2)), int(late.group(3))
-        print(f"{samples} samples to t = {sim_time} s, {late_count} late commands")
-        if sim_time < 60:
-            failures.append(f"the plant ran {sim_time} s, not 60")
-        if late_count > 0.01 * samples:
-            failures.append(f"{late_count} of {samples} commands came late")
+    plant = re.search(r"\[plant\] .*?(\d+) samples to t = ([\d.]+) s.*?commands applied (\d+), clamped (\d+), "
+                      r"rejected (\d+), late (\d+); samples without an answer (\d+)", out)
+    overruns = re.search(r"\[plant\] windpitch plant: (\d+) deadline overrun", out)
+    if not plant or not overruns:
+        failures.append("the plant did not report its commands and overruns")
+        return verdict(failures, f"logs in {work}")
+    samples, sim_time = int(plant.group(1)), float(plant.group(2))
+    applied, clamped, rejected, late, unanswered = (int(plant.group(i)) for i in range(3, 8))
+    overrun_count = int(overruns.group(1))
+    print(f"{samples} samples to t = {sim_time} s: applied {applied}, clamped {clamped}, rejected {rejected}, "
+          f"late {late}, unanswered {unanswered}, overruns {overrun_count}")
+    if sim_time < 60:
+        failures.append(f"the plant ran {sim_time} s, not 60")
+    if applied + clamped < 0.99 * samples:
+        failures.append(f"only {applied + clamped} of {samples} samples were answered in time by an applied command")
+    for count, what in ((unanswered, "samples without an answer"), (late, "late commands"),
+                        (overrun_count, "deadline overruns"), (rejected, "rejected commands")):
+        if count > 0.01 * samples:
+            failures.append(f"{count} {what} in {samples} samples")
+
+    try:
+        with open(os.path.join(work, "monitor-report.json")) as f:
+            turbine = json.load(f)["turbines"][0]
+    except (OSError, ValueError, KeyError, IndexError) as e:
+        failures.append(f"no monitor report with the turbine: {e}")
+        return verdict(failures, f"logs in {work}")
+    judged, checked = turbine["samples"], turbine["constraint_checked_samples"]
+    unchecked, last_unchecked = turbine["samples_without_controller_state"], \
+        turbine["last_sample_without_controller_state_s"]
+    print(f"the monitor judged {judged} samples, checked e1 and e2 on {checked}; {unchecked} without the "
+          f"controller's state, the last at {last_unchecked} s")
+    if judged < 0.99 * samples:
+        failures.append(f"the monitor judged {judged} of the plant's {samples} samples")
+    if checked + unchecked != judged or unchecked > unanswered + START_S / SAMPLE_TIME_S:
+        failures.append(f"the monitor judged {unchecked} samples without checking their constraints, more than "
+                        f"the {unanswered} the controller did not answer in time and the first {START_S} s")
     alarms = journal(os.path.join(work, "monitor-alarms.jsonl"))
     raised = [a for a in alarms if a["state"] == "ALARM_ACTIVE_UNACKED"]
     for a in raised:
         print("raised", a["kind"], "at", round(a["changed_sim_time_s"], 2), "s:", a["message"])
 
+    missing = [a for a in raised if a["kind"] == "ALARM_CONTROLLER_STATE_MISSING"]
+    if missing:
+        failures.append(f"controller_state_missing raised at {missing[0]['changed_sim_time_s']:.2f} s")
     if os.path.basename(scenario).startswith("fault_free"):
         constraint = [a for a in raised if a["kind"] in ("ALARM_E1_CONSTRAINT", "ALARM_E2_CONSTRAINT")]
         if constraint:

@@ -31,8 +31,9 @@ enum class AlarmKind {
   value_invalid,
   pitch_at_limit,
   plant_safe_mode,
+  controller_state_missing,
 };
-inline constexpr int kAlarmKindCount = 13;
+inline constexpr int kAlarmKindCount = 14;
 const char* to_string(AlarmKind k);
 
 enum class Severity { info, warning, major, critical };

@@ -28,6 +28,10 @@ struct MonitorLimits {
   double max_rotor_speed_rad_s = 5.0;
   double max_power_w = 3 * 4.8e6;
   double window_s = 10.0;     // the sliding window of the PM statistics
+  // The whole-run PM statistics from this simulation time on [s] (the
+  // paper's x(0) gives PM(0) = 8.07 %, which would be every run's maximum;
+  // windpitch sim and montecarlo start theirs there too).
+  double pm_statistics_from_s = 0.0;
   double sample_time_s = 0.01;
 };
 
@@ -46,6 +50,9 @@ struct PlantSample {
 // The controller's latest signals (from ControllerState and PitchCommand).
 struct ControllerSample {
   bool present = false;                    // a controller has answered at all
+  // The controller's state of this very sample arrived; without it the
+  // sample's e1 and e2 cannot be checked, which is itself an alarm.
+  bool state_of_this_sample = false;
   bool has_constraints = false;            // the law has e1, e2 bounds (MNACC)
   double e1_upper_rad_s = 0, e1_lower_rad_s = 0;
   double e2_upper_rad_s2 = 0, e2_lower_rad_s2 = 0;
@@ -75,9 +82,14 @@ struct AlarmEvents {
 
 struct TurbineReport {
   double time_s = 0;
+  std::uint64_t samples = 0;               // samples judged
+  // whole_run: from MonitorLimits::pm_statistics_from_s on.
   double pm_percent = 0;
   Summary whole_run, window;
   std::uint64_t violation_samples = 0;     // samples with e1, e2, the speed or the acceleration limit breached
+  std::uint64_t constraint_checked_samples = 0;  // samples whose e1 and e2 were checked
+  std::uint64_t samples_without_controller_state = 0;
+  double last_sample_without_controller_state_s = -1;  // its simulation time; -1: none
   double time_in_violation_s = 0;
   int active_alarms = 0;
 };
@@ -110,6 +122,8 @@ class TurbineMonitor {
   WindowStatistics pm_window_;
   double last_time_s_ = 0, last_pm_ = 0;
   std::uint64_t violation_samples_ = 0;
+  std::uint64_t samples_ = 0, constraint_checked_samples_ = 0, samples_without_controller_state_ = 0;
+  double last_sample_without_controller_state_s_ = -1;
 };
 
 }  // namespace windpitch::monitor
