@@ -37,6 +37,15 @@ bool AlarmJournal::push(const msg::Alarm& alarm) {
   return true;
 }
 
+bool AlarmJournal::drain(std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (tail_.load(std::memory_order_acquire) != head_.load(std::memory_order_acquire)) {
+    if (std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return true;
+}
+
 void AlarmJournal::write_one(const msg::Alarm& alarm) {
   nlohmann::json line = to_json(alarm);
   line["journal_wall_time_ns"] = wall_time_ns();

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <thread>
@@ -27,6 +28,9 @@ class AlarmJournal {
 
   // Queues one transition. False (and counted) if the ring is full.
   bool push(const msg::Alarm& alarm);
+  // Waits until every queued transition is written and published (at most
+  // `timeout`); false if some are still queued.
+  bool drain(std::chrono::milliseconds timeout);
   std::uint64_t dropped() const { return dropped_; }
   std::uint64_t written() const { return written_; }
 

@@ -140,6 +140,9 @@ class MonitorService {
     for (Turbine& t : turbines_) {
       while (t.pending_count > 0) process_one(t);
     }
+    if (!journal_.drain(std::chrono::seconds(5))) {
+      std::fprintf(stderr, "windpitch monitor: the alarm journal did not take every transition in 5 s\n");
+    }
     write_run_report();
     alarms_.wait_for_acknowledgments(std::chrono::seconds(2));
     return 0;
@@ -353,6 +356,7 @@ class MonitorService {
                                    {"wall_time_s", seconds_since(started_)},
                                    {"samples_checked", samples_},
                                    {"alarm_journal", options_.journal},
+                                   {"alarm_transitions_journaled", journal_.written()},
                                    {"alarm_transitions_dropped", journal_.dropped()},
                                    {"turbines", turbines}};
     std::ofstream f(options_.report);

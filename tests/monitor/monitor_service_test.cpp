@@ -2,18 +2,22 @@
 // feathers): alarms reach a reader of the other vendor; a late-joining
 // `windpitch alarms` lists those still active; `windpitch alarms --ack`
 // acknowledges one; `windpitch inject` refuses an order without its value
-// and sends one with it; the journal survives a kill -9 of the monitor with every
-// transition that had been published before it.
+// and sends one with it; the journal survives a kill -9 of the monitor dealt
+// the instant a transition arrives, with that one and every other transition
+// published before it; on a normal exit every transition published is in the
+// journal and none was dropped.
 
 #include <gtest/gtest.h>
 #include <signal.h>
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "../common/child_process.hpp"
 #include "windpitch/bus/participant.hpp"
@@ -25,10 +29,11 @@ using namespace std::chrono_literals;
 
 class MonitorService : public ::testing::Test {
  protected:
-  static constexpr int kDomain = 80;
+  virtual int domain() const { return 80; }
 
   void SetUp() override {
-    dir_ = std::filesystem::path(::testing::TempDir()) / "monitor_service_test";
+    kDomain = domain();
+    dir_ = std::filesystem::path(::testing::TempDir()) / ("monitor_service_test_" + std::to_string(kDomain));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
     journal_ = (dir_ / "alarms.jsonl").string();
@@ -41,22 +46,55 @@ class MonitorService : public ::testing::Test {
         WINDPITCH_PATH, "plant", "--domain", std::to_string(kDomain), "--duration", "60"});
   }
 
-  // Waits (up to 10 s) for an alarm of `kind` in `state`; every sample seen
-  // is kept in seen_.
-  bool wait_for(msg::AlarmKind kind, msg::AlarmState state) {
+  // Waits (up to 10 s) for an alarm of `kind` in `state`, or finds it among
+  // those taken already; every sample taken is kept in seen_. `then`, if
+  // given, runs the moment a new one arrives.
+  bool wait_for(msg::AlarmKind kind, msg::AlarmState state, const std::function<void()>& then = {}) {
+    for (const msg::Alarm& a : taken_) {
+      if (!then && a.kind == kind && a.state == state) {
+        last_ = a;
+        return true;
+      }
+    }
     const auto until = std::chrono::steady_clock::now() + 10s;
     msg::Alarm a{};
     while (std::chrono::steady_clock::now() < until) {
       if (!alarms_->wait(100ms)) continue;
       while (alarms_->take(a)) {
-        seen_.insert({a.alarm_id, std::string(msg::enum_name(a.state))});
+        keep(a);
         if (a.kind == kind && a.state == state) {
+          if (then) then();
           last_ = a;
           return true;
         }
       }
     }
     return false;
+  }
+
+  void keep(const msg::Alarm& a) {
+    taken_.push_back(a);
+    seen_.insert({a.alarm_id, std::string(msg::enum_name(a.state))});
+  }
+
+  // Takes what is still on its way, until `quiet` passes without a sample.
+  void drain(std::chrono::milliseconds quiet) {
+    msg::Alarm a{};
+    while (alarms_->wait(quiet)) {
+      while (alarms_->take(a)) keep(a);
+    }
+  }
+
+  // (alarm id, state) of every line of the journal, each line whole JSON.
+  std::vector<std::pair<std::uint64_t, std::string>> journaled() const {
+    std::vector<std::pair<std::uint64_t, std::string>> lines;
+    std::ifstream in(journal_);
+    std::string line;
+    while (std::getline(in, line)) {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      lines.emplace_back(j.at("alarm_id").get<std::uint64_t>(), j.at("state").get<std::string>());
+    }
+    return lines;
   }
 
   std::string run_tool(const std::vector<std::string>& args) {
@@ -68,12 +106,14 @@ class MonitorService : public ::testing::Test {
     return tool.drain_output();
   }
 
+  int kDomain = 0;
   std::filesystem::path dir_;
   std::string journal_;
   std::unique_ptr<bus::Participant> participant_;
   std::unique_ptr<bus::Reader<msg::Alarm>> alarms_;
   std::unique_ptr<test::ChildProcess> monitor_, plant_;
-  std::set<std::pair<std::uint64_t, std::string>> seen_;
+  std::set<std::pair<std::uint64_t, std::string>> seen_;  // (alarm id, state) of every sample taken
+  std::vector<msg::Alarm> taken_;
   msg::Alarm last_{};
 };
 
@@ -101,19 +141,54 @@ TEST_F(MonitorService, LateAlarmsListAckAndAJournalThatSurvivesKill9) {
   const std::string injected = run_tool({"inject", "pitch_bias", "--bias-deg", "5", "--blades", "1"});
   EXPECT_NE(injected.find("injected pitch_bias on turbine 1"), std::string::npos) << injected;
 
-  // kill -9: every transition published before it is in the journal.
-  ASSERT_EQ(::kill(monitor_->pid(), SIGKILL), 0);
+  // kill -9 the moment a transition arrives (the acknowledgement of the
+  // alarm that ALARM_CONTROLLER_STATE_MISSING raised: no controller runs):
+  // that transition and every other one published is in the journal, which
+  // a monitor that published before it journaled would not have.
+  ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_CONTROLLER_STATE_MISSING, msg::AlarmState::ALARM_ACTIVE_UNACKED));
+  auto acks = participant_->create_writer<msg::AlarmAck>();
+  ASSERT_TRUE(acks.wait_for_readers(1, 10s));
+  msg::AlarmAck ack{};
+  ack.turbine_id = last_.turbine_id;
+  ack.kind = last_.kind;
+  ack.alarm_id = last_.alarm_id;
+  ack.acknowledged_by.assign("monitor_service_test");
+  ASSERT_TRUE(acks.write(ack));
+  ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_CONTROLLER_STATE_MISSING, msg::AlarmState::ALARM_ACTIVE_ACKED,
+                       [&] { ASSERT_EQ(::kill(monitor_->pid(), SIGKILL), 0); }));
   EXPECT_EQ(monitor_->wait(5s), 128 + SIGKILL);
-  std::set<std::pair<std::uint64_t, std::string>> journaled;
-  std::ifstream in(journal_);
-  std::string line;
-  while (std::getline(in, line)) {
-    const nlohmann::json j = nlohmann::json::parse(line);  // every line whole
-    journaled.insert({j.at("alarm_id").get<std::uint64_t>(), j.at("state").get<std::string>()});
+  drain(500ms);  // what was on its way when the monitor died
+  const auto lines = journaled();
+  const std::set<std::pair<std::uint64_t, std::string>> in_journal(lines.begin(), lines.end());
+  for (const auto& s : seen_) {
+    EXPECT_TRUE(in_journal.count(s)) << "alarm " << s.first << " " << s.second << " was published but not journaled";
   }
+}
+
+// A normal exit: the journal has one line for each transition the monitor
+// published (its report's count), none was dropped from the journal's ring,
+// and every one this reader took is there. (The reader keeps the last
+// sample of each alarm, so it need not have taken them all.)
+class MonitorServiceExit : public MonitorService {
+ protected:
+  int domain() const override { return 81; }
+};
+
+TEST_F(MonitorServiceExit, JournalsEveryTransitionItPublishedAndDropsNone) {
+  ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_PLANT_SAFE_MODE, msg::AlarmState::ALARM_ACTIVE_UNACKED));
+  run_tool({"alarms", "--ack", std::to_string(last_.alarm_id), "--by", "test"});
+  ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_PLANT_SAFE_MODE, msg::AlarmState::ALARM_ACTIVE_ACKED));
+  monitor_->terminate();
+  ASSERT_EQ(monitor_->wait(10s), 0);
+  drain(500ms);
+  const nlohmann::json report = nlohmann::json::parse(std::ifstream((dir_ / "report.json").string()));
+  EXPECT_EQ(report.at("alarm_transitions_dropped").get<std::uint64_t>(), 0u);
+  const auto lines = journaled();
+  EXPECT_EQ(report.at("alarm_transitions_journaled").get<std::size_t>(), lines.size());
+  const std::set<std::pair<std::uint64_t, std::string>> in_journal(lines.begin(), lines.end());
   ASSERT_FALSE(seen_.empty());
   for (const auto& s : seen_) {
-    EXPECT_TRUE(journaled.count(s)) << "alarm " << s.first << " " << s.second << " was published but not journaled";
+    EXPECT_TRUE(in_journal.count(s)) << "alarm " << s.first << " " << s.second << " was published but not journaled";
   }
 }
 
