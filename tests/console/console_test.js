@@ -1,9 +1,14 @@
 // The console in a real headless Chromium (Debian's, driven by playwright-core)
-// against a running plant, controller and monitor:
-// - the console joins late and still lists the alarm raised before it came;
-// - the page shows live values that change, at least 10 updates a second;
-// - a fault injected from the page raises an alarm that appears on the page,
-//   and acknowledging it from the page changes its state;
+// against a running plant, controller and monitor, each started once the one
+// before it is up (its first line, the monitor's journal), not after a sleep:
+// - the console joins late and still lists the alarm raised before it came
+//   (the journal dates it before the console's start);
+// - the page shows live values that change, at least 10 new samples a second
+//   (the simulation time shown changes; the server pushes whether or not);
+// - a fault injected from the page (5 % actuator effectiveness, for good)
+//   overspeeds the rotor: the rotor-speed alarm of that turbine is raised after
+//   the injection and shows on the page; acknowledged from the page it is
+//   active and acknowledged, on the page and in the monitor's journal;
 // - every participant is listed with its role, DDS vendor and turbines, and when the
 //   controller goes the page goes on and shows it gone;
 // - ?turbine=2 (and the page's selector) shows one turbine of the two, its
@@ -41,17 +46,37 @@ async function step(name, promise) {
   try { return await promise; } catch (e) { throw new Error(`${name}: ${e.message.split("\n")[0]}`); }
 }
 
+// Waits until `ready()` is true (polled every 100 ms), or fails naming `what`.
+async function until(what, ready, timeoutMs) {
+  const deadline = Date.now() + timeoutMs;
+  for (;;) {
+    try { if (await ready()) return; } catch (e) { /* not yet */ }
+    if (Date.now() > deadline) throw new Error(`${what}: not within ${timeoutMs / 1000} s`);
+    await sleep(100);
+  }
+}
+
+const logOf = name => fs.readFileSync(path.join(work, name + ".log"), "utf8");
+const journal = () => fs.readFileSync(path.join(work, "alarms.jsonl"), "utf8").trim().split("\n")
+                        .filter(l => l).map(l => JSON.parse(l));
+
 async function main() {
   fs.rmSync(work, {recursive: true, force: true});
   fs.mkdirSync(work, {recursive: true});
   start("monitor", ["monitor", "--dds", "cyclonedds", "--journal", path.join(work, "alarms.jsonl"),
                     "--report", path.join(work, "report.json")]);
+  await until("the monitor's first line", () => /windpitch monitor: .*journal/.test(logOf("monitor")), 15000);
   const controller = start("controller", ["controller", "--law", "mnacc", "--dds", "fastdds"]);
-  await sleep(1000);
+  await until("the controller's first line", () => /windpitch controller: law/.test(logOf("controller")), 15000);
   start("plant", ["plant", "--turbines", "2", "--dds", "cyclonedds"]);
-  await sleep(3000);  // the rotor passes its speed limit at the start: an alarm before the console exists
+  // The rotor passes its speed limit at the start: an alarm before the console exists.
+  await until("the start's rotor-speed alarm in the journal", () => journal().some(
+      a => a.kind === "ALARM_ROTOR_SPEED_LIMIT" && a.turbine_id === 1 && a.state === "ALARM_ACTIVE_UNACKED"), 15000);
+  const early = journal().find(a => a.kind === "ALARM_ROTOR_SPEED_LIMIT" && a.turbine_id === 1);
+  const consoleStartedNs = BigInt(Date.now()) * 1000000n;
   start("console", ["console", "--port", port, "--dds", "fastdds"]);
-  await sleep(1500);
+  const api = async p => (await fetch(`http://127.0.0.1:${port}${p}`)).json();
+  await until("the console's API", async () => (await api("/api/state")).turbines.length === 2, 15000);
 
   const browser = await chromium.launch({
     executablePath: "/usr/bin/chromium",
@@ -62,49 +87,57 @@ async function main() {
   page.on("pageerror", e => failures.push("page error: " + e.message));
   await page.goto(`http://127.0.0.1:${port}/`);
 
-  // Live, changing values.
+  // Live, changing values: new samples, counted on the page itself over 2 s.
   const speed = page.locator("#turbine-1 .rotor-speed");
   await step("waiting for the turbine's values", page.waitForFunction(
-      () => /\d/.test(document.querySelector("#turbine-1 .rotor-speed")?.textContent || ""), null, {timeout: 10000}));
-  const first = await speed.textContent();
-  const seen = new Set([first]);
+      () => /\d/.test(document.querySelector("#turbine-1 .sim-time")?.textContent || ""), null, {timeout: 10000}));
+  const seen = new Set([await speed.textContent()]);
   for (let i = 0; i < 10; i++) { await sleep(200); seen.add(await speed.textContent()); }
   check(seen.size >= 5, `rotor speed changes on the page (${[...seen].join(", ")})`);
-  const rate = parseFloat(await page.locator("#rate").textContent());
-  check(rate >= 10, `at least 10 updates a second (${rate})`);
+  const samplesPerSecond = await page.evaluate(() => new Promise(done => {
+    const shown = new Set();
+    const cell = document.querySelector("#turbine-1 .sim-time");
+    const observer = new MutationObserver(() => shown.add(cell.textContent));
+    observer.observe(cell, {childList: true, characterData: true, subtree: true});
+    setTimeout(() => { observer.disconnect(); done(shown.size / 2); }, 2000);
+  }));
+  check(samplesPerSecond >= 10, `at least 10 new samples a second on the page (${samplesPerSecond})`);
 
   // The late-joining console lists the alarm raised before it started.
-  const early = page.locator('#alarms tr[data-kind="ALARM_ROTOR_SPEED_LIMIT"][data-turbine="1"]');
-  check(await early.count() === 1, "the alarm raised before the console started is listed");
+  check(BigInt(early.raised_wall_time_ns) < consoleStartedNs, "the early alarm was raised before the console started");
+  const earlyRow = page.locator(`#alarms tr[data-alarm-id="${early.alarm_id}"]`);
+  check(await earlyRow.count() === 1 && await earlyRow.getAttribute("data-kind") === "ALARM_ROTOR_SPEED_LIMIT",
+        `the alarm raised before the console started is listed (id ${early.alarm_id})`);
 
-  // Inject a fault from the page: an actuator at 5 % effectiveness cannot
-  // pitch the blades far enough, and the rotor overspeeds.
-  const activeKinds = () => page.locator('#alarms tr.ALARM_ACTIVE_UNACKED[data-turbine="1"]').evaluateAll(
-      trs => trs.map(tr => tr.dataset.kind));
-  const before = new Set(await activeKinds());
+  // Inject a fault from the page: an actuator at 5 % effectiveness, for good,
+  // cannot pitch the blades far enough, and the rotor overspeeds.
+  const injectedAt = (await api("/api/state?turbine=1")).turbines[0].truth.sim_time_s;
+  await page.fill("#fault-turbine", "1");
   await page.selectOption("#fault-kind", "FAULT_PITCH_EFFECTIVENESS");
   await page.fill("#fault-value", "0.05");
+  await page.fill("#fault-duration", "0");
   await page.click("#inject");
   await step("waiting for the order to be sent", page.waitForFunction(
       () => /injected/.test(document.querySelector("#fault-result").textContent), null, {timeout: 5000}));
-  await step("waiting for the fault's alarm", page.waitForFunction(
-      old => [...document.querySelectorAll('#alarms tr.ALARM_ACTIVE_UNACKED[data-turbine="1"]')]
-                 .some(tr => !old.includes(tr.dataset.kind)),
-      [...before], {timeout: 15000}));
-  const raised = (await activeKinds()).find(k => !before.has(k));
-  check(raised !== undefined, `the injected fault raised an alarm on the page (${raised})`);
+  const overspeed = async () => (await api("/api/alarms")).find(
+      a => a.kind === "ALARM_ROTOR_SPEED_LIMIT" && a.turbine_id === 1 && a.state === "ALARM_ACTIVE_UNACKED" &&
+           a.changed_sim_time_s > injectedAt);
+  await until("the fault's rotor-speed alarm", overspeed, 20000);
+  const raised = await overspeed();
+  check(raised.value > raised.limit, `the injected fault overspeeds the rotor: ${raised.value} > ${raised.limit} rad/s`);
+  const row = page.locator(`#alarms tr[data-alarm-id="${raised.alarm_id}"][data-kind="ALARM_ROTOR_SPEED_LIMIT"]`);
+  await step("waiting for the fault's alarm on the page", row.locator(".state").filter({hasText: "active_unacked"})
+      .waitFor({timeout: 5000}));
+  check(true, `the injected fault's alarm is on the page (id ${raised.alarm_id}, at ${raised.changed_sim_time_s} s)`);
   await page.screenshot({path: path.join(work, "console.png"), fullPage: true});
 
-  // Acknowledge it from the page.
-  const row = page.locator(`#alarms tr[data-kind="${raised}"][data-turbine="1"]`);
+  // Acknowledge it from the page: the fault stays, so the alarm stays active.
   await row.locator("button.ack").click();
-  // Acknowledged: active_acked, or gone from the list if it had already
-  // returned (acknowledged and returned is cleared).
-  await step("waiting for the acknowledgement", page.waitForFunction(kind => {
-    const state = document.querySelector(`#alarms tr[data-kind="${kind}"][data-turbine="1"] .state`);
-    return !state || (/acked/.test(state.textContent) && !/unacked/.test(state.textContent));
-  }, raised, {timeout: 10000}));
-  check(true, `acknowledged from the page: ${await row.locator(".state").textContent().catch(() => "cleared")}`);
+  await step("waiting for the acknowledgement on the page", row.locator(".state").filter({hasText: /^active_acked$/})
+      .waitFor({timeout: 10000}));
+  await until("the acknowledgement in the journal", () => journal().some(
+      a => a.alarm_id === raised.alarm_id && a.state === "ALARM_ACTIVE_ACKED"), 5000);
+  check(true, "acknowledged from the page: active_acked on the page and in the journal");
 
   // Every participant, its role and vendor.
   const rows = await page.locator("#services tbody tr").evaluateAll(

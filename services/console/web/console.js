@@ -8,7 +8,9 @@ const HISTORY = 400;  // points per chart: 20 s at 20 updates a second
 const ROTOR_SPEED_LIMIT = 1.736;  // delta_omega_r [rad/s]
 
 const history = new Map();  // turbine id -> {series name -> [values]}
-let lastUpdate = 0, updates = 0, rateWindowStart = performance.now();
+// Updates: pushes that brought a turbine's new sample (the server pushes
+// twenty times a second whether or not anything changed).
+let lastUpdate = 0, updates = 0, rateWindowStart = performance.now(), lastSampleTimes = "";
 
 function push(turbine, name, value) {
   if (!history.has(turbine)) history.set(turbine, {});
@@ -69,6 +71,7 @@ function turbineCard(id) {
   card.className = "turbine";
   card.id = "turbine-" + id;
   card.innerHTML = `<h3>Turbine ${id}</h3><div class="numbers">
+      <span>t <b class="sim-time">-</b> s</span>
       <span>mode <b class="mode">-</b></span>
       <span>rotor speed <b class="rotor-speed">-</b> rad/s</span>
       <span>power <b class="power">-</b> MW</span>
@@ -92,6 +95,7 @@ function showTurbine(t) {
   const set = (cls, text) => { card.querySelector("." + cls).textContent = text; };
   const id = t.turbine_id, truth = t.truth, c = t.controller, r = t.report;
   if (truth) {
+    set("sim-time", fmt(truth.sim_time_s, 2));
     set("mode", truth.mode.replace("PLANT_", "").toLowerCase());
     set("rotor-speed", fmt(truth.rotor_speed_rad_s, 4));
     set("power", fmt(truth.electrical_power_w / 1e6, 3));
@@ -227,7 +231,9 @@ events.onmessage = ev => {
   showAlarms(state.alarms);
   showServices(state.services);
   lastUpdate = performance.now();
-  updates++;
+  const sampleTimes = state.turbines.map(t => t.truth ? t.truth.sim_time_s : "").join(",");
+  if (sampleTimes !== lastSampleTimes) updates++;
+  lastSampleTimes = sampleTimes;
 };
 // A refused view (?turbine=abc) says why instead of retrying for ever.
 let viewError = "";
