@@ -62,7 +62,8 @@ Outcome simulate(const std::string& law, const control::MnaccParameters* mnacc, 
   bool above_once = false;
   double pm_sum = 0;
   int pm_count = 0;
-  r.summary = control::run_closed_loop(p, *l, samples, {kRotorSpeedLimit, kPmFromS}, [&](const control::SampleRecord& x) {
+  const control::RunLimits limits{kRotorSpeedLimit, kPmFromS};
+  r.summary = control::run_closed_loop(p, *l, samples, limits, [&](const control::SampleRecord& x) {
     const double speed = x.truth->drivetrain.rotor_speed_rad_s;
     const double e1 = speed - kRotorSpeedReference;
     if (speed > kRotorSpeedLimit) above_once = true;
@@ -226,7 +227,9 @@ TEST(MnaccAsPrinted, LosesTheRotorWithinSecondsAsTheNotesPredict) {
     const control::ControllerSignals& c = x.output->signals;
     const double e1 = x.truth->drivetrain.rotor_speed_rad_s - 162.0 / 95.0;
     if (first_breach_s < 0 && (e1 >= c.e1_upper_rad_s || e1 <= c.e1_lower_rad_s)) first_breach_s = x.time_s;
-    if (x.time_s < 1.0) largest_gain_in_first_second = std::max(largest_gain_in_first_second, std::abs(c.nussbaum_gain));
+    if (x.time_s < 1.0) {
+      largest_gain_in_first_second = std::max(largest_gain_in_first_second, std::abs(c.nussbaum_gain));
+    }
     lowest_rotor_speed = std::min(lowest_rotor_speed, x.truth->drivetrain.rotor_speed_rad_s);
   });
   EXPECT_EQ(r.samples, 3000u);
@@ -249,7 +252,8 @@ TEST(MnaccLawFile, Eq10sBoundsHoldOnTheBenchmark) {
   const plant::TurbineConfig& c = s.turbine.turbine;
   const double wr = plant::nominal_rotor_speed_rad_s(c.drivetrain, c.generator);
   const double tg = plant::nominal_generator_torque_nm(c.generator);
-  const double needed = plant::drivetrain_equilibrium(c.drivetrain, c.drivetrain.efficiency, wr, tg).aerodynamic_torque_nm;
+  const double needed =
+      plant::drivetrain_equilibrium(c.drivetrain, c.drivetrain.efficiency, wr, tg).aerodynamic_torque_nm;
   const auto torque = [&](double wind, double pitch) {
     return c.rotor.blade_count * plant::blade_torque_nm(*s.turbine.aero, c.rotor.air_density_kg_m3, c.rotor.radius_m,
                                                         c.rotor.blade_count, wr, wind, pitch);

@@ -7,11 +7,13 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "../common/bus_options.hpp"
 #include "../common/per_turbine.hpp"
+#include "../common/seconds.hpp"
 #include "../common/service_status.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
@@ -32,10 +34,12 @@ struct ControllerOptions {
   std::string name = "controller";
   std::uint32_t max_turbines = 64;  // law instances made at most (each made once)
   double duration_s = 0;            // wall time to run; 0: until stopped
-  // Before the first answer, wait (at most wait_for_peers_s) for this many
-  // ControllerState readers (monitors): a lockstep plant runs as fast as the
-  // answers, and a monitor that matches the controller late has judged the
-  // first samples without the state of theirs.
+  // Offer commands (create the PitchCommand writer a plant waits for) only
+  // once this many ControllerState readers (monitors) are matched, waiting
+  // at most wait_for_peers_s: a lockstep plant starts when it sees a
+  // controller and then runs as fast as the answers, and a monitor that
+  // matched the controller after the plant's start would judge the first
+  // samples without the states of theirs.
   std::int32_t state_readers = 0;
   double wait_for_peers_s = 30.0;
 };
@@ -63,7 +67,6 @@ class ControllerService {
         law_file_(config_file(o.law_config.empty() ? control::default_law_file(o.law) : o.law_config)),
         participant_(bus::Participant::create(o.bus.participant(o.name))),
         measurements_(participant_->create_reader<msg::Measurement>()),
-        commands_(participant_->create_writer<msg::PitchCommand>()),
         states_(participant_->create_writer<msg::ControllerState>()),
         status_(*participant_, o.name, msg::ServiceRole::ROLE_CONTROLLER, law_id(o.law)) {
     control::make_law(o.law, law_file_, turbine_);  // fail at start, not at the first sample
@@ -77,21 +80,19 @@ class ControllerService {
   int run() {
     std::fprintf(stderr, "windpitch controller: law %s (%s) on %s domain %d\n", options_.law.c_str(),
                  law_file_.c_str(), bus::to_string(participant_->vendor()), participant_->domain_id());
-    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                          std::chrono::duration<double>(options_.duration_s));
+    const auto until = Clock::now() + from_seconds(options_.duration_s);
     if (options_.state_readers > 0 &&
-        !states_.wait_for_readers(options_.state_readers,
-                                  std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                      std::chrono::duration<double>(options_.wait_for_peers_s)))) {
+        !states_.wait_for_readers(options_.state_readers, from_seconds(options_.wait_for_peers_s))) {
       std::fprintf(stderr, "windpitch controller: fewer than %d ControllerState reader(s) after %.0f s; answering\n",
                    options_.state_readers, options_.wait_for_peers_s);
     }
+    commands_.emplace(participant_->create_writer<msg::PitchCommand>());
     while (!stop_requested() && (options_.duration_s <= 0 || Clock::now() < until)) {
       status_.tick(answered_, 0, instances_.size());
       if (!measurements_.wait(std::chrono::milliseconds(100))) continue;
       while (measurements_.take(measurement_)) answer(measurement_);
     }
-    commands_.wait_for_acknowledgments(std::chrono::seconds(2));
+    commands_->wait_for_acknowledgments(std::chrono::seconds(2));
     states_.wait_for_acknowledgments(std::chrono::seconds(2));
     std::fprintf(stderr, "windpitch controller: answered %llu measurements of %zu turbine(s)\n",
                  static_cast<unsigned long long>(answered_), instances_.size());
@@ -115,7 +116,7 @@ class ControllerService {
     // the answer) is answered again without stepping the law; a plant that
     // restarts counts from 0 again, and the law starts afresh.
     if (in->started && m.sample_sequence == in->last_sequence) {
-      commands_.write(in->last_command);
+      commands_->write(in->last_command);
       return;
     }
     if (!in->started || m.sample_sequence < in->last_sequence) {
@@ -131,7 +132,7 @@ class ControllerService {
     command_.measurement_sequence = m.sample_sequence;
     command_.sim_time_s = m.sim_time_s;
     command_.pitch_reference_rad = out.pitch_reference_rad;
-    commands_.write(command_);
+    commands_->write(command_);
     in->last_command = command_;
 
     const control::ControllerSignals& s = out.signals;
@@ -165,7 +166,7 @@ class ControllerService {
   std::string law_file_;
   std::unique_ptr<bus::Participant> participant_;
   bus::Reader<msg::Measurement> measurements_;
-  bus::Writer<msg::PitchCommand> commands_;
+  std::optional<bus::Writer<msg::PitchCommand>> commands_;  // from run() on
   bus::Writer<msg::ControllerState> states_;
   StatusAnnouncer status_;
   std::vector<Instance> instances_;
@@ -189,7 +190,7 @@ void add_controller_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--duration", o->duration_s, "Wall-clock seconds to run (0: until Ctrl-C)");
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
   cmd->add_option("--wait-for-state-readers", o->state_readers,
-                  "Before the first answer, wait for this many ControllerState readers (monitors; for lockstep runs)")
+                  "Offer commands only once this many ControllerState readers (monitors) are matched (lockstep runs)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--wait-for-peers", o->wait_for_peers_s, "How long to wait for them [s]")

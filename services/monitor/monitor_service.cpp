@@ -11,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "../common/bus_options.hpp"
 #include "../common/per_turbine.hpp"
 #include "../common/periodic.hpp"
+#include "../common/seconds.hpp"
 #include "../common/service_status.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
@@ -44,6 +46,13 @@ struct MonitorOptions {
   std::string name = "monitor";
   std::uint32_t max_turbines = 64;
   double duration_s = 0;
+  // Read PlantTruth (be a reader a lockstep plant waits for) only once this
+  // many ControllerState writers (controllers) are matched, waiting at most
+  // wait_for_peers_s. Discovery is not symmetric: a controller that has
+  // matched this monitor may not be matched by it yet, and a lockstep plant
+  // outruns the repair of the states sent before (see process_pending).
+  std::int32_t state_writers = 0;
+  double wait_for_peers_s = 30.0;
 };
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -107,7 +116,6 @@ class MonitorService {
       : options_(o),
         config_(monitor::load_monitor_config(config_file(o.config))),
         participant_(bus::Participant::create(o.bus.participant(o.name))),
-        truths_(participant_->create_reader<msg::PlantTruth>()),
         states_(participant_->create_reader<msg::ControllerState>()),
         measurements_(participant_->create_reader<msg::Measurement>()),
         commands_(participant_->create_reader<msg::PitchCommand>()),
@@ -123,6 +131,12 @@ class MonitorService {
   int run() {
     std::fprintf(stderr, "windpitch monitor: %s domain %d, journal %s\n", bus::to_string(participant_->vendor()),
                  participant_->domain_id(), options_.journal.c_str());
+    if (options_.state_writers > 0 &&
+        !states_.wait_for_writers(options_.state_writers, from_seconds(options_.wait_for_peers_s))) {
+      std::fprintf(stderr, "windpitch monitor: fewer than %d ControllerState writer(s) after %.0f s; reading\n",
+                   options_.state_writers, options_.wait_for_peers_s);
+    }
+    truths_.emplace(participant_->create_reader<msg::PlantTruth>());
     started_ = Clock::now();
     PeriodicSchedule tick(std::chrono::milliseconds(10));
     int cycle = 0;
@@ -175,7 +189,7 @@ class MonitorService {
     while (states_.take(state_)) {
       if (Turbine* t = turbine(state_.turbine_id)) t->states[state_.measurement_sequence % Turbine::kPending] = state_;
     }
-    while (truths_.take(truth_)) {
+    while (truths_->take(truth_)) {
       Turbine* t = turbine(truth_.turbine_id);
       if (t == nullptr) continue;
       if (t->pending_count == Turbine::kPending) process_one(*t);  // full: judge the oldest without waiting
@@ -188,29 +202,34 @@ class MonitorService {
   }
 
   // A truth is judged with the ControllerState of its own sample once that
-  // has come, or without it 200 ms after the truth came (no controller, or
-  // one that lost it). Discovery is not symmetric: a monitor that has matched
-  // the plant may match a controller a moment later, whose transient-local
-  // history then brings the states of the first samples. So while no
-  // ControllerState writer is matched the wait is up to 2 s, and the 200 ms
-  // count from the match for the truths that came before it.
+  // has come, or without it at judge_without_state_at.
   void process_pending() {
     const Clock::time_point now = Clock::now();
-    const bool matched = states_.status().matched_writers > 0;
-    if (matched && !state_writer_matched_) state_writer_matched_at_ = now;
-    state_writer_matched_ = matched;
+    if (!state_writer_matched_ && states_.status().matched_writers > 0) {
+      state_writer_matched_ = true;
+      state_writer_matched_at_ = now;
+    }
     for (Turbine& t : turbines_) {
       while (t.pending_count > 0) {
         const msg::PlantTruth& p = t.pending[t.pending_head];
         const msg::ControllerState& s = t.states[p.sample_sequence % Turbine::kPending];
         const bool has_state = s.measurement_sequence == p.sample_sequence && s.turbine_id == p.turbine_id;
-        const Clock::time_point came = t.pending_since[t.pending_head];
-        const bool waited = matched ? now - std::max(came, state_writer_matched_at_) >= kStateWait
-                                    : now - came >= kStateWaitUnmatched;
-        if (!has_state && !waited) break;
+        if (!has_state && now < judge_without_state_at(t.pending_since[t.pending_head])) break;
         process_one(t);
       }
     }
+  }
+
+  // 200 ms after the truth came (no controller, or one that lost it: judged,
+  // and alarmed, on time). Discovery is not symmetric: a monitor that has
+  // matched the plant may match a controller a moment later, and the
+  // controller's transient-local history then repairs the states its reader
+  // missed before it knew the writer. So until the first ControllerState
+  // writer is matched, 2 s after the truth came; and never before 1 s after
+  // that match.
+  Clock::time_point judge_without_state_at(Clock::time_point came) const {
+    if (!state_writer_matched_) return came + kStateWaitBeforeDiscovery;
+    return std::max(came + kStateWait, state_writer_matched_at_ + kHistoryRepair);
   }
 
   void process_one(Turbine& t) {
@@ -369,7 +388,7 @@ class MonitorService {
   MonitorOptions options_;
   monitor::MonitorConfig config_;
   std::unique_ptr<bus::Participant> participant_;
-  bus::Reader<msg::PlantTruth> truths_;
+  std::optional<bus::Reader<msg::PlantTruth>> truths_;  // from run() on
   bus::Reader<msg::ControllerState> states_;
   bus::Reader<msg::Measurement> measurements_;
   bus::Reader<msg::PitchCommand> commands_;
@@ -383,8 +402,8 @@ class MonitorService {
   std::uint64_t occurrences_ = 1;
   std::uint64_t samples_ = 0;
   bool plant_seen_ = false, controller_seen_ = false;
-  static constexpr std::chrono::milliseconds kStateWait{200}, kStateWaitUnmatched{2000};
-  bool state_writer_matched_ = false;
+  static constexpr std::chrono::milliseconds kStateWait{200}, kStateWaitBeforeDiscovery{2000}, kHistoryRepair{1000};
+  bool state_writer_matched_ = false;  // once, ever
   Clock::time_point state_writer_matched_at_{};
   Clock::time_point started_;
   msg::PlantTruth truth_{};
@@ -408,6 +427,13 @@ void add_monitor_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-turbines", o->max_turbines, "Most turbines watched")->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "Wall-clock seconds to run (0: until Ctrl-C)");
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
+  cmd->add_option("--wait-for-state-writers", o->state_writers,
+                  "Read PlantTruth only once this many ControllerState writers (controllers) are matched (lockstep runs)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--wait-for-peers", o->wait_for_peers_s, "How long to wait for them [s]")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   o->bus.add_to(*cmd);
   cmd->callback([o, &exit_code] { exit_code = MonitorService(*o).run(); });
 }

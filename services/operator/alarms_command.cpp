@@ -14,6 +14,7 @@
 
 #include "../common/bus_options.hpp"
 #include "../common/operator_name.hpp"
+#include "../common/seconds.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
 #include "../common/wall_clock.hpp"
@@ -94,7 +95,7 @@ int run(const AlarmsOptions& o) {
   auto participant = bus::Participant::create(o.bus.participant("alarms"));
   auto reader = participant->create_reader<msg::Alarm>();
   std::map<AlarmKey, msg::Alarm> alarms;
-  const auto wait = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(o.wait_s));
+  const auto wait = from_seconds(o.wait_s);
   if (o.once || o.ack != 0) {
     gather(reader, alarms, wait);
     if (o.ack != 0) return acknowledge(o, *participant, reader, alarms, wait);
@@ -105,7 +106,7 @@ int run(const AlarmsOptions& o) {
     return 0;
   }
   print_header();
-  const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.duration_s));
+  const auto until = Clock::now() + from_seconds(o.duration_s);
   msg::Alarm a{};
   while (!stop_requested() && (o.duration_s <= 0 || Clock::now() < until)) {
     if (!reader.wait(std::chrono::milliseconds(100))) continue;

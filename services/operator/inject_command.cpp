@@ -13,6 +13,7 @@
 
 #include "../common/bus_options.hpp"
 #include "../common/operator_name.hpp"
+#include "../common/seconds.hpp"
 #include "../common/subcommands.hpp"
 #include "../common/wall_clock.hpp"
 #include "../plant/plant_messages.hpp"
@@ -97,7 +98,7 @@ int run(const InjectOptions& o) {
   const msg::FaultCommand c = command_of(o);  // a mistake stops here, before DDS
   auto participant = bus::Participant::create(o.bus.participant("inject"));
   auto writer = participant->create_writer<msg::FaultCommand>();
-  const auto timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(o.timeout_s));
+  const auto timeout = from_seconds(o.timeout_s);
   if (!writer.wait_for_readers(1, timeout)) {
     std::fprintf(stderr, "windpitch inject: no plant is listening on %s domain %d (waited %.0f s)\n",
                  bus::to_string(participant->vendor()), participant->domain_id(), o.timeout_s);

@@ -16,6 +16,7 @@
 
 #include "../common/bus_options.hpp"
 #include "../common/periodic.hpp"
+#include "../common/seconds.hpp"
 #include "../common/service_status.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
@@ -87,7 +88,7 @@ class PlantService {
     const double duration = options_.duration_s > 0 ? options_.duration_s : scenario_.duration_s;
     const auto samples = static_cast<std::uint64_t>(std::llround(duration / dt));
     PeriodicSchedule schedule(
-        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(dt / options_.speed)));
+        from_seconds(dt / options_.speed));
     std::fprintf(stderr, "windpitch plant: %s, noise set %d, %u turbine(s) from id %u, %.0f s, %s on %s domain %d\n",
                  scenario_.name.c_str(), scenario_.noise_set, options_.turbines, options_.first_turbine_id, duration,
                  options_.lockstep ? "lockstep" : "real time", bus::to_string(participant_->vendor()),
@@ -105,8 +106,7 @@ class PlantService {
         // (1000 samples) behind would lose samples, and lockstep is for runs
         // that must be exact. Every 250 samples, wait until they have them.
         if (options_.truth_readers > 0 && k % 250 == 249) {
-          truths_.wait_for_acknowledgments(std::chrono::duration_cast<std::chrono::nanoseconds>(
-              std::chrono::duration<double>(options_.command_timeout_s)));
+          truths_.wait_for_acknowledgments(from_seconds(options_.command_timeout_s));
         }
       } else {
         schedule.wait_for_next_cycle();
@@ -125,8 +125,7 @@ class PlantService {
 
  private:
   void wait_for_controller() {
-    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                          std::chrono::duration<double>(options_.wait_for_peers_s));
+    const auto until = Clock::now() + from_seconds(options_.wait_for_peers_s);
     while (!stop_requested() && Clock::now() < until &&
            (commands_.status().matched_writers < 1 || measurements_.status().matched_readers < 1 ||
             truths_.status().matched_readers < options_.truth_readers)) {
@@ -173,8 +172,7 @@ class PlantService {
   // up) would otherwise never see it. Controllers answer a repeat again
   // without stepping.
   void await_answers(double timeout_s) {
-    const auto until =
-        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+    const auto until = Clock::now() + from_seconds(timeout_s);
     auto resend_at = Clock::now() + std::chrono::milliseconds(100);
     while (!take_commands()) {
       const auto now = Clock::now();

@@ -85,15 +85,16 @@ TEST_P(ClosedLoopOverDds, EqualsTheInProcessLoopAndTheMonitorItsStatistics) {
 
   auto participant = bus::Participant::create({bus::Vendor::cyclonedds, domain, "closed_loop_test"});
   auto truths = participant->create_reader<msg::PlantTruth>();
-  // The controller answers once the monitor reads its states, and the plant
-  // starts once this reader, the monitor and the controller are matched: the
-  // first samples are judged with their states too.
+  // The controller offers commands once it has matched the monitor, the
+  // monitor reads truths once it has matched the controller (discovery is not
+  // symmetric), and the plant starts once this reader, the monitor and the
+  // controller are there: the first samples are judged with their states too.
   test::ChildProcess controller({WINDPITCH_PATH, "controller", "--law", "mnacc", "--duration", "400",
                                  "--wait-for-state-readers", "1", "--dds", bus::to_string(controller_vendor),
                                  "--domain", std::to_string(domain)});
-  test::ChildProcess monitor({WINDPITCH_PATH, "monitor", "--dds", bus::to_string(monitor_vendor), "--domain",
-                              std::to_string(domain), "--journal", dir + "/alarms.jsonl", "--report",
-                              dir + "/report.json"});
+  test::ChildProcess monitor({WINDPITCH_PATH, "monitor", "--wait-for-state-writers", "1", "--dds",
+                              bus::to_string(monitor_vendor), "--domain", std::to_string(domain), "--journal",
+                              dir + "/alarms.jsonl", "--report", dir + "/report.json"});
   test::ChildProcess plant({WINDPITCH_PATH, "plant", "--lockstep", "--wait-for-truth-readers", "2", "--scenario",
                             "scenarios/single_fault.yaml", "--dds", bus::to_string(plant_vendor), "--domain",
                             std::to_string(domain)});

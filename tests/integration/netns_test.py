@@ -78,8 +78,8 @@ def main():
         env = dict(os.environ, FASTRTPS_DEFAULT_PROFILES_FILE=os.path.join(config, "dds/network/fastdds.xml"),
                    CYCLONEDDS_URI="file://" + os.path.join(config, "dds/network/cyclonedds.xml"))
         args = {
-            "monitor": ["monitor", "--journal", os.path.join(work, "alarms.jsonl"), "--report",
-                        os.path.join(work, "report.json")],
+            "monitor": ["monitor", "--wait-for-state-writers", "1", "--journal", os.path.join(work, "alarms.jsonl"),
+                        "--report", os.path.join(work, "report.json")],
             "controller": ["controller", "--law", "mnacc", "--wait-for-state-readers", "1"],
             "console": ["console", "--port", str(CONSOLE_PORT)],
             "plant": ["plant", "--lockstep", "--wait-for-controller", "30", "--wait-for-truth-readers", "1",

@@ -96,6 +96,8 @@ class Reader {
   bool take(T& sample, SampleInfo* info = nullptr) { return raw_->take(&sample, info); }
   bool wait(std::chrono::nanoseconds timeout) { return raw_->wait(timeout); }
   ReaderStatus status() { return raw_->status(); }
+  // Waits (polling, not for per-sample paths) until `count` writers match.
+  bool wait_for_writers(std::int32_t count, std::chrono::nanoseconds timeout);
 
  private:
   std::unique_ptr<RawReader> raw_;
@@ -134,14 +136,26 @@ class Participant {
   ParticipantConfig config_;
 };
 
-template <class T>
-bool Writer<T>::wait_for_readers(std::int32_t count, std::chrono::nanoseconds timeout) {
+namespace detail {
+template <class Matched>
+bool poll_until(Matched matched, std::chrono::nanoseconds timeout) {
   const auto until = std::chrono::steady_clock::now() + timeout;
-  while (status().matched_readers < count) {
+  while (!matched()) {
     if (std::chrono::steady_clock::now() >= until) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return true;
+}
+}  // namespace detail
+
+template <class T>
+bool Writer<T>::wait_for_readers(std::int32_t count, std::chrono::nanoseconds timeout) {
+  return detail::poll_until([&] { return status().matched_readers >= count; }, timeout);
+}
+
+template <class T>
+bool Reader<T>::wait_for_writers(std::int32_t count, std::chrono::nanoseconds timeout) {
+  return detail::poll_until([&] { return status().matched_writers >= count; }, timeout);
 }
 
 }  // namespace windpitch::bus
