@@ -35,10 +35,12 @@ if(WINDPITCH_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
-add_subdirectory(idl)   # the topics: one IDL, generated for both vendors
-add_subdirectory(bus)   # the vendor-neutral DDS layer
-add_subdirectory(plant) # the benchmark turbine: a pure library
-add_subdirectory(control)  # the pitch laws: a pure library
+add_subdirectory(core)     # units, configuration files, the turbine's description, PM, statistics
+add_subdirectory(idl)      # the topics: one IDL, generated for both vendors
+add_subdirectory(bus)      # the vendor-neutral DDS layer
+add_subdirectory(plant)    # the benchmark turbine simulated: a pure library
+add_subdirectory(control)  # the pitch laws: a pure library, without the simulator
+add_subdirectory(study)    # the laws on the simulated turbine: sim, Monte-Carlo, tuning
 add_subdirectory(monitor)  # the monitor's checks: a pure library
 add_subdirectory(services)  # the `windpitch` executable and its subcommands
 

@@ -2,7 +2,6 @@
 # backends (src/fastdds, src/cyclonedds) are the only code that does.
 add_library(windpitch_bus STATIC
   src/participant.cpp
-  src/config_path.cpp
   src/dds_config.cpp
   src/topic_qos.cpp
   src/fastdds/participant.cpp
@@ -10,7 +9,6 @@ add_library(windpitch_bus STATIC
   ${WINDPITCH_TOPICS_SOURCE})
 add_dependencies(windpitch_bus windpitch_generate)
 target_include_directories(windpitch_bus PUBLIC include PRIVATE src)
-target_compile_definitions(windpitch_bus PRIVATE WINDPITCH_SOURCE_CONFIG_DIR="${WINDPITCH_SOURCE_CONFIG_DIR}")
 target_link_libraries(windpitch_bus
-  PUBLIC windpitch_msg Threads::Threads
+  PUBLIC windpitch_msg windpitch_core Threads::Threads
   PRIVATE windpitch_warnings windpitch_types_fastdds windpitch_types_cyclonedds fastrtps CycloneDDS::ddsc)

@@ -1,6 +1,5 @@
 # The benchmark turbine as a pure library: no DDS, no I/O in the step.
 add_library(windpitch_plant STATIC
-  src/aero_table.cpp
   src/command_guard.cpp
   src/drivetrain.cpp
   src/faults.cpp
@@ -9,13 +8,12 @@ add_library(windpitch_plant STATIC
   src/sensors.cpp
   src/setup.cpp
   src/turbine.cpp
-  src/wind.cpp
-  src/yaml_reader.cpp)
+  src/wind.cpp)
 target_include_directories(windpitch_plant PUBLIC include)
-target_link_libraries(windpitch_plant PUBLIC yaml-cpp PRIVATE windpitch_warnings)
+target_link_libraries(windpitch_plant PUBLIC windpitch_core PRIVATE windpitch_warnings)
 
 if(WINDPITCH_BUILD_TESTS)
-  add_executable(plant_test test/aero_table_test.cpp test/drivetrain_test.cpp test/pitch_actuator_test.cpp
+  add_executable(plant_test test/drivetrain_test.cpp test/pitch_actuator_test.cpp
                             test/wind_test.cpp test/faults_test.cpp test/turbine_test.cpp
                             test/setup_test.cpp)
   target_compile_definitions(plant_test PRIVATE WINDPITCH_CQ_TABLE="${PROJECT_SOURCE_DIR}/config/turbine/cq_table.csv"

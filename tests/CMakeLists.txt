@@ -32,6 +32,9 @@ function(windpitch_script_test name script)
   set_tests_properties(${name} PROPERTIES ${T_PROPERTIES})
 endfunction()
 
+# The laws built on their own, with core/ alone, and one MNACC step.
+windpitch_script_test(the_laws_build_without_the_simulator law_alone/law_alone_test.py ARGS ${CMAKE_COMMAND}
+                      PROPERTIES LABELS "unit" TIMEOUT 300)
 windpitch_script_test(montecarlo_reduced_study sim/montecarlo_test.py PROPERTIES LABELS "unit")
 # What docs/results.md claims of the study, on 10 full-length runs per cell of
 # MNACC and both baselines (`ctest -R claims`); both cores.

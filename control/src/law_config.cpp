@@ -1,5 +1,7 @@
 #include "windpitch/control/law_config.hpp"
 
+#include <stdexcept>
+
 #include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/control/pi_laws.hpp"
 #include "windpitch/units.hpp"
@@ -39,7 +41,7 @@ void check_law(const YamlMap& top, const std::string& expected) {
 
 std::string default_law_file(const std::string& law) { return "controller/" + law + ".yaml"; }
 
-MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& turbine, const std::string& law) {
+MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConstants& turbine, const std::string& law) {
   const YamlMap top = YamlMap::load_file(path);
   check_law(top, law);
   MnaccParameters p;
@@ -81,24 +83,29 @@ MnaccParameters load_mnacc(const std::string& path, const plant::TurbineSetup& t
   if (p.rotor_observer_pole_rad_s > 0 && p.nominal_torque_pitch_slope_nm_per_rad == 0) {
     top.fail("nominal_torque_pitch_slope_nm_per_deg", "the rotor-speed observer needs dT_a/dbeta (negative)");
   }
-  const plant::DriveTrainParameters& d = turbine.turbine.drivetrain;
+  const turbine::DriveTrainParameters& d = turbine.drivetrain;
   p.plant = mnacc_plant_constants(d.rotor_inertia_kg_m2, d.generator_inertia_kg_m2, d.torsion_damping_nm_s_per_rad,
                                   d.rotor_friction_nm_s_per_rad, d.generator_friction_nm_s_per_rad, d.gear_ratio,
                                   d.efficiency);
   p.plant.torque_pitch_bound_nm_per_rad = top.number("torque_pitch_bound_nm_per_rad", positive());
   p.plant.max_generator_torque_nm = top.number("max_generator_torque_nm", positive());
-  p.plant.actuator_natural_frequency_rad_s = turbine.turbine.actuator.normal.natural_frequency_rad_s;
-  p.plant.actuator_damping_ratio = turbine.turbine.actuator.normal.damping_ratio;
-  p.plant.max_pitch_rate_rad_s = turbine.turbine.actuator.max_rate_rad_s;
-  p.plant.min_pitch_rad = turbine.turbine.actuator.min_pitch_rad;
-  p.plant.max_pitch_rad = turbine.turbine.actuator.max_pitch_rad;
-  p.rotor_speed_reference_rad_s = plant::nominal_rotor_speed_rad_s(d, turbine.turbine.generator);
+  p.plant.actuator_natural_frequency_rad_s = turbine.actuator_natural_frequency_rad_s;
+  p.plant.actuator_damping_ratio = turbine.actuator_damping_ratio;
+  p.plant.max_pitch_rate_rad_s = turbine.max_pitch_rate_rad_s;
+  p.plant.min_pitch_rad = turbine.min_pitch_rad;
+  p.plant.max_pitch_rad = turbine.max_pitch_rad;
+  p.rotor_speed_reference_rad_s = turbine::nominal_rotor_speed_rad_s(d, turbine.generator);
   top.finish();
   return p;
 }
 
-std::unique_ptr<PitchLaw> make_law(const std::string& law, const std::string& path, const plant::TurbineSetup& t) {
-  const double dt = t.turbine.sample_time_s;
+std::unique_ptr<PitchLaw> make_law(const std::string& law, const std::string& path,
+                                   const turbine::TurbineConstants& t) {
+  if (!(t.sample_time_s > 0) || !(t.actuator_natural_frequency_rad_s > 0) || !(t.actuator_damping_ratio > 0)) {
+    throw std::invalid_argument("the turbine's constants need the sample time and the healthy actuator's natural "
+                                "frequency and damping ratio");
+  }
+  const double dt = t.sample_time_s;
   if (law == "mnacc" || law == "mnacc_as_printed") return std::make_unique<Mnacc>(load_mnacc(path, t, law), dt);
   const YamlMap top = YamlMap::load_file(path);
   check_law(top, law);
@@ -108,15 +115,16 @@ std::unique_ptr<PitchLaw> make_law(const std::string& law, const std::string& pa
     p.ki_deg_per_rad = top.number("ki_deg_per_rad", at_least(0));
     p.min_pitch_deg = top.number("min_pitch_deg", between(-90, 90));
     p.max_pitch_deg = top.number("max_pitch_deg", between(-90, 90));
-    p.nominal_generator_speed_rad_s = t.turbine.generator.nominal_speed_rad_s;
+    p.nominal_generator_speed_rad_s = t.generator.nominal_speed_rad_s;
     top.finish();
     return std::make_unique<BenchmarkPi>(p);
   }
   if (law == "gspi") {
-    const plant::TurbineConfig& c = t.turbine;
-    const double wr = plant::nominal_rotor_speed_rad_s(c.drivetrain, c.generator);
-    const auto eq = plant::drivetrain_equilibrium(c.drivetrain, c.drivetrain.efficiency, wr,
-                                                  plant::nominal_generator_torque_nm(c.generator));
+    if (!t.aero) throw std::invalid_argument("the gain-scheduled PI needs the turbine's C_q table");
+    const turbine::TurbineConstants& c = t;
+    const double wr = turbine::nominal_rotor_speed_rad_s(c.drivetrain, c.generator);
+    const auto eq = turbine::steady_drivetrain(c.drivetrain, c.drivetrain.efficiency, wr,
+                                               turbine::nominal_generator_torque_nm(c.generator));
     TurbineForSchedule ts{c.rotor.radius_m, c.rotor.air_density_kg_m3, c.drivetrain.gear_ratio,
                           c.drivetrain.rotor_inertia_kg_m2, c.drivetrain.generator_inertia_kg_m2, wr,
                           eq.aerodynamic_torque_nm};

@@ -29,11 +29,11 @@ ControllerOutput BenchmarkPi::step(const ControllerInput& in, double dt) {
   return out;
 }
 
-std::vector<GainPoint> gain_schedule(const plant::AeroTable& table, const TurbineForSchedule& t, double w,
+std::vector<GainPoint> gain_schedule(const turbine::AeroTable& table, const TurbineForSchedule& t, double w,
                                      double zeta, double from, double to) {
   const double j = t.rotor_inertia_kg_m2 + t.gear_ratio * t.gear_ratio * t.generator_inertia_kg_m2;
   auto torque = [&](double speed, double wind, double pitch) {
-    return 3 * plant::blade_torque_nm(table, t.air_density_kg_m3, t.rotor_radius_m, 3, speed, wind, pitch);
+    return 3 * turbine::blade_torque_nm(table, t.air_density_kg_m3, t.rotor_radius_m, 3, speed, wind, pitch);
   };
   std::vector<GainPoint> out;
   for (double v = from; v <= to + 1e-9; v += 1.0) {

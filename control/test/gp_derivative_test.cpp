@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "windpitch/plant/random.hpp"
+#include "windpitch/random.hpp"
 
 namespace {
 
@@ -66,7 +66,7 @@ TEST(GpDerivative, FollowsSlowSinesAndSaysHowMuchItLagsFastOnes) {
 
 TEST(GpDerivative, NoiseGainMatchesTheWeightsAndTheMeasuredSpread) {
   GpDerivative d(GpSettings{}, kDt, 1);
-  windpitch::plant::GaussianSource noise(3);
+  windpitch::GaussianSource noise(3);
   d.reset(0.0);
   double sum2 = 0;
   const int n = 50000;

@@ -34,7 +34,7 @@ TEST(BenchmarkPi, ItsIntegratorIsHeldInsideThePitchRange) {
 }
 
 TEST(GainSchedule, GivesPositiveGainsThatFallAsThePitchRises) {
-  const plant::AeroTable table = plant::AeroTable::load_csv(WINDPITCH_CONFIG_DIR "/turbine/cq_table.csv");
+  const turbine::AeroTable table = turbine::AeroTable::load_csv(WINDPITCH_CONFIG_DIR "/turbine/cq_table.csv");
   const TurbineForSchedule t{57.5, 1.225, 95.0, 55e6, 390.0, 162.0 / 95.0, 3.684e6};
   const auto schedule = gain_schedule(table, t, 1.0, 0.7);
   ASSERT_GE(schedule.size(), 10u);

@@ -13,7 +13,7 @@ MonitorConfig load_monitor_config(const std::string& path) {
   const plant::TurbineSetup t = plant::load_turbine(top.resolve_path(top.text("turbine")));
   MonitorConfig c;
   MonitorLimits& l = c.limits;
-  l.rotor_speed_reference_rad_s = plant::nominal_rotor_speed_rad_s(t.turbine.drivetrain, t.turbine.generator);
+  l.rotor_speed_reference_rad_s = turbine::nominal_rotor_speed_rad_s(t.turbine.drivetrain, t.turbine.generator);
   l.rated_power_w = t.turbine.generator.rated_power_w;
   l.max_power_w = 3 * l.rated_power_w;
   l.min_pitch_rad = t.turbine.actuator.min_pitch_rad;

@@ -12,6 +12,7 @@
 
 namespace {
 
+using namespace windpitch;
 using namespace windpitch::monitor;
 
 Summary direct(const std::vector<double>& x) {

@@ -11,6 +11,7 @@
 
 namespace {
 
+using namespace windpitch;
 using namespace windpitch::monitor;
 
 constexpr double kRef = 162.0 / 95.0;

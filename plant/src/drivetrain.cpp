@@ -2,7 +2,7 @@
 
 namespace windpitch::plant {
 
-DriveTrainRates drivetrain_rates(const DriveTrainParameters& p, double efficiency, const DriveTrainState& x,
+DriveTrainRates drivetrain_rates(const turbine::DriveTrainParameters& p, double efficiency, const DriveTrainState& x,
                                  double aerodynamic_torque_nm, double generator_torque_nm) {
   const double n = p.gear_ratio, k = p.torsion_stiffness_nm_per_rad, b = p.torsion_damping_nm_s_per_rad;
   const double wr = x.rotor_speed_rad_s, wg = x.generator_speed_rad_s, th = x.torsion_angle_rad;
@@ -17,28 +17,22 @@ DriveTrainRates drivetrain_rates(const DriveTrainParameters& p, double efficienc
   return r;
 }
 
-DriveTrainEquilibrium drivetrain_equilibrium(const DriveTrainParameters& p, double efficiency,
+DriveTrainEquilibrium drivetrain_equilibrium(const turbine::DriveTrainParameters& p, double efficiency,
                                              double rotor_speed_rad_s, double generator_torque_nm) {
-  const double n = p.gear_ratio;
-  const double wg = n * rotor_speed_rad_s;
-  // Generator equation at rest with w_g = N w_r: eta K th / N = B_g w_g + T_g.
-  const double torsion = n * (p.generator_friction_nm_s_per_rad * wg + generator_torque_nm) /
-                         (efficiency * p.torsion_stiffness_nm_per_rad);
-  // Rotor equation at rest: T_a = K th + B_r w_r.
+  const turbine::SteadyDriveTrain s = turbine::steady_drivetrain(p, efficiency, rotor_speed_rad_s, generator_torque_nm);
   DriveTrainEquilibrium e;
-  e.state = {rotor_speed_rad_s, wg, torsion};
-  e.aerodynamic_torque_nm =
-      p.torsion_stiffness_nm_per_rad * torsion + p.rotor_friction_nm_s_per_rad * rotor_speed_rad_s;
+  e.state = {rotor_speed_rad_s, s.generator_speed_rad_s, s.torsion_angle_rad};
+  e.aerodynamic_torque_nm = s.aerodynamic_torque_nm;
   return e;
 }
 
-double drivetrain_energy_j(const DriveTrainParameters& p, double efficiency, const DriveTrainState& x) {
+double drivetrain_energy_j(const turbine::DriveTrainParameters& p, double efficiency, const DriveTrainState& x) {
   return 0.5 * p.rotor_inertia_kg_m2 * x.rotor_speed_rad_s * x.rotor_speed_rad_s +
          0.5 * p.generator_inertia_kg_m2 / efficiency * x.generator_speed_rad_s * x.generator_speed_rad_s +
          0.5 * p.torsion_stiffness_nm_per_rad * x.torsion_angle_rad * x.torsion_angle_rad;
 }
 
-double drivetrain_power_balance_w(const DriveTrainParameters& p, double efficiency, const DriveTrainState& x,
+double drivetrain_power_balance_w(const turbine::DriveTrainParameters& p, double efficiency, const DriveTrainState& x,
                                   double aerodynamic_torque_nm, double generator_torque_nm) {
   const double wr = x.rotor_speed_rad_s, wg = x.generator_speed_rad_s;
   const double slip = wr - wg / p.gear_ratio;

@@ -29,7 +29,7 @@ void read_turbine_body(const YamlMap& top, TurbineSetup& s) {
   }
   {
     const YamlMap m = top.map("drivetrain");
-    DriveTrainParameters& d = t.drivetrain;
+    turbine::DriveTrainParameters& d = t.drivetrain;
     d.rotor_inertia_kg_m2 = m.number("rotor_inertia_kg_m2", positive());
     d.generator_inertia_kg_m2 = m.number("generator_inertia_kg_m2", positive());
     d.torsion_stiffness_nm_per_rad = m.number("torsion_stiffness_nm_per_rad", positive());
@@ -42,7 +42,7 @@ void read_turbine_body(const YamlMap& top, TurbineSetup& s) {
   }
   {
     const YamlMap m = top.map("generator");
-    GeneratorParameters& g = t.generator;
+    turbine::GeneratorParameters& g = t.generator;
     g.bandwidth_rad_s = m.number("bandwidth_rad_s", positive());
     g.efficiency = m.number("efficiency", {0.0, 1.0, true});
     g.rated_power_w = m.number("rated_power_w", positive());
@@ -114,7 +114,7 @@ void read_turbine_body(const YamlMap& top, TurbineSetup& s) {
   }
   const std::string table = top.resolve_path(top.text("aero_table"));
   try {
-    s.aero = std::make_shared<const AeroTable>(AeroTable::load_csv(table));
+    s.aero = std::make_shared<const turbine::AeroTable>(turbine::AeroTable::load_csv(table));
   } catch (const std::runtime_error& e) {
     top.fail("aero_table", e.what());
   }
@@ -226,6 +226,22 @@ Scenario load_scenario(const std::string& path) {
   s.turbine = load_turbine(turbine);
   if (!fault_model.empty()) set_actuator_fault_model(s, fault_model);
   return s;
+}
+
+turbine::TurbineConstants turbine_constants(const TurbineSetup& setup) {
+  const TurbineConfig& t = setup.turbine;
+  turbine::TurbineConstants c;
+  c.drivetrain = t.drivetrain;
+  c.rotor = t.rotor;
+  c.generator = t.generator;
+  c.actuator_natural_frequency_rad_s = t.actuator.normal.natural_frequency_rad_s;
+  c.actuator_damping_ratio = t.actuator.normal.damping_ratio;
+  c.max_pitch_rate_rad_s = t.actuator.max_rate_rad_s;
+  c.min_pitch_rad = t.actuator.min_pitch_rad;
+  c.max_pitch_rad = t.actuator.max_pitch_rad;
+  c.sample_time_s = t.sample_time_s;
+  c.aero = setup.aero;
+  return c;
 }
 
 void set_actuator_fault_model(Scenario& s, const std::string& model) {

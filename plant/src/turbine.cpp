@@ -12,14 +12,14 @@ enum Index : std::size_t { kWr, kWg, kTh, kTg, kPsi, kBeta0 };  // blade i: kBet
 
 }  // namespace
 
-Turbine::Turbine(TurbineConfig config, std::shared_ptr<const AeroTable> aero, std::shared_ptr<const WindSeries> wind,
+Turbine::Turbine(TurbineConfig config, std::shared_ptr<const turbine::AeroTable> aero, std::shared_ptr<const WindSeries> wind,
                  FaultSchedule faults, const InitialCondition& initial)
     : config_(config), aero_(std::move(aero)), wind_(std::move(wind)), faults_(std::move(faults)) {
   if (!aero_ || !wind_) throw std::invalid_argument("the turbine needs an aerodynamic table and a wind series");
   if (!(config_.sample_time_s > 0) || config_.substeps < 1) {
     throw std::invalid_argument("the sample time must be positive and there must be at least one sub-step");
   }
-  const DriveTrainParameters& d = config_.drivetrain;
+  const turbine::DriveTrainParameters& d = config_.drivetrain;
   x_[kWr] = initial.rotor_speed_rad_s;
   x_[kWg] = initial.generator_speed_rad_s;
   // Start with the shaft twisted as it would be at rest under the initial
@@ -34,12 +34,12 @@ Turbine::Turbine(TurbineConfig config, std::shared_ptr<const AeroTable> aero, st
 }
 
 double Turbine::aerodynamic_torque(const Vector& x, double hub_wind_m_s, std::array<double, 3>* blade_wind) const {
-  const RotorParameters& r = config_.rotor;
+  const turbine::RotorParameters& r = config_.rotor;
   double torque = 0;
   for (int i = 0; i < 3; ++i) {
     const double v = blade_wind_m_s(config_.wind_geometry, hub_wind_m_s, x[kPsi] + i * kTwoPi / 3);
     if (blade_wind != nullptr) (*blade_wind)[i] = v;
-    torque += blade_torque_nm(*aero_, r.air_density_kg_m3, r.radius_m, r.blade_count, x[kWr], v, x[kBeta0 + 2 * i]);
+    torque += turbine::blade_torque_nm(*aero_, r.air_density_kg_m3, r.radius_m, r.blade_count, x[kWr], v, x[kBeta0 + 2 * i]);
   }
   return active_.aero_torque_scale * torque;  // BAPC scales C_q, hence C_p
 }
@@ -89,7 +89,7 @@ void Turbine::step(const std::array<double, 3>& reference) {
 }
 
 double Turbine::torque_reference_nm() {
-  const GeneratorParameters& g = config_.generator;
+  const turbine::GeneratorParameters& g = config_.generator;
   const RegionSwitch& r = config_.region_switch;
   const double wg = x_[kWg];
   if (r.enabled) {
@@ -101,7 +101,7 @@ double Turbine::torque_reference_nm() {
     if (truth_.partial_load) return r.k_opt_nm_s2 * wg * std::abs(wg);
   }
   return config_.torque_mode == GeneratorTorqueMode::constant_nominal
-             ? nominal_generator_torque_nm(g)
+             ? turbine::nominal_generator_torque_nm(g)
              : g.rated_power_w / (g.efficiency * std::max(wg, 1.0));
 }
 

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "windpitch/plant/random.hpp"
+#include "windpitch/random.hpp"
 #include "windpitch/plant/rk4.hpp"
 #include "windpitch/units.hpp"
 

@@ -4,21 +4,22 @@
 
 #include <cmath>
 
-#include "windpitch/plant/aero_table.hpp"
+#include "windpitch/turbine/aero_table.hpp"
 
 namespace {
 
+using namespace windpitch;
 using namespace windpitch::plant;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 struct Bench {
-  DriveTrainParameters drive;
-  RotorParameters rotor;
-  GeneratorParameters generator;
-  AeroTable table = AeroTable::load_csv(WINDPITCH_CQ_TABLE);
+  turbine::DriveTrainParameters drive;
+  turbine::RotorParameters rotor;
+  turbine::GeneratorParameters generator;
+  turbine::AeroTable table = turbine::AeroTable::load_csv(WINDPITCH_CQ_TABLE);
 
   double aero_torque(double rotor_speed, double wind, double pitch) const {
-    return rotor.blade_count * blade_torque_nm(table, rotor.air_density_kg_m3, rotor.radius_m, rotor.blade_count,
+    return rotor.blade_count * turbine::blade_torque_nm(table, rotor.air_density_kg_m3, rotor.radius_m, rotor.blade_count,
                                                rotor_speed, wind, pitch);
   }
   // The collective pitch that gives `torque` at this speed and wind, by bisection.
@@ -34,8 +35,8 @@ struct Bench {
 
 TEST(SteadyState, NominalSpeedAt17_84MetresPerSecondNeedsAbout11Degrees) {
   const Bench b;
-  const double wr = nominal_rotor_speed_rad_s(b.drive, b.generator);
-  const double tg = nominal_generator_torque_nm(b.generator);
+  const double wr = turbine::nominal_rotor_speed_rad_s(b.drive, b.generator);
+  const double tg = turbine::nominal_generator_torque_nm(b.generator);
   EXPECT_NEAR(tg, 30.23e3, 10.0);
   const auto eq = drivetrain_equilibrium(b.drive, b.drive.efficiency, wr, tg);
   EXPECT_NEAR(eq.aerodynamic_torque_nm, 3.68e6, 0.01e6);  // benchmark.md

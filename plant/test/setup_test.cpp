@@ -7,12 +7,13 @@
 #include <fstream>
 
 #include "windpitch/config/yaml_reader.hpp"
-#include "windpitch/plant/aero_table.hpp"
+#include "windpitch/turbine/aero_table.hpp"
 #include "windpitch/plant/drivetrain.hpp"
 #include "windpitch/plant/plant_runtime.hpp"
 
 namespace {
 
+using namespace windpitch;
 using namespace windpitch::plant;
 constexpr double kDeg = 0.017453292519943295;
 const std::string kScenarios = WINDPITCH_CONFIG_DIR "/scenarios/";
@@ -40,14 +41,14 @@ TEST(Scenarios, ThePapersScenariosLoadWithItsInitialCondition) {
 // and the drive train's equilibrium, not from the wind model.
 double rated_wind_m_s(const TurbineSetup& t) {
   const TurbineConfig& c = t.turbine;
-  const double wr = nominal_rotor_speed_rad_s(c.drivetrain, c.generator);
+  const double wr = turbine::nominal_rotor_speed_rad_s(c.drivetrain, c.generator);
   const double needed =
-      drivetrain_equilibrium(c.drivetrain, c.drivetrain.efficiency, wr, nominal_generator_torque_nm(c.generator))
+      drivetrain_equilibrium(c.drivetrain, c.drivetrain.efficiency, wr, turbine::nominal_generator_torque_nm(c.generator))
           .aerodynamic_torque_nm;
   const auto best_torque = [&](double wind) {
     double best = -1e300;
     for (double pitch_deg = -2; pitch_deg <= 30; pitch_deg += 0.05) {
-      best = std::max(best, c.rotor.blade_count * blade_torque_nm(*t.aero, c.rotor.air_density_kg_m3, c.rotor.radius_m,
+      best = std::max(best, c.rotor.blade_count * turbine::blade_torque_nm(*t.aero, c.rotor.air_density_kg_m3, c.rotor.radius_m,
                                                                    c.rotor.blade_count, wr, wind, pitch_deg * kDeg));
     }
     return best;

@@ -11,11 +11,12 @@
 
 namespace {
 
+using namespace windpitch;
 using namespace windpitch::plant;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-std::shared_ptr<const AeroTable> table() {
-  static const auto t = std::make_shared<const AeroTable>(AeroTable::load_csv(WINDPITCH_CQ_TABLE));
+std::shared_ptr<const turbine::AeroTable> table() {
+  static const auto t = std::make_shared<const turbine::AeroTable>(turbine::AeroTable::load_csv(WINDPITCH_CQ_TABLE));
   return t;
 }
 
@@ -30,7 +31,7 @@ InitialCondition nominal_start(double pitch_rad) {
   InitialCondition x0;
   x0.rotor_speed_rad_s = 162.0 / 95.0;
   x0.generator_speed_rad_s = 162.0;
-  x0.generator_torque_nm = nominal_generator_torque_nm(GeneratorParameters{});
+  x0.generator_torque_nm = turbine::nominal_generator_torque_nm(turbine::GeneratorParameters{});
   x0.pitch_rad = pitch_rad;
   return x0;
 }

@@ -20,6 +20,7 @@
 #include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/config_path.hpp"
 #include "windpitch/control/law_config.hpp"
+#include "windpitch/plant/setup.hpp"
 
 namespace windpitch::services {
 namespace {
@@ -63,7 +64,7 @@ class ControllerService {
  public:
   explicit ControllerService(const ControllerOptions& o)
       : options_(o),
-        turbine_(plant::load_turbine(config_file(o.turbine))),
+        turbine_(plant::turbine_constants(plant::load_turbine(config_file(o.turbine)))),
         law_file_(config_file(o.law_config.empty() ? control::default_law_file(o.law) : o.law_config)),
         participant_(bus::Participant::create(o.bus.participant(o.name))),
         measurements_(participant_->create_reader<msg::Measurement>()),
@@ -125,7 +126,7 @@ class ControllerService {
     }
     in->last_sequence = m.sample_sequence;
     const auto started = Clock::now();
-    const control::ControllerOutput out = in->law->step(input, turbine_.turbine.sample_time_s);
+    const control::ControllerOutput out = in->law->step(input, turbine_.sample_time_s);
     const auto compute_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - started).count();
 
     command_.turbine_id = m.turbine_id;
@@ -162,7 +163,7 @@ class ControllerService {
   }
 
   ControllerOptions options_;
-  plant::TurbineSetup turbine_;
+  turbine::TurbineConstants turbine_;  // what the laws are told of the turbine
   std::string law_file_;
   std::unique_ptr<bus::Participant> participant_;
   bus::Reader<msg::Measurement> measurements_;

@@ -40,25 +40,25 @@ struct MonteCarloOptions {
   bool keep_series = false;
   // PM statistics from 10 s on: the paper's x(0) has PM(0) = 8.07 %, above
   // every maximum of its Table 5 (docs/mnacc.md).
-  control::RunLimits limits{1.736, 10.0};
+  study::RunLimits limits{1.736, 10.0};
 };
 
-std::string series_path(const std::string& dir, const control::StudyRun& r) {
+std::string series_path(const std::string& dir, const study::StudyRun& r) {
   char name[64];
-  std::snprintf(name, sizeof name, "set%d_%s_run%03d.csv", r.noise_set, control::to_string(r.study_case), r.run);
+  std::snprintf(name, sizeof name, "set%d_%s_run%03d.csv", r.noise_set, study::to_string(r.study_case), r.run);
   return dir + "/series/" + name;
 }
 
 // One run of the study: the closed loop of `windpitch sim`, optionally with
 // its time series.
-control::RunSummary run_one(const MonteCarloOptions& o, const plant::Scenario& base,
+study::RunSummary run_one(const MonteCarloOptions& o, const plant::Scenario& base,
                             const std::shared_ptr<const plant::WindSeries>& wind, const std::string& law_file,
-                            std::uint64_t samples, const control::StudyRun& r) {
+                            std::uint64_t samples, const study::StudyRun& r) {
   plant::Scenario s = base;
   s.noise_set = r.noise_set;
-  control::apply_study_case(s, r.study_case);
+  study::apply_study_case(s, r.study_case);
   plant::PlantRuntime plant(s, wind, r.noise_seed);
-  auto law = control::make_law(o.law, law_file, s.turbine);
+  auto law = control::make_law(o.law, law_file, plant::turbine_constants(s.turbine));
   std::FILE* csv = nullptr;
   if (o.keep_series) {
     csv = std::fopen(series_path(o.out_dir, r).c_str(), "w");
@@ -66,8 +66,8 @@ control::RunSummary run_one(const MonteCarloOptions& o, const plant::Scenario& b
     write_timeseries_header(csv);
   }
   bool written = true;
-  const control::RunSummary summary =
-      control::run_closed_loop(plant, *law, samples, o.limits, [&](const control::SampleRecord& x) {
+  const study::RunSummary summary =
+      study::run_closed_loop(plant, *law, samples, o.limits, [&](const study::SampleRecord& x) {
         if (csv != nullptr) written = write_timeseries_row(csv, x) && written;
       });
   if (csv != nullptr && (std::fclose(csv) != 0 || !written)) {
@@ -83,8 +83,8 @@ void write_file(const std::string& path, const std::string& text) {
 }
 
 int run(const MonteCarloOptions& o) {
-  std::vector<control::StudyCase> cases;
-  for (const std::string& c : o.cases) cases.push_back(control::study_case_from_string(c));
+  std::vector<study::StudyCase> cases;
+  for (const std::string& c : o.cases) cases.push_back(study::study_case_from_string(c));
   const plant::Scenario base = [&] {
     plant::Scenario s = plant::load_scenario(config_file(o.scenario));
     if (!o.actuator_fault_model.empty()) plant::set_actuator_fault_model(s, o.actuator_fault_model);
@@ -94,17 +94,17 @@ int run(const MonteCarloOptions& o) {
   std::map<int, std::string> law_files;
   for (int set : o.sets) {
     law_files[set] = law_file_for(o.law, set, o.law_config);
-    control::make_law(o.law, law_files[set], base.turbine);
+    control::make_law(o.law, law_files[set], plant::turbine_constants(base.turbine));
   }
   const double dt = base.turbine.turbine.sample_time_s;
   const double duration = o.duration_s > 0 ? o.duration_s : base.duration_s;
   const auto samples = static_cast<std::uint64_t>(std::llround(duration / dt));
   const auto wind = plant::make_wind(base, dt);  // the same wind for every run: only the noise differs
-  const std::vector<control::StudyRun> plan = control::plan_study(o.sets, cases, o.runs, o.first_seed);
+  const std::vector<study::StudyRun> plan = study::plan_study(o.sets, cases, o.runs, o.first_seed);
 
   std::filesystem::create_directories(o.out_dir);
   if (o.keep_series) std::filesystem::create_directories(o.out_dir + "/series");
-  std::vector<control::RunSummary> results(plan.size());
+  std::vector<study::RunSummary> results(plan.size());
   std::atomic<std::size_t> next{0}, done{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;
@@ -158,7 +158,7 @@ int run(const MonteCarloOptions& o) {
   std::fputs(markdown.c_str(), stdout);
   std::printf("\n%zu runs in %.0f s on %u threads; %s/{runs.csv,table.csv,table.json,table.md}\n", plan.size(), wall,
               jobs, o.out_dir.c_str());
-  const bool all_completed = std::all_of(results.begin(), results.end(), [&](const control::RunSummary& s) {
+  const bool all_completed = std::all_of(results.begin(), results.end(), [&](const study::RunSummary& s) {
     return s.finite && s.samples == samples;
   });
   return all_completed ? 0 : 4;

@@ -7,11 +7,11 @@
 namespace windpitch::services {
 namespace {
 
-using control::BestAverageWorst;
-using control::PmStatistic;
-using control::RunSummary;
-using control::StudyCase;
-using control::StudyRun;
+using study::BestAverageWorst;
+using study::PmStatistic;
+using study::RunSummary;
+using study::StudyCase;
+using study::StudyRun;
 
 struct Cell {
   int noise_set = 0;
@@ -34,8 +34,8 @@ std::vector<Cell> cells_of(const std::vector<StudyRun>& plan) {
 
 BestAverageWorst over_cell(const Cell& c, const std::vector<RunSummary>& results, PmStatistic s) {
   std::vector<double> values;
-  for (std::size_t i : c.runs) values.push_back(control::pm_statistic(results[i], s));
-  return control::best_average_worst(values);
+  for (std::size_t i : c.runs) values.push_back(study::pm_statistic(results[i], s));
+  return study::best_average_worst(values);
 }
 
 struct CellChecks {
@@ -65,7 +65,7 @@ std::string violation_places(const RunSummary& r) {
   std::ostringstream out;
   char span[64];
   for (std::size_t i = 0; i < r.violation_span_count; ++i) {
-    const control::ViolationSpan& v = r.violation_spans[i];
+    const study::ViolationSpan& v = r.violation_spans[i];
     std::snprintf(span, sizeof span, "%s%.2f-%.2f:%llu", i ? " " : "", v.from_s, v.to_s,
                   static_cast<unsigned long long>(v.samples));
     out << span;
@@ -100,7 +100,7 @@ std::string runs_csv(const std::vector<StudyRun>& plan, const std::vector<RunSum
          "peak_rotor_speed_after_start_rad_s,samples_outside_at\n";
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const RunSummary& r = results[i];
-    out << plan[i].noise_set << ',' << control::to_string(plan[i].study_case) << ',' << plan[i].run << ','
+    out << plan[i].noise_set << ',' << study::to_string(plan[i].study_case) << ',' << plan[i].run << ','
         << plan[i].noise_seed << ',' << exact(r.pm_max_percent) << ',' << exact(r.pm_min_percent) << ','
         << exact(r.pm_mean_percent) << ',' << exact(r.pm_std_percent) << ',' << r.constraint_violation_samples << ','
         << r.estimated_constraint_violation_samples << ',' << exact(r.peak_rotor_speed_rad_s) << ','
@@ -114,11 +114,11 @@ std::string table_csv(const std::vector<StudyRun>& plan, const std::vector<RunSu
   std::ostringstream out;
   out << "noise_set,case,statistic,runs,best,average,worst,paper_best,paper_average,paper_worst\n";
   for (const Cell& c : cells_of(plan)) {
-    for (PmStatistic s : control::kPmStatistics) {
+    for (PmStatistic s : study::kPmStatistics) {
       const BestAverageWorst v = over_cell(c, results, s);
-      const control::PaperEntry p = control::paper_table5(c.noise_set, c.study_case, s);
+      const study::PaperEntry p = study::paper_table5(c.noise_set, c.study_case, s);
       const auto paper = [](const std::optional<double>& x) { return x ? exact(*x) : std::string(); };
-      out << c.noise_set << ',' << control::to_string(c.study_case) << ',' << control::to_string(s) << ','
+      out << c.noise_set << ',' << study::to_string(c.study_case) << ',' << study::to_string(s) << ','
           << c.runs.size() << ',' << exact(v.best) << ',' << exact(v.average) << ',' << exact(v.worst) << ','
           << paper(p.best) << ',' << paper(p.average) << ',' << paper(p.worst) << '\n';
     }
@@ -131,10 +131,10 @@ nlohmann::json table_json(const StudyDescription& d, const std::vector<StudyRun>
   nlohmann::json cells = nlohmann::json::array();
   for (const Cell& c : cells_of(plan)) {
     nlohmann::json statistics;
-    for (PmStatistic s : control::kPmStatistics) {
+    for (PmStatistic s : study::kPmStatistics) {
       const BestAverageWorst v = over_cell(c, results, s);
-      const control::PaperEntry p = control::paper_table5(c.noise_set, c.study_case, s);
-      statistics[control::to_string(s)] = {{"best", v.best},
+      const study::PaperEntry p = study::paper_table5(c.noise_set, c.study_case, s);
+      statistics[study::to_string(s)] = {{"best", v.best},
                                            {"average", v.average},
                                            {"worst", v.worst},
                                            {"paper",
@@ -144,7 +144,7 @@ nlohmann::json table_json(const StudyDescription& d, const std::vector<StudyRun>
     }
     const CellChecks k = checks_of(c, results, samples);
     nlohmann::json cell = {{"noise_set", c.noise_set},
-                           {"case", control::to_string(c.study_case)},
+                           {"case", study::to_string(c.study_case)},
                            {"runs", c.runs.size()},
                            {"pm_percent", statistics},
                            {"runs_not_completed", k.runs_not_completed},
@@ -185,10 +185,10 @@ std::string table_markdown(const StudyDescription& d, const std::vector<StudyRun
         << second_name << " B | " << second_name << " A | " << second_name << " W |\n";
     out << "|---|---|---|---|---|---|---|---|\n";
     for (const Cell& c : cells) {
-      out << "| Set " << c.noise_set << " | " << control::to_string(c.study_case);
+      out << "| Set " << c.noise_set << " | " << study::to_string(c.study_case);
       for (PmStatistic s : {first, second}) {
         const BestAverageWorst v = over_cell(c, results, s);
-        const control::PaperEntry p = control::paper_table5(c.noise_set, c.study_case, s);
+        const study::PaperEntry p = study::paper_table5(c.noise_set, c.study_case, s);
         out << " | " << readable(v.best) << " (" << paper_value(p.best) << ") | " << readable(v.average) << " ("
             << paper_value(p.average) << ") | " << readable(v.worst) << " (" << paper_value(p.worst) << ")";
       }
@@ -205,7 +205,7 @@ std::string table_markdown(const StudyDescription& d, const std::vector<StudyRun
     const CellChecks k = checks_of(c, results, samples);
     char peak[64];
     std::snprintf(peak, sizeof peak, "%.4f | %.4f", k.worst_peak_rotor_speed_rad_s, k.worst_peak_after_start_rad_s);
-    out << "| Set " << c.noise_set << " | " << control::to_string(c.study_case) << " | " << c.runs.size() << " | ";
+    out << "| Set " << c.noise_set << " | " << study::to_string(c.study_case) << " | " << c.runs.size() << " | ";
     if (d.law_has_constraints) {
       out << k.runs_with_violations << " | " << k.violation_samples << " (" << k.estimated_violation_samples << ")";
     } else {

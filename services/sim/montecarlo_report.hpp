@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "windpitch/control/montecarlo.hpp"
+#include "windpitch/study/montecarlo.hpp"
 
 namespace windpitch::services {
 
@@ -26,12 +26,12 @@ struct StudyDescription {
 
 // `results[i]` is the run of `plan[i]`; a run is complete when it simulated
 // `samples` samples with every signal finite.
-std::string runs_csv(const std::vector<control::StudyRun>& plan, const std::vector<control::RunSummary>& results,
+std::string runs_csv(const std::vector<study::StudyRun>& plan, const std::vector<study::RunSummary>& results,
                      std::uint64_t samples);
-std::string table_csv(const std::vector<control::StudyRun>& plan, const std::vector<control::RunSummary>& results);
-nlohmann::json table_json(const StudyDescription& d, const std::vector<control::StudyRun>& plan,
-                          const std::vector<control::RunSummary>& results, std::uint64_t samples);
-std::string table_markdown(const StudyDescription& d, const std::vector<control::StudyRun>& plan,
-                           const std::vector<control::RunSummary>& results, std::uint64_t samples);
+std::string table_csv(const std::vector<study::StudyRun>& plan, const std::vector<study::RunSummary>& results);
+nlohmann::json table_json(const StudyDescription& d, const std::vector<study::StudyRun>& plan,
+                          const std::vector<study::RunSummary>& results, std::uint64_t samples);
+std::string table_markdown(const StudyDescription& d, const std::vector<study::StudyRun>& plan,
+                           const std::vector<study::RunSummary>& results, std::uint64_t samples);
 
 }  // namespace windpitch::services

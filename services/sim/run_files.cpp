@@ -17,7 +17,7 @@ constexpr const char* kColumns =
 
 }  // namespace
 
-bool write_timeseries_row(std::FILE* f, const control::SampleRecord& r) {
+bool write_timeseries_row(std::FILE* f, const study::SampleRecord& r) {
   const plant::TurbineTruth& t = *r.truth;
   const control::ControllerSignals& s = r.output->signals;
   return std::fprintf(f,

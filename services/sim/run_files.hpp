@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "windpitch/control/closed_loop.hpp"
+#include "windpitch/study/closed_loop.hpp"
 
 namespace windpitch::services {
 
@@ -17,6 +17,6 @@ std::string law_file_for(const std::string& law, int noise_set, const std::strin
 // One row per sample; the header first. The writer returns false on a failed
 // write.
 void write_timeseries_header(std::FILE* f);
-bool write_timeseries_row(std::FILE* f, const control::SampleRecord& r);
+bool write_timeseries_row(std::FILE* f, const study::SampleRecord& r);
 
 }  // namespace windpitch::services

@@ -15,7 +15,7 @@
 #include "run_files.hpp"
 #include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/config_path.hpp"
-#include "windpitch/control/closed_loop.hpp"
+#include "windpitch/study/closed_loop.hpp"
 #include "windpitch/control/law_config.hpp"
 #include "windpitch/units.hpp"
 
@@ -34,7 +34,7 @@ struct SimOptions {
   int every = 1;
   bool plot = false;
   std::string compare_dir;
-  control::RunLimits limits;
+  study::RunLimits limits;
 };
 
 // The paper's figures for the run in `dir`, by tools/plot (python3-matplotlib).
@@ -53,7 +53,7 @@ int run(const SimOptions& o) {
   if (!o.actuator_fault_model.empty()) plant::set_actuator_fault_model(scenario, o.actuator_fault_model);
   const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.noise_seed;
   const std::string law_file = law_file_for(o.law, scenario.noise_set, o.law_config);
-  auto law = control::make_law(o.law, law_file, scenario.turbine);
+  auto law = control::make_law(o.law, law_file, plant::turbine_constants(scenario.turbine));
   const double dt = scenario.turbine.turbine.sample_time_s;
   const double duration = o.duration_s > 0 ? o.duration_s : scenario.duration_s;
   const auto samples = static_cast<std::uint64_t>(std::llround(duration / dt));
@@ -68,8 +68,8 @@ int run(const SimOptions& o) {
   }
   Progress progress("sim " + scenario.name + " " + o.law, samples);
   const auto started = std::chrono::steady_clock::now();
-  const control::RunSummary s = control::run_closed_loop(
-      plant, *law, samples, o.limits, [&](const control::SampleRecord& r) {
+  const study::RunSummary s = study::run_closed_loop(
+      plant, *law, samples, o.limits, [&](const study::SampleRecord& r) {
         if (csv != nullptr && r.sample % static_cast<std::uint64_t>(o.every) == 0) write_timeseries_row(csv, r);
         if (r.sample % 1000 == 0) progress.update(r.sample);
       });
@@ -91,7 +91,7 @@ int run(const SimOptions& o) {
       {"peak_rotor_speed_rad_s", s.peak_rotor_speed_rad_s}, {"min_rotor_speed_rad_s", s.min_rotor_speed_rad_s},
       {"pitch_travel_deg", rad_to_deg(s.pitch_travel_rad)}, {"saturated_samples", s.saturated_samples},
       {"finite", s.finite}, {"completed", s.samples == samples}, {"wall_time_s", wall},
-      {"rotor_speed_reference_rad_s", plant::nominal_rotor_speed_rad_s(scenario.turbine.turbine.drivetrain,
+      {"rotor_speed_reference_rad_s", turbine::nominal_rotor_speed_rad_s(scenario.turbine.turbine.drivetrain,
                                                                       scenario.turbine.turbine.generator)},
       {"gear_ratio", scenario.turbine.turbine.drivetrain.gear_ratio},
       {"rated_power_w", scenario.turbine.turbine.generator.rated_power_w}};

@@ -13,7 +13,7 @@
 #include "../common/subcommands.hpp"
 #include "windpitch/config_path.hpp"
 #include "windpitch/control/law_config.hpp"
-#include "windpitch/control/tune.hpp"
+#include "windpitch/study/tune.hpp"
 #include "windpitch/plant/plant_runtime.hpp"
 
 namespace windpitch::services {
@@ -46,7 +46,7 @@ double constraint_inside_limit_from(const control::TimeVaryingConstraint& c, dou
 int run(const TuneOptions& options) {
   const std::string law_file = std::filesystem::absolute(config_file(options.law_config)).string();
   const plant::Scenario scenario = plant::load_scenario(config_file(options.scenario));
-  control::MnaccParameters p = control::load_mnacc(law_file, scenario.turbine);
+  control::MnaccParameters p = control::load_mnacc(law_file, plant::turbine_constants(scenario.turbine));
   TuneOptions o = options;
   if (o.rotor_speed_limit_rad_s <= 0) o.rotor_speed_limit_rad_s = p.rotor_speed_limit_rad_s;
   if (o.rotor_acceleration_limit_rad_s2 <= 0) o.rotor_acceleration_limit_rad_s2 = p.alpha1_limit_rad_s2;
@@ -59,11 +59,11 @@ int run(const TuneOptions& options) {
   const double acceleration_initial = plant.truth().rotor_acceleration_rad_s2;
 
   // Step 1.1: OP, and how kappa_1* depends on chi.
-  const control::OpSolution op = control::solve_op(p, e1_initial, o.chi, o.rotor_acceleration_limit_rad_s2);
+  const study::OpSolution op = study::solve_op(p, e1_initial, o.chi, o.rotor_acceleration_limit_rad_s2);
   std::fprintf(stderr, "OP: kappa_1* against chi (|e_1| <= chi delta_1(t)), delta_domega_r = %g rad/s^2:\n",
                o.rotor_acceleration_limit_rad_s2);
   for (double chi : {0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95}) {
-    const control::OpSolution s = control::solve_op(p, e1_initial, chi, o.rotor_acceleration_limit_rad_s2);
+    const study::OpSolution s = study::solve_op(p, e1_initial, chi, o.rotor_acceleration_limit_rad_s2);
     std::fprintf(stderr, "  chi %.2f: A_1(0) = %.4g rad/s^2, %s\n", chi, s.alpha1_at_zero_gain,
                  s.feasible ? ("kappa_1* = " + number(s.kappa1)).c_str() : "infeasible (no kappa_1 > 0)");
   }

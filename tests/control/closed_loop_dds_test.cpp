@@ -18,7 +18,7 @@
 #include "../common/child_process.hpp"
 #include "../common/vendor_print.hpp"
 #include "windpitch/bus/participant.hpp"
-#include "windpitch/control/closed_loop.hpp"
+#include "windpitch/study/closed_loop.hpp"
 #include "windpitch/control/law_config.hpp"
 
 namespace {
@@ -50,17 +50,17 @@ const char* const kStateNames[] = {"rotor speed", "generator speed", "torsion", 
 
 struct InProcess {
   std::vector<State> states;
-  control::RunSummary summary;
+  study::RunSummary summary;
 };
 
 const InProcess& in_process() {
   static const InProcess r = [] {
     const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/single_fault.yaml");
     plant::PlantRuntime p(s, plant::make_wind(s, 0.01), s.noise_seed);
-    auto law = control::make_law("mnacc", WINDPITCH_CONFIG_DIR "/controller/mnacc.yaml", s.turbine);
+    auto law = control::make_law("mnacc", WINDPITCH_CONFIG_DIR "/controller/mnacc.yaml", plant::turbine_constants(s.turbine));
     InProcess out;
     out.states.reserve(kSamples);
-    out.summary = control::run_closed_loop(p, *law, kSamples, {1.736, kPmFromS}, [&](const control::SampleRecord& x) {
+    out.summary = study::run_closed_loop(p, *law, kSamples, {1.736, kPmFromS}, [&](const study::SampleRecord& x) {
       out.states.push_back(state_of(*x.truth));
     });
     return out;
@@ -138,7 +138,7 @@ TEST_P(ClosedLoopOverDds, EqualsTheInProcessLoopAndTheMonitorItsStatistics) {
   EXPECT_EQ(turbine.at("alarms_raised").at("e1_constraint").get<std::uint64_t>(), 0u);
   EXPECT_EQ(turbine.at("alarms_raised").at("e2_constraint").get<std::uint64_t>(), 0u);
   const nlohmann::json& pm = turbine.at("pm_percent");
-  const control::RunSummary& s = expected.summary;
+  const study::RunSummary& s = expected.summary;
   EXPECT_EQ(pm.at("max").get<double>(), s.pm_max_percent);
   EXPECT_EQ(pm.at("min").get<double>(), s.pm_min_percent);
   EXPECT_NEAR(pm.at("mean").get<double>(), s.pm_mean_percent, 1e-12 * s.pm_mean_percent);

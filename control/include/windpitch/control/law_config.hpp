@@ -8,7 +8,7 @@
 
 #include "windpitch/control/mnacc.hpp"
 #include "windpitch/control/pitch_law.hpp"
-#include "windpitch/plant/setup.hpp"
+#include "windpitch/turbine/parameters.hpp"
 
 namespace windpitch::control {
 
@@ -23,13 +23,13 @@ inline const std::vector<std::string>& law_names() {
 // class with the paper's law as printed in its file
 // (config/controller/mnacc_as_printed.yaml).
 std::unique_ptr<PitchLaw> make_law(const std::string& law, const std::string& config_file,
-                                   const plant::TurbineSetup& turbine);
+                                   const turbine::TurbineConstants& turbine);
 
 // Where a law's parameters are, relative to config/: "controller/LAW.yaml".
 std::string default_law_file(const std::string& law);
 
 // An MNACC parameter file whose `law:` is `law` (mnacc or mnacc_as_printed).
-MnaccParameters load_mnacc(const std::string& config_file, const plant::TurbineSetup& turbine,
+MnaccParameters load_mnacc(const std::string& config_file, const turbine::TurbineConstants& turbine,
                            const std::string& law = "mnacc");
 
 }  // namespace windpitch::control

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "windpitch/control/pitch_law.hpp"
-#include "windpitch/plant/aero_table.hpp"
+#include "windpitch/turbine/aero_table.hpp"
 #include "windpitch/units.hpp"
 
 namespace windpitch::control {
@@ -55,7 +55,7 @@ struct TurbineForSchedule {
 };
 
 // The schedule at wind speeds from `from` to `to` m/s (steps of 1 m/s).
-std::vector<GainPoint> gain_schedule(const plant::AeroTable& table, const TurbineForSchedule& turbine,
+std::vector<GainPoint> gain_schedule(const turbine::AeroTable& table, const TurbineForSchedule& turbine,
                                      double natural_frequency_rad_s, double damping_ratio, double from_m_s = 13,
                                      double to_m_s = 25);
 

@@ -4,7 +4,7 @@
 //   J_g dw_g/dt = (eta K / N) th + (eta B_dt / N) w_r - (eta B_dt / N^2 + B_g) w_g - T_g
 //   dth/dt      = w_r - w_g / N
 
-#include "windpitch/plant/parameters.hpp"
+#include "windpitch/turbine/parameters.hpp"
 #include "windpitch/plant/rk4.hpp"
 
 namespace windpitch::plant {
@@ -24,7 +24,7 @@ struct DriveTrainRates {
 // The derivatives at a state, for aerodynamic torque T_a and generator torque
 // T_g [N m], with drive-train efficiency `efficiency` (the efficiency fault
 // changes it).
-DriveTrainRates drivetrain_rates(const DriveTrainParameters& p, double efficiency, const DriveTrainState& x,
+DriveTrainRates drivetrain_rates(const turbine::DriveTrainParameters& p, double efficiency, const DriveTrainState& x,
                                  double aerodynamic_torque_nm, double generator_torque_nm);
 
 // The steady state at rotor speed w_r with T_g held: w_g = N w_r, and the
@@ -33,14 +33,14 @@ struct DriveTrainEquilibrium {
   DriveTrainState state;
   double aerodynamic_torque_nm = 0;
 };
-DriveTrainEquilibrium drivetrain_equilibrium(const DriveTrainParameters& p, double efficiency,
+DriveTrainEquilibrium drivetrain_equilibrium(const turbine::DriveTrainParameters& p, double efficiency,
                                              double rotor_speed_rad_s, double generator_torque_nm);
 
 // Stored energy [J]: 1/2 J_r w_r^2 + 1/2 (J_g / eta) w_g^2 + 1/2 K th^2. Along a
 // trajectory its rate equals drivetrain_power_balance_w (the energy balance).
-double drivetrain_energy_j(const DriveTrainParameters& p, double efficiency, const DriveTrainState& x);
+double drivetrain_energy_j(const turbine::DriveTrainParameters& p, double efficiency, const DriveTrainState& x);
 // T_a w_r - T_g w_g / eta - B_dt (w_r - w_g/N)^2 - B_r w_r^2 - (B_g / eta) w_g^2 [W].
-double drivetrain_power_balance_w(const DriveTrainParameters& p, double efficiency, const DriveTrainState& x,
+double drivetrain_power_balance_w(const turbine::DriveTrainParameters& p, double efficiency, const DriveTrainState& x,
                                   double aerodynamic_torque_nm, double generator_torque_nm);
 
 }  // namespace windpitch::plant

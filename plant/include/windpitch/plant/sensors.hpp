@@ -6,7 +6,7 @@
 #include <array>
 #include <cstdint>
 
-#include "windpitch/plant/random.hpp"
+#include "windpitch/random.hpp"
 
 namespace windpitch::plant {
 

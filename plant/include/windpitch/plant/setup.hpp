@@ -11,7 +11,7 @@
 #include <memory>
 #include <string>
 
-#include "windpitch/plant/aero_table.hpp"
+#include "windpitch/turbine/aero_table.hpp"
 #include "windpitch/plant/command_guard.hpp"
 #include "windpitch/plant/faults.hpp"
 #include "windpitch/plant/sensors.hpp"
@@ -37,7 +37,7 @@ struct TurbineSetup {
   ReferenceLimits reference_limits;
   SensorParameters sensors;
   SupervisionSettings supervision;
-  std::shared_ptr<const AeroTable> aero;
+  std::shared_ptr<const turbine::AeroTable> aero;
 };
 
 struct WindSetup {
@@ -65,6 +65,10 @@ struct Scenario {
 // Throws config::ConfigError naming the file, the key and what is wrong.
 TurbineSetup load_turbine(const std::string& path);
 Scenario load_scenario(const std::string& path);
+
+// What a law is told of this turbine: its constants, the healthy actuator,
+// the sample time and the C_q table.
+turbine::TurbineConstants turbine_constants(const TurbineSetup& setup);
 
 // "paper" or "benchmark" (pitch_actuator.hpp); a scenario may also say it
 // with the key actuator_fault_model.

@@ -7,10 +7,10 @@
 #include <array>
 #include <memory>
 
-#include "windpitch/plant/aero_table.hpp"
+#include "windpitch/turbine/aero_table.hpp"
 #include "windpitch/plant/drivetrain.hpp"
 #include "windpitch/plant/faults.hpp"
-#include "windpitch/plant/parameters.hpp"
+#include "windpitch/turbine/parameters.hpp"
 #include "windpitch/plant/pitch_actuator.hpp"
 #include "windpitch/plant/wind.hpp"
 #include "windpitch/units.hpp"
@@ -33,9 +33,9 @@ struct RegionSwitch {
 };
 
 struct TurbineConfig {
-  DriveTrainParameters drivetrain;
-  RotorParameters rotor;
-  GeneratorParameters generator;
+  turbine::DriveTrainParameters drivetrain;
+  turbine::RotorParameters rotor;
+  turbine::GeneratorParameters generator;
   PitchActuatorParameters actuator;
   RotorWindParameters wind_geometry;
   GeneratorTorqueMode torque_mode = GeneratorTorqueMode::constant_nominal;
@@ -70,7 +70,7 @@ struct TurbineTruth {
 
 class Turbine {
  public:
-  Turbine(TurbineConfig config, std::shared_ptr<const AeroTable> aero, std::shared_ptr<const WindSeries> wind,
+  Turbine(TurbineConfig config, std::shared_ptr<const turbine::AeroTable> aero, std::shared_ptr<const WindSeries> wind,
           FaultSchedule faults, const InitialCondition& initial);
 
   void step(const std::array<double, 3>& pitch_reference_rad);
@@ -89,7 +89,7 @@ class Turbine {
   double torque_reference_nm();
 
   TurbineConfig config_;
-  std::shared_ptr<const AeroTable> aero_;
+  std::shared_ptr<const turbine::AeroTable> aero_;
   std::shared_ptr<const WindSeries> wind_;
   FaultSchedule faults_;
   FaultState active_;

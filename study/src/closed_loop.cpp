@@ -1,9 +1,11 @@
-#include "windpitch/control/closed_loop.hpp"
+#include "windpitch/study/closed_loop.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace windpitch::control {
+#include "windpitch/running_statistics.hpp"
+
+namespace windpitch::study {
 namespace {
 
 void place_violation(RunSummary& s, double time_s) {
@@ -24,23 +26,22 @@ void place_violation(RunSummary& s, double time_s) {
 
 }  // namespace
 
-RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint64_t samples, const RunLimits& limits,
+RunSummary run_closed_loop(plant::PlantRuntime& plant, control::PitchLaw& law, std::uint64_t samples, const RunLimits& limits,
                            const std::function<void(const SampleRecord&)>& observe) {
   const double dt = plant.turbine().config().sample_time_s;
   const double rated = plant.turbine().config().generator.rated_power_w;
-  const double speed_reference = plant::nominal_rotor_speed_rad_s(plant.turbine().config().drivetrain,
+  const double speed_reference = turbine::nominal_rotor_speed_rad_s(plant.turbine().config().drivetrain,
                                                                   plant.turbine().config().generator);
   RunSummary s;
-  double mean = 0, m2 = 0;  // Welford
-  std::uint64_t pm_samples = 0;
+  RunningStatistics pm_statistics;
   std::array<double, 3> last_pitch{};
   for (std::uint64_t k = 0; k < samples; ++k) {
     const plant::TurbineTruth& truth = plant.truth();  // unchanged until plant.step() below
     const plant::MeasuredSignals m = plant.measure();
-    const ControllerInput in{plant.time_s(), m.rotor_speed_rad_s, m.generator_speed_rad_s, m.pitch_rad,
+    const control::ControllerInput in{plant.time_s(), m.rotor_speed_rad_s, m.generator_speed_rad_s, m.pitch_rad,
                              m.generator_torque_nm, m.electrical_power_w};
     if (k == 0) law.reset(in);
-    const ControllerOutput out = law.step(in, dt);
+    const control::ControllerOutput out = law.step(in, dt);
     plant.command(out.pitch_reference_rad);
 
     const double pm = power_metric_percent(truth.electrical_power_w, rated);
@@ -51,19 +52,14 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint6
     }
     ++s.samples;
     if (truth.time_s >= limits.pm_statistics_from_s - 1e-9) {
-      ++pm_samples;
-      const double delta = pm - mean;
-      mean += delta / static_cast<double>(pm_samples);
-      m2 += delta * (pm - mean);
-      s.pm_max_percent = pm_samples == 1 ? pm : std::max(s.pm_max_percent, pm);
-      s.pm_min_percent = pm_samples == 1 ? pm : std::min(s.pm_min_percent, pm);
+      pm_statistics.add(pm);
       s.peak_rotor_speed_after_start_rad_s = std::max(s.peak_rotor_speed_after_start_rad_s, wr);
     }
     s.peak_rotor_speed_rad_s = k == 0 ? wr : std::max(s.peak_rotor_speed_rad_s, wr);
     s.min_rotor_speed_rad_s = k == 0 ? wr : std::min(s.min_rotor_speed_rad_s, wr);
     if (wr > limits.rotor_speed_limit_rad_s) ++s.rotor_speed_over_limit_samples;
 
-    const ControllerSignals& c = out.signals;
+    const control::ControllerSignals& c = out.signals;
     const bool has_bounds = c.e1_upper_rad_s != 0 || c.e1_lower_rad_s != 0;
     if (has_bounds) {
       const auto outside = [&c](double e1, double e2) {
@@ -83,9 +79,12 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint6
     if (observe) observe({k, truth.time_s, &truth, &m, &out, plant.mode(), pm});
     plant.step();
   }
-  s.pm_mean_percent = mean;
-  s.pm_std_percent = pm_samples > 1 ? std::sqrt(m2 / static_cast<double>(pm_samples)) : 0.0;
+  const Summary pm = pm_statistics.summary();
+  s.pm_max_percent = pm.max;
+  s.pm_min_percent = pm.min;
+  s.pm_mean_percent = pm.mean;
+  s.pm_std_percent = pm.std_dev;
   return s;
 }
 
-}  // namespace windpitch::control
+}  // namespace windpitch::study

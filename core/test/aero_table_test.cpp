@@ -1,4 +1,4 @@
-#include "windpitch/plant/aero_table.hpp"
+#include "windpitch/turbine/aero_table.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 
 namespace {
 
-using windpitch::plant::AeroTable;
+using windpitch::turbine::AeroTable;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 AeroTable small_table() {

@@ -13,13 +13,13 @@
 
 #include "windpitch/control/mnacc.hpp"
 
-namespace windpitch::control {
+namespace windpitch::study {
 
 // sup |alpha_1(e_1, t)| over t >= 0 and chi lower_1(t) <= e_1 <= chi upper_1(t)
 // [rad/s^2], for the law `p` with kappa_1 = `kappa1`, started at error
 // e1_initial [rad/s]. Evaluated on a grid (t: 400 points over ten decay times,
 // e_1: 400 points), exact at the grid.
-double alpha1_supremum(MnaccParameters p, double kappa1, double e1_initial_rad_s, double chi);
+double alpha1_supremum(control::MnaccParameters p, double kappa1, double e1_initial_rad_s, double chi);
 
 struct OpSolution {
   bool feasible = false;         // some kappa_1 > 0 keeps A_1 below the limit
@@ -29,6 +29,6 @@ struct OpSolution {
 };
 
 // OP: maximise kappa_1 > 0 subject to A_1(kappa_1) < acceleration_limit.
-OpSolution solve_op(const MnaccParameters& p, double e1_initial_rad_s, double chi, double acceleration_limit_rad_s2);
+OpSolution solve_op(const control::MnaccParameters& p, double e1_initial_rad_s, double chi, double acceleration_limit_rad_s2);
 
-}  // namespace windpitch::control
+}  // namespace windpitch::study

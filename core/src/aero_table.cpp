@@ -1,4 +1,4 @@
-#include "windpitch/plant/aero_table.hpp"
+#include "windpitch/turbine/aero_table.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "windpitch/units.hpp"
 
-namespace windpitch::plant {
+namespace windpitch::turbine {
 namespace {
 
 std::vector<double> parse_numbers(const std::string& line, const std::string& where) {
@@ -106,4 +106,4 @@ double blade_torque_nm(const AeroTable& table, double air_density_kg_m3, double 
          wind_m_s / (2.0 * blade_count);
 }
 
-}  // namespace windpitch::plant
+}  // namespace windpitch::turbine

@@ -1,10 +1,10 @@
-#include "windpitch/control/montecarlo.hpp"
+#include "windpitch/study/montecarlo.hpp"
 
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
 
-namespace windpitch::control {
+namespace windpitch::study {
 
 const char* to_string(StudyCase c) { return c == StudyCase::c1 ? "C1" : "C2"; }
 
@@ -83,4 +83,4 @@ PaperEntry paper_table5(int noise_set, StudyCase c, PmStatistic s) {
   return e;
 }
 
-}  // namespace windpitch::control
+}  // namespace windpitch::study

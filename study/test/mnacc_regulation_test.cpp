@@ -8,11 +8,11 @@
 #include <fstream>
 
 #include "windpitch/config/yaml_reader.hpp"
-#include "windpitch/control/closed_loop.hpp"
+#include "windpitch/study/closed_loop.hpp"
 #include "windpitch/control/law_config.hpp"
-#include "windpitch/control/montecarlo.hpp"
+#include "windpitch/study/montecarlo.hpp"
 #include "windpitch/control/nussbaum.hpp"
-#include "windpitch/plant/aero_table.hpp"
+#include "windpitch/turbine/aero_table.hpp"
 #include "windpitch/units.hpp"
 
 namespace {
@@ -31,15 +31,15 @@ constexpr double kPmFromS = 10.0;
 
 // The paper's Table 5 for a noise set, case C2 (the single-fault scenario
 // without BAPC and efficiency loss, as the shipped scenarios are).
-double paper_best(int noise_set, control::PmStatistic s) {
-  return *control::paper_table5(noise_set, control::StudyCase::c2, s).best;
+double paper_best(int noise_set, study::PmStatistic s) {
+  return *study::paper_table5(noise_set, study::StudyCase::c2, s).best;
 }
-double paper_average(int noise_set, control::PmStatistic s) {
-  return *control::paper_table5(noise_set, control::StudyCase::c2, s).average;
+double paper_average(int noise_set, study::PmStatistic s) {
+  return *study::paper_table5(noise_set, study::StudyCase::c2, s).average;
 }
 
 struct Outcome {
-  control::RunSummary summary;               // PM statistics from kPmFromS on
+  study::RunSummary summary;               // PM statistics from kPmFromS on
   double start_end_s = -1;                   // when the rotor first fell below its limit
   double peak_rotor_speed_after_start = 0;   // [rad/s], from then on
   double actuator_offset_at_250_s = 0;       // [rad]
@@ -57,13 +57,13 @@ Outcome simulate(const std::string& law, const control::MnaccParameters* mnacc, 
   plant::PlantRuntime p(s, plant::make_wind(s, 0.01), s.noise_seed);
   std::unique_ptr<control::PitchLaw> l =
       mnacc ? std::make_unique<control::Mnacc>(*mnacc, 0.01)
-            : control::make_law(law, WINDPITCH_CONFIG_DIR "/controller/" + law + ".yaml", s.turbine);
+            : control::make_law(law, WINDPITCH_CONFIG_DIR "/controller/" + law + ".yaml", plant::turbine_constants(s.turbine));
   Outcome r;
   bool above_once = false;
   double pm_sum = 0;
   int pm_count = 0;
-  const control::RunLimits limits{kRotorSpeedLimit, kPmFromS};
-  r.summary = control::run_closed_loop(p, *l, samples, limits, [&](const control::SampleRecord& x) {
+  const study::RunLimits limits{kRotorSpeedLimit, kPmFromS};
+  r.summary = study::run_closed_loop(p, *l, samples, limits, [&](const study::SampleRecord& x) {
     const double speed = x.truth->drivetrain.rotor_speed_rad_s;
     const double e1 = speed - kRotorSpeedReference;
     if (speed > kRotorSpeedLimit) above_once = true;
@@ -89,7 +89,7 @@ Outcome simulate(const std::string& law, const control::MnaccParameters* mnacc, 
 
 control::MnaccParameters shipped(const std::string& file = "mnacc.yaml") {
   const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/fault_free.yaml");
-  return control::load_mnacc(WINDPITCH_CONFIG_DIR "/controller/" + file, s.turbine);
+  return control::load_mnacc(WINDPITCH_CONFIG_DIR "/controller/" + file, plant::turbine_constants(s.turbine));
 }
 
 // What docs/mnacc.md claims of every noise Set 1 run from the paper's x(0):
@@ -120,8 +120,8 @@ TEST(MnaccOnTheBenchmark, RegulatesTheFaultFreeRunWithNoiseSet1BetterThanBothBas
   expect_constrained_and_better_than_the_pi(mnacc, pi);
   EXPECT_LT(mnacc.summary.pm_mean_percent, gspi.summary.pm_mean_percent);
   EXPECT_LT(mnacc.max_abs_e1_after_10_s, 0.02);
-  EXPECT_LT(mnacc.summary.pm_max_percent, paper_best(1, control::PmStatistic::maximum));
-  EXPECT_LT(mnacc.summary.pm_mean_percent, paper_best(1, control::PmStatistic::mean));
+  EXPECT_LT(mnacc.summary.pm_max_percent, paper_best(1, study::PmStatistic::maximum));
+  EXPECT_LT(mnacc.summary.pm_mean_percent, paper_best(1, study::PmStatistic::mean));
 }
 
 // From the paper's x(0) the rotor accelerates at 0.052 rad/s^2 from 1.7355
@@ -148,8 +148,8 @@ TEST(MnaccOnTheBenchmark, HoldsItsConstraintsThroughEachSingleFaultBetterThanThe
   const Outcome pi = simulate("pi", nullptr, 100000, "single_fault");
   expect_constrained_and_better_than_the_pi(mnacc, pi);
   EXPECT_LT(mnacc.summary.pm_max_percent, pi.summary.pm_max_percent);
-  EXPECT_LT(mnacc.summary.pm_max_percent, paper_best(1, control::PmStatistic::maximum));
-  EXPECT_LT(mnacc.summary.pm_mean_percent, paper_best(1, control::PmStatistic::mean));
+  EXPECT_LT(mnacc.summary.pm_max_percent, paper_best(1, study::PmStatistic::maximum));
+  EXPECT_LT(mnacc.summary.pm_mean_percent, paper_best(1, study::PmStatistic::mean));
 }
 
 // Table 3's overlapping faults, with the benchmark's actuator fault model
@@ -184,7 +184,7 @@ TEST(MnaccOnTheBenchmark, StartingWithTheWrongSignOfTheGainStillRegulates) {
   ASSERT_TRUE(r.summary.finite);
   EXPECT_GT(r.final_nussbaum_gain, 0.0);  // the Nussbaum gain found the right sign
   // Once it has, as well regulated as the paper's best run (Table 5, Set 1).
-  EXPECT_LT(r.pm_mean_after_100_s, paper_best(1, control::PmStatistic::mean));
+  EXPECT_LT(r.pm_mean_after_100_s, paper_best(1, study::PmStatistic::mean));
 }
 
 // Noise Set 3 (rotor speed sigma 0.008 rad/s, pitch 2 deg), Table 2's faults:
@@ -201,7 +201,7 @@ TEST(MnaccOnTheBenchmark, RegulatesNoiseSet3WithTheRotorSpeedObserver) {
   ASSERT_TRUE(observed.summary.finite);
   EXPECT_LT(observed.peak_rotor_speed_after_start, kRotorSpeedLimit);
   EXPECT_LT(observed.summary.pm_max_percent, kPowerBandPercent);
-  EXPECT_LT(observed.summary.pm_mean_percent, paper_average(3, control::PmStatistic::mean));
+  EXPECT_LT(observed.summary.pm_mean_percent, paper_average(3, study::PmStatistic::mean));
   EXPECT_GE(observed.first_violation_s, 300.0);
   EXPECT_LT(observed.last_violation_s, 303.0);
 
@@ -221,9 +221,9 @@ TEST(MnaccAsPrinted, LosesTheRotorWithinSecondsAsTheNotesPredict) {
   const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/fault_free.yaml");
   plant::PlantRuntime p(s, plant::make_wind(s, 0.01), s.noise_seed);
   auto law = control::make_law("mnacc_as_printed", WINDPITCH_CONFIG_DIR "/controller/mnacc_as_printed.yaml",
-                               s.turbine);
+                               plant::turbine_constants(s.turbine));
   double first_breach_s = -1, largest_gain_in_first_second = 0, lowest_rotor_speed = 1e9;
-  const control::RunSummary r = control::run_closed_loop(p, *law, 3000, {}, [&](const control::SampleRecord& x) {
+  const study::RunSummary r = study::run_closed_loop(p, *law, 3000, {}, [&](const study::SampleRecord& x) {
     const control::ControllerSignals& c = x.output->signals;
     const double e1 = x.truth->drivetrain.rotor_speed_rad_s - 162.0 / 95.0;
     if (first_breach_s < 0 && (e1 >= c.e1_upper_rad_s || e1 <= c.e1_lower_rad_s)) first_breach_s = x.time_s;
@@ -250,12 +250,12 @@ TEST(MnaccLawFile, Eq10sBoundsHoldOnTheBenchmark) {
   const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/single_fault.yaml");
   const control::MnaccParameters p = shipped();
   const plant::TurbineConfig& c = s.turbine.turbine;
-  const double wr = plant::nominal_rotor_speed_rad_s(c.drivetrain, c.generator);
-  const double tg = plant::nominal_generator_torque_nm(c.generator);
+  const double wr = turbine::nominal_rotor_speed_rad_s(c.drivetrain, c.generator);
+  const double tg = turbine::nominal_generator_torque_nm(c.generator);
   const double needed =
       plant::drivetrain_equilibrium(c.drivetrain, c.drivetrain.efficiency, wr, tg).aerodynamic_torque_nm;
   const auto torque = [&](double wind, double pitch) {
-    return c.rotor.blade_count * plant::blade_torque_nm(*s.turbine.aero, c.rotor.air_density_kg_m3, c.rotor.radius_m,
+    return c.rotor.blade_count * turbine::blade_torque_nm(*s.turbine.aero, c.rotor.air_density_kg_m3, c.rotor.radius_m,
                                                         c.rotor.blade_count, wr, wind, pitch);
   };
   const auto wind = plant::make_wind(s, c.sample_time_s);
@@ -286,7 +286,7 @@ TEST(MnaccLawFile, RefusesARotorObserverWithoutWhatItNeeds) {
     std::ofstream(path) << "inherits: " WINDPITCH_CONFIG_DIR "/controller/mnacc.yaml\nrotor_observer_pole_rad_s: 5\n"
                         << extra;
     try {
-      control::load_mnacc(path, s.turbine);
+      control::load_mnacc(path, plant::turbine_constants(s.turbine));
     } catch (const config::ConfigError& e) {
       return e.what();
     }

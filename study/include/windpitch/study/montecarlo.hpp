@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "windpitch/control/closed_loop.hpp"
+#include "windpitch/study/closed_loop.hpp"
 #include "windpitch/plant/setup.hpp"
 
-namespace windpitch::control {
+namespace windpitch::study {
 
 // C1: with the 10 % BAPC and the 5 % drive-train efficiency loss for the whole
 // run; C2: without (Section 8).
@@ -59,4 +59,4 @@ struct PaperEntry {
 };
 PaperEntry paper_table5(int noise_set, StudyCase c, PmStatistic s);
 
-}  // namespace windpitch::control
+}  // namespace windpitch::study

@@ -10,15 +10,16 @@
 
 #include "windpitch/control/pitch_law.hpp"
 #include "windpitch/plant/plant_runtime.hpp"
+#include "windpitch/power_metric.hpp"
 
-namespace windpitch::control {
+namespace windpitch::study {
 
 struct SampleRecord {
   std::uint64_t sample = 0;
   double time_s = 0;
   const plant::TurbineTruth* truth = nullptr;     // the state the measurement was taken of
   const plant::MeasuredSignals* measured = nullptr;
-  const ControllerOutput* output = nullptr;
+  const control::ControllerOutput* output = nullptr;
   plant::PlantMode mode = plant::PlantMode::normal;
   double pm_percent = 0;                          // eq. 48 on the true P_g
 };
@@ -68,14 +69,9 @@ struct RunSummary {
   bool finite = true;                              // every signal stayed finite
 };
 
-// PM(t) = 100 |P_g - P_g,N| / P_g,N (eq. 48).
-inline double power_metric_percent(double power_w, double rated_power_w) {
-  return 100.0 * (power_w > rated_power_w ? power_w - rated_power_w : rated_power_w - power_w) / rated_power_w;
-}
-
 // Runs `samples` samples; calls `observe` (if given) for each. Stops early if
 // a signal stops being finite.
-RunSummary run_closed_loop(plant::PlantRuntime& plant, PitchLaw& law, std::uint64_t samples, const RunLimits& limits,
+RunSummary run_closed_loop(plant::PlantRuntime& plant, control::PitchLaw& law, std::uint64_t samples, const RunLimits& limits,
                            const std::function<void(const SampleRecord&)>& observe = {});
 
-}  // namespace windpitch::control
+}  // namespace windpitch::study

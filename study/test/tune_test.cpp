@@ -1,6 +1,6 @@
 // Algorithm 1's OP in its well-posed version (control/tune.hpp).
 
-#include "windpitch/control/tune.hpp"
+#include "windpitch/study/tune.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +11,7 @@
 namespace {
 
 using namespace windpitch::control;
+using namespace windpitch::study;
 
 MnaccParameters constant_constraint_law() {
   MnaccParameters p;

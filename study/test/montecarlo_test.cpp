@@ -1,7 +1,7 @@
 // The Monte-Carlo study's pure parts: its plan, its statistics, its cases and
 // the paper's table. (tests/sim/montecarlo_test.py runs a reduced study.)
 
-#include "windpitch/control/montecarlo.hpp"
+#include "windpitch/study/montecarlo.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 namespace {
 
-using namespace windpitch::control;
+using namespace windpitch::study;
 
 TEST(MonteCarlo, RunRHasTheSameSeedInEveryCellAndCellsComeInThePapersOrder) {
   const auto plan = plan_study({1, 3}, {StudyCase::c1, StudyCase::c2}, 3, 10);

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace windpitch::plant {
+namespace windpitch::turbine {
 
 class AeroTable {
  public:
@@ -32,4 +32,4 @@ class AeroTable {
 double blade_torque_nm(const AeroTable& table, double air_density_kg_m3, double radius_m, int blade_count,
                        double rotor_speed_rad_s, double wind_m_s, double pitch_rad);
 
-}  // namespace windpitch::plant
+}  // namespace windpitch::turbine

@@ -10,7 +10,7 @@
 
 #include "windpitch/units.hpp"
 
-namespace windpitch::plant {
+namespace windpitch {
 
 class GaussianSource {
  public:
@@ -39,4 +39,4 @@ class GaussianSource {
   bool has_spare_ = false;
 };
 
-}  // namespace windpitch::plant
+}  // namespace windpitch

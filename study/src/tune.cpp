@@ -1,18 +1,18 @@
-#include "windpitch/control/tune.hpp"
+#include "windpitch/study/tune.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace windpitch::control {
+namespace windpitch::study {
 
-double alpha1_supremum(MnaccParameters p, double kappa1, double e1_initial, double chi) {
+double alpha1_supremum(control::MnaccParameters p, double kappa1, double e1_initial, double chi) {
   p.kappa1 = kappa1;
   p.warm_up_samples = 0;  // the constraints start at reset, from e1_initial
-  Mnacc law(p, 0.01);
-  ControllerInput first;
+  control::Mnacc law(p, 0.01);
+  control::ControllerInput first;
   first.rotor_speed_rad_s = p.rotor_speed_reference_rad_s + e1_initial;
   law.reset(first);
-  const TimeVaryingConstraint& c = law.e1_constraint();
+  const control::TimeVaryingConstraint& c = law.e1_constraint();
   const double horizon = 10 / std::max(p.e1.phi, 1e-6);
   constexpr int kTimes = 400, kErrors = 400;
   double sup = 0;
@@ -28,7 +28,7 @@ double alpha1_supremum(MnaccParameters p, double kappa1, double e1_initial, doub
   return sup;
 }
 
-OpSolution solve_op(const MnaccParameters& p, double e1_initial, double chi, double limit) {
+OpSolution solve_op(const control::MnaccParameters& p, double e1_initial, double chi, double limit) {
   OpSolution s;
   s.alpha1_at_zero_gain = alpha1_supremum(p, 0.0, e1_initial, chi);
   if (!(s.alpha1_at_zero_gain < limit)) return s;
@@ -50,4 +50,4 @@ OpSolution solve_op(const MnaccParameters& p, double e1_initial, double chi, dou
   return s;
 }
 
-}  // namespace windpitch::control
+}  // namespace windpitch::study
