@@ -18,6 +18,7 @@ add_executable(windpitch
   controller/controller_service.cpp
   echo/echo.cpp
   monitor/alarm_log.cpp
+  monitor/monitor_messages.cpp
   operator/alarms_command.cpp
   operator/inject_command.cpp
   monitor/monitor_service.cpp

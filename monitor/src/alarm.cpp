@@ -1,5 +1,7 @@
 #include "windpitch/monitor/alarm.hpp"
 
+#include <cstdio>
+
 namespace windpitch::monitor {
 
 const char* to_string(AlarmKind k) {
@@ -20,6 +22,34 @@ const char* to_string(AlarmKind k) {
     case AlarmKind::controller_state_missing: return "controller_state_missing";
   }
   return "?";
+}
+
+namespace {
+
+const char* message_format(AlarmKind k) {
+  switch (k) {
+    case AlarmKind::e1_constraint: return "e1 %.4g rad/s outside its constraint %.4g rad/s (eq. 40)";
+    case AlarmKind::e2_constraint: return "e2 %.4g rad/s^2 outside its constraint %.4g rad/s^2 (eq. 40)";
+    case AlarmKind::rotor_speed_limit: return "rotor speed %.4f rad/s above its limit %.4f rad/s";
+    case AlarmKind::rotor_acceleration_limit: return "rotor acceleration %.4g rad/s^2 beyond its limit %.4g rad/s^2";
+    case AlarmKind::power_band: return "generated power %.0f W outside its band, limit %.0f W";
+    case AlarmKind::measurement_stale: return "no Measurement within its deadline";
+    case AlarmKind::command_stale: return "no PitchCommand within its deadline";
+    case AlarmKind::plant_lost: return "the plant is gone (liveliness lost)";
+    case AlarmKind::controller_lost: return "the controller is gone (liveliness lost)";
+    case AlarmKind::controller_changed: return "another controller is in command";
+    case AlarmKind::value_invalid: return "a value of the plant is not finite or out of its physical range";
+    case AlarmKind::pitch_at_limit: return "pitch command at the actuator's limit";
+    case AlarmKind::plant_safe_mode: return "the plant is feathering: commands lost";
+    case AlarmKind::controller_state_missing: return "samples judged without the controller's state: e1, e2 unchecked";
+  }
+  return "an alarm of unknown kind";
+}
+
+}  // namespace
+
+void format_alarm_message(AlarmKind k, double value, double limit, char* out, std::size_t size) {
+  std::snprintf(out, size, message_format(k), value, limit);
 }
 
 const char* to_string(Severity s) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "windpitch/power_metric.hpp"
+
 namespace windpitch::monitor {
 namespace {
 
@@ -20,6 +22,18 @@ Observation inside_band(double e, double lower, double upper) {
 bool finite_and_within(double x, double low, double high) { return std::isfinite(x) && x >= low && x <= high; }
 
 }  // namespace
+
+LinkSample links_from(const StreamObservation& o) {
+  LinkSample l;
+  const bool measurements_flow = o.since_measurement_s <= o.deadline_s;
+  l.measurement_stale = o.plant_writers_alive > 0 && !measurements_flow;
+  l.command_stale = o.command_seen && o.controller_writers_alive > 0 && measurements_flow &&
+                    o.since_command_s > o.deadline_s;
+  l.plant_alive = !o.plant_ever_alive || o.plant_writers_alive > 0;
+  l.controller_alive = !o.controller_ever_alive || o.controller_writers_alive > 0;
+  l.controller_changed = o.controller_changed;
+  return l;
+}
 
 TurbineMonitor::TurbineMonitor(const MonitorLimits& limits, const std::array<AlarmRule, kAlarmKindCount>& rules,
                                std::uint64_t* occurrences)
@@ -83,7 +97,7 @@ AlarmEvents TurbineMonitor::check_sample(const PlantSample& p, const ControllerS
   observe(AlarmKind::pitch_at_limit, flag(c.present && at_limit), t, out);
   observe(AlarmKind::plant_safe_mode, flag(p.safe_mode), t, out);
 
-  last_pm_ = 100.0 * std::abs(dp) / l.rated_power_w;  // eq. 48
+  last_pm_ = power_metric_percent(p.electrical_power_w, l.rated_power_w);
   if (t >= l.pm_statistics_from_s - 1e-9) pm_.add(last_pm_);
   ++samples_;
   pm_window_.add(last_pm_);

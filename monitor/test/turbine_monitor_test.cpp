@@ -226,4 +226,37 @@ TEST(TurbineMonitor, PmStatisticsStartAtTheirConfiguredTime) {
   EXPECT_LT(r.whole_run.max, 1.0);  // not the start's 8 %
 }
 
+TEST(LinksFrom, StaleAndLostAreDecidedFromWritersAndArrivalTimes) {
+  StreamObservation flowing;
+  flowing.since_measurement_s = 0.01;
+  flowing.since_command_s = 0.01;
+  flowing.command_seen = true;
+  flowing.plant_writers_alive = flowing.controller_writers_alive = 1;
+  flowing.plant_ever_alive = flowing.controller_ever_alive = true;
+  const LinkSample fine = links_from(flowing);
+  EXPECT_FALSE(fine.measurement_stale || fine.command_stale);
+  EXPECT_TRUE(fine.plant_alive && fine.controller_alive);
+
+  StreamObservation o = flowing;
+  o.since_measurement_s = 0.2;  // past the 0.1 s deadline, the plant alive
+  EXPECT_TRUE(links_from(o).measurement_stale);
+  o.since_command_s = 0.2;      // the plant silent too: not the controller's fault
+  EXPECT_FALSE(links_from(o).command_stale);
+  o = flowing;
+  o.since_command_s = 0.2;
+  EXPECT_TRUE(links_from(o).command_stale);
+  o.command_seen = false;       // no controller has answered yet: nothing to be stale
+  EXPECT_FALSE(links_from(o).command_stale);
+  o = flowing;
+  o.plant_writers_alive = o.controller_writers_alive = 0;
+  EXPECT_FALSE(links_from(o).plant_alive);
+  EXPECT_FALSE(links_from(o).controller_alive);
+  EXPECT_FALSE(links_from(o).measurement_stale);  // a lost plant is lost, not stale
+  o.plant_ever_alive = o.controller_ever_alive = false;  // never there: not lost
+  EXPECT_TRUE(links_from(o).plant_alive && links_from(o).controller_alive);
+  o = flowing;
+  o.controller_changed = true;
+  EXPECT_TRUE(links_from(o).controller_changed);
+}
+
 }  // namespace

@@ -12,6 +12,7 @@
 // keeps a value hovering at its limit from raising and clearing it in turn.
 // Pure: time is the caller's (simulation time), nothing is allocated.
 
+#include <cstddef>
 #include <cstdint>
 
 namespace windpitch::monitor {
@@ -35,6 +36,10 @@ enum class AlarmKind {
 };
 inline constexpr int kAlarmKindCount = 14;
 const char* to_string(AlarmKind k);
+// What an operator reads of an alarm of kind k: a printf format taking the
+// transition's value and limit (in that order, as doubles; kinds without
+// them ignore both). Writes at most `size` bytes with the NUL.
+void format_alarm_message(AlarmKind k, double value, double limit, char* out, std::size_t size);
 
 enum class Severity { info, warning, major, critical };
 enum class AlarmState { normal, active_unacked, active_acked, returned_unacked };

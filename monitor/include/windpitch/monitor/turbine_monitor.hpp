@@ -69,6 +69,26 @@ struct LinkSample {
   bool controller_changed = false;         // another controller is now in command
 };
 
+// What the DDS layer and the arrival times say of one turbine's streams:
+// links_from decides from it what is stale and what is lost.
+struct StreamObservation {
+  double deadline_s = 0.1;             // of the 100 Hz streams
+  double since_measurement_s = 1e9;    // wall time since this turbine's last Measurement
+  double since_command_s = 1e9;        // since its last PitchCommand
+  bool command_seen = false;           // a PitchCommand for it has ever come
+  int plant_writers_alive = 0;         // alive Measurement writers
+  int controller_writers_alive = 0;    // alive PitchCommand writers
+  bool plant_ever_alive = false;       // a Measurement writer was ever alive
+  bool controller_ever_alive = false;
+  bool controller_changed = false;     // another controller answered since the last look
+};
+
+// Measurements are stale when a plant is alive but silent past the deadline;
+// commands only when measurements flow and a controller that has answered
+// is alive but silent (a stopped plant is not the controller's fault); a
+// plant or controller is lost once it was alive and no writer is.
+LinkSample links_from(const StreamObservation& o);
+
 struct AlarmEvent {
   AlarmKind kind = AlarmKind::e1_constraint;
   AlarmTransition transition;
@@ -106,6 +126,7 @@ class TurbineMonitor {
   // The links at wall time `now_s` (their on-delays count in wall time: a
   // lost plant stops simulation time).
   AlarmEvents check_links(const LinkSample& links, double now_s);
+  AlarmEvents check_streams(const StreamObservation& o, double now_s) { return check_links(links_from(o), now_s); }
   AlarmEvents acknowledge(AlarmKind kind, std::uint64_t occurrence, double time_s);
 
   const AlarmTracker& alarm(AlarmKind kind) const { return trackers_[static_cast<int>(kind)]; }

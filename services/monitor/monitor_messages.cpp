@@ -1,0 +1,114 @@
+#include "monitor_messages.hpp"
+
+namespace windpitch::services {
+namespace {
+
+static_assert(static_cast<int>(msg::AlarmKind::ALARM_CONTROLLER_STATE_MISSING) == monitor::kAlarmKindCount - 1,
+              "monitor::AlarmKind follows the IDL's AlarmKind");
+
+msg::AlarmState to_msg(monitor::AlarmState s) {
+  switch (s) {
+    case monitor::AlarmState::active_unacked: return msg::AlarmState::ALARM_ACTIVE_UNACKED;
+    case monitor::AlarmState::active_acked: return msg::AlarmState::ALARM_ACTIVE_ACKED;
+    case monitor::AlarmState::returned_unacked: return msg::AlarmState::ALARM_RETURNED_UNACKED;
+    case monitor::AlarmState::normal: return msg::AlarmState::ALARM_CLEARED;
+  }
+  return msg::AlarmState::ALARM_CLEARED;
+}
+
+}  // namespace
+
+monitor::StateOfSample state_of(const msg::ControllerState& s) {
+  monitor::StateOfSample o;
+  o.sequence = s.measurement_sequence;
+  o.has_constraints = s.e1_upper_rad_s != 0 || s.e1_lower_rad_s != 0;
+  o.e1_upper_rad_s = s.e1_upper_rad_s;
+  o.e1_lower_rad_s = s.e1_lower_rad_s;
+  o.e2_upper_rad_s2 = s.e2_upper_rad_s2;
+  o.e2_lower_rad_s2 = s.e2_lower_rad_s2;
+  o.alpha1_rad_s2 = s.alpha1_rad_s2;
+  o.pitch_reference_rad = s.pitch_reference_rad;
+  return o;
+}
+
+monitor::TruthOfSample truth_of(const msg::PlantTruth& p) {
+  monitor::TruthOfSample o;
+  o.sequence = p.sample_sequence;
+  o.plant.time_s = p.sim_time_s;
+  o.plant.rotor_speed_rad_s = p.rotor_speed_rad_s;
+  o.plant.rotor_acceleration_rad_s2 = p.rotor_acceleration_rad_s2;
+  o.plant.generator_speed_rad_s = p.generator_speed_rad_s;
+  o.plant.electrical_power_w = p.electrical_power_w;
+  o.plant.pitch_rad = p.pitch_rad;
+  o.plant.safe_mode = p.mode == msg::PlantMode::PLANT_SAFE_FEATHERING;
+  o.plant.commands_late = p.commands_late;
+  o.command_answered = p.commands_applied + p.commands_clamped > 0;
+  o.last_command_latency_s = p.last_command_latency_s;
+  return o;
+}
+
+void fill_alarm(std::uint32_t turbine_id, const monitor::AlarmEvent& e, monitor::Severity severity,
+                double sim_time_s, std::int64_t raised_wall_time_ns, msg::Alarm& out) {
+  out.turbine_id = turbine_id;
+  out.kind = static_cast<msg::AlarmKind>(static_cast<int>(e.kind));
+  out.alarm_id = e.transition.occurrence;
+  out.severity = static_cast<msg::AlarmSeverity>(static_cast<int>(severity));
+  out.state = to_msg(e.transition.to);
+  out.value = e.transition.value;
+  out.limit = e.transition.limit;
+  out.raised_sim_time_s = sim_time_s;
+  out.changed_sim_time_s = sim_time_s;
+  out.raised_wall_time_ns = raised_wall_time_ns;
+  char text[128];
+  monitor::format_alarm_message(e.kind, e.transition.value, e.transition.limit, text, sizeof text);
+  out.message.assign(text);
+}
+
+void fill_report(std::uint32_t turbine_id, const monitor::TurbineMonitor& monitor, std::uint64_t late_commands,
+                 monitor::WindowStatistics& latency, msg::MonitorReport& m) {
+  const monitor::TurbineReport r = monitor.report();
+  m.turbine_id = turbine_id;
+  m.sim_time_s = r.time_s;
+  m.samples = r.samples;
+  m.pm_percent = r.pm_percent;
+  m.pm_max_percent = r.whole_run.max;
+  m.pm_min_percent = r.whole_run.min;
+  m.pm_mean_percent = r.whole_run.mean;
+  m.pm_std_percent = r.whole_run.std_dev;
+  m.window_s = monitor.limits().window_s;
+  m.pm_window_max_percent = r.window.max;
+  m.pm_window_min_percent = r.window.min;
+  m.pm_window_mean_percent = r.window.mean;
+  m.pm_window_std_percent = r.window.std_dev;
+  m.constraint_violation_samples = r.violation_samples;
+  m.time_in_violation_s = r.time_in_violation_s;
+  m.active_alarms = static_cast<std::uint32_t>(r.active_alarms);
+  m.late_commands = late_commands;
+  m.loop_latency_p50_s = latency.percentile(0.5);
+  m.loop_latency_p99_s = latency.percentile(0.99);
+}
+
+nlohmann::json turbine_run_report(std::uint32_t turbine_id, const monitor::TurbineMonitor& monitor,
+                                  const std::array<std::uint64_t, monitor::kAlarmKindCount>& raised_count) {
+  const monitor::TurbineReport r = monitor.report();
+  nlohmann::json raised;
+  for (int k = 0; k < monitor::kAlarmKindCount; ++k) {
+    raised[monitor::to_string(static_cast<monitor::AlarmKind>(k))] = raised_count[k];
+  }
+  return {{"turbine_id", turbine_id},
+          {"samples", r.samples},
+          {"last_sim_time_s", r.time_s},
+          {"pm_percent", {{"from_s", monitor.limits().pm_statistics_from_s},
+                          {"samples", r.whole_run.count},
+                          {"max", r.whole_run.max}, {"min", r.whole_run.min},
+                          {"mean", r.whole_run.mean}, {"std", r.whole_run.std_dev}}},
+          {"constraint_violation_samples", r.violation_samples},
+          {"constraint_checked_samples", r.constraint_checked_samples},
+          {"samples_without_controller_state", r.samples_without_controller_state},
+          {"last_sample_without_controller_state_s", r.last_sample_without_controller_state_s},
+          {"time_in_violation_s", r.time_in_violation_s},
+          {"alarms_raised", raised},
+          {"alarms_active_at_exit", r.active_alarms}};
+}
+
+}  // namespace windpitch::services
