@@ -8,6 +8,15 @@
 namespace windpitch::monitor {
 namespace {
 
+// Physical ranges of a reading, beyond which a value is invalid (not a
+// breach to judge): a rotor turning back a little, a generator up to this
+// many times the rotor's largest speed (more than any gear ratio), a blade
+// just past +-90 deg.
+constexpr double kLowestRotorSpeedRadS = -0.1;
+constexpr double kLowestGeneratorSpeedRadS = -10.0;
+constexpr double kGeneratorToRotorSpeedBound = 200.0;
+constexpr double kLargestPitchMagnitudeRad = 1.6;
+
 constexpr Observation kFine{1.0, 0.0, 0.0};
 constexpr Observation kBreached{-1.0, 1.0, 0.0};
 
@@ -53,11 +62,14 @@ AlarmEvents TurbineMonitor::check_sample(const PlantSample& p, const ControllerS
   const MonitorLimits& l = limits_;
   const double t = p.time_s;
 
-  bool valid = finite_and_within(p.rotor_speed_rad_s, -0.1, l.max_rotor_speed_rad_s) &&
+  bool valid = finite_and_within(p.rotor_speed_rad_s, kLowestRotorSpeedRadS, l.max_rotor_speed_rad_s) &&
                std::isfinite(p.rotor_acceleration_rad_s2) &&
-               finite_and_within(p.generator_speed_rad_s, -10, l.max_rotor_speed_rad_s * 200) &&
+               finite_and_within(p.generator_speed_rad_s, kLowestGeneratorSpeedRadS,
+                                 l.max_rotor_speed_rad_s * kGeneratorToRotorSpeedBound) &&
                finite_and_within(p.electrical_power_w, -l.max_power_w, l.max_power_w);
-  for (double b : p.pitch_rad) valid = valid && finite_and_within(b, -1.6, 1.6);
+  for (double b : p.pitch_rad) {
+    valid = valid && finite_and_within(b, -kLargestPitchMagnitudeRad, kLargestPitchMagnitudeRad);
+  }
   observe(AlarmKind::value_invalid, flag(!valid), t, out);
   if (!valid) return out;  // nothing else can be judged on this sample
 

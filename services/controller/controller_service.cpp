@@ -17,7 +17,6 @@
 #include "../common/service_status.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
-#include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/config_path.hpp"
 #include "windpitch/control/law_config.hpp"
 #include "windpitch/plant/setup.hpp"

@@ -21,7 +21,6 @@
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
 #include "plant_messages.hpp"
-#include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/config_path.hpp"
 #include "windpitch/plant/setup.hpp"
 

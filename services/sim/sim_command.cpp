@@ -13,7 +13,6 @@
 #include "../common/run_program.hpp"
 #include "../common/subcommands.hpp"
 #include "run_files.hpp"
-#include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/config_path.hpp"
 #include "windpitch/study/closed_loop.hpp"
 #include "windpitch/control/law_config.hpp"

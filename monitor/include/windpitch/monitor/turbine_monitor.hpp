@@ -10,6 +10,7 @@
 
 #include "windpitch/monitor/alarm.hpp"
 #include "windpitch/monitor/statistics.hpp"
+#include "windpitch/units.hpp"
 
 namespace windpitch::monitor {
 
@@ -21,8 +22,8 @@ struct MonitorLimits {
   // The power band the speed limit implies at the constant full-load torque:
   // P_g,N (1 +- (delta_omega_r / omega_r,d - 1)).
   double power_band_fraction() const { return rotor_speed_limit_rad_s / rotor_speed_reference_rad_s - 1; }
-  double min_pitch_rad = -2.0 * 0.017453292519943295;  // the actuator's range
-  double max_pitch_rad = 90.0 * 0.017453292519943295;
+  double min_pitch_rad = deg_to_rad(-2.0);  // the actuator's range
+  double max_pitch_rad = deg_to_rad(90.0);
   double pitch_limit_tolerance_rad = 1e-4;
   // Physical ranges outside which a value is invalid.
   double max_rotor_speed_rad_s = 5.0;
