@@ -112,10 +112,7 @@ class MonitorService {
     // What has arrived is judged before the report: a lockstep run's last
     // samples are not lost to the wait for their ControllerState.
     take_inputs();
-    for (Turbine& t : turbines_) {
-      while (judge_oldest(t)) {
-      }
-    }
+    for (Turbine& t : turbines_) judge_all_waiting(t);
     if (!journal_.drain(std::chrono::seconds(5))) {
       std::fprintf(stderr, "windpitch monitor: the alarm journal did not take every transition in 5 s\n");
     }
@@ -129,7 +126,7 @@ class MonitorService {
     return entry_of_turbine(turbines_, options_.max_turbines, id, [&] {
       std::fprintf(stderr, "windpitch monitor: watching turbine %u\n", id);
       Turbine t(id, config_, &occurrences_);
-      if (state_writer_matched_) t.join.state_writer_matched(state_writer_matched_at_);
+      if (state_writer_matched_at_) t.join.state_writer_matched(*state_writer_matched_at_);
       return t;
     });
   }
@@ -166,8 +163,7 @@ class MonitorService {
   // has come, or without it when the join says the wait is over.
   void process_pending() {
     const Clock::time_point now = Clock::now();
-    if (!state_writer_matched_ && states_.status().matched_writers > 0) {
-      state_writer_matched_ = true;
+    if (!state_writer_matched_at_ && states_.status().matched_writers > 0) {
       state_writer_matched_at_ = now;
       for (Turbine& t : turbines_) t.join.state_writer_matched(now);
     }
@@ -176,10 +172,12 @@ class MonitorService {
     }
   }
 
-  bool judge_oldest(Turbine& t) {
-    if (!t.join.take_oldest(joined_)) return false;
-    judge(t, joined_);
-    return true;
+  void judge_oldest(Turbine& t) {
+    if (t.join.take_oldest(joined_)) judge(t, joined_);
+  }
+
+  void judge_all_waiting(Turbine& t) {
+    while (t.join.take_oldest(joined_)) judge(t, joined_);
   }
 
   void judge(Turbine& t, const monitor::JoinedSample& j) {
@@ -274,8 +272,7 @@ class MonitorService {
   std::uint64_t occurrences_ = 1;
   std::uint64_t samples_ = 0;
   bool plant_seen_ = false, controller_seen_ = false;
-  bool state_writer_matched_ = false;  // once, ever
-  Clock::time_point state_writer_matched_at_{};
+  std::optional<Clock::time_point> state_writer_matched_at_;  // the first ControllerState writer's, ever
   monitor::JoinedSample joined_{};
   msg::MonitorReport report_{};
   Clock::time_point started_;

@@ -57,7 +57,6 @@ class SampleJoin {
   void note_command(const std::array<double, 3>& pitch_reference_rad);
   // Once, at the first ControllerState writer ever matched; later calls are ignored.
   void state_writer_matched(Clock::time_point now);
-  bool state_writer_ever_matched() const { return state_writer_matched_; }
 
   // False when full: take_oldest first.
   bool add_truth(const TruthOfSample& t, Clock::time_point came);
