@@ -15,6 +15,7 @@ target_link_libraries(windpitch_services_common PUBLIC windpitch_bus CLI11::CLI1
 add_executable(windpitch
   main.cpp
   console/console_service.cpp
+  controller/controller_messages.cpp
   controller/controller_service.cpp
   echo/echo.cpp
   monitor/alarm_log.cpp
@@ -23,6 +24,7 @@ add_executable(windpitch
   operator/inject_command.cpp
   monitor/monitor_service.cpp
   plant/plant_messages.cpp
+  common/fault_messages.cpp
   plant/plant_service.cpp
   sim/montecarlo_command.cpp
   sim/montecarlo_report.cpp

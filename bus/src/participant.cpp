@@ -6,8 +6,9 @@
 namespace windpitch::bus {
 
 std::unique_ptr<Participant> Participant::create(const ParticipantConfig& config) {
-  if (config.domain_id < 0 || config.domain_id > 232) {
-    throw BusError("DDS domain " + std::to_string(config.domain_id) + " is out of range: use 0 to 232");
+  if (config.domain_id < 0 || config.domain_id > kMaxDomainId) {
+    throw BusError("DDS domain " + std::to_string(config.domain_id) + " is out of range: use 0 to " +
+                   std::to_string(kMaxDomainId));
   }
   detail::select_config(config.vendor);
   switch (config.vendor) {

@@ -262,6 +262,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   theta_ = theta_ * decay + drive / p_.sigma_f2 * (1 - decay);
 
   s.e1_rad_s = rotor_speed - p_.rotor_speed_reference_rad_s;
+  s.has_constraints = true;
   s.e1_upper_rad_s = e1_upper;
   s.e1_lower_rad_s = e1_lower;
   s.e2_rad_s2 = acceleration - a1.v;

@@ -25,6 +25,19 @@ const char* to_string(FaultKind kind) {
   return "?";
 }
 
+std::optional<FaultKind> fault_kind_from_string(std::string_view name) {
+  for (FaultKind k : kAllFaultKinds) {
+    if (name == to_string(k)) return k;
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> fault_kind_names() {
+  std::vector<std::string> names;
+  for (FaultKind k : kAllFaultKinds) names.emplace_back(to_string(k));
+  return names;
+}
+
 FaultSchedule::FaultSchedule(std::vector<Fault> faults) {
   for (const Fault& f : faults) add(f);
 }

@@ -122,27 +122,19 @@ void read_turbine_body(const YamlMap& top, TurbineSetup& s) {
 
 Fault read_fault(const YamlMap& m) {
   Fault f;
-  const std::string kind = m.choice("kind", {"pitch_bias", "pitch_effectiveness", "pitch_dynamics",
-                                            "blade_aero_profile", "drivetrain_efficiency"});
+  f.kind = *fault_kind_from_string(m.choice("kind", fault_kind_names()));
   f.start_s = m.number("start_s", at_least(0));
   f.end_s = m.number_or("end_s", std::numeric_limits<double>::infinity(), at_least(f.start_s));
   f.blade_mask = static_cast<std::uint32_t>(m.integer_or("blade_mask", 0, between(0, 7)));
-  if (kind == "pitch_bias") {
-    f.kind = FaultKind::pitch_bias;
-    f.value = m.number("bias_deg", between(-90, 90)) * kRadPerDeg;
-  } else if (kind == "pitch_effectiveness") {
-    f.kind = FaultKind::pitch_effectiveness;
-    f.value = m.number("effectiveness", {0.0, 1.0, true});
-  } else if (kind == "pitch_dynamics") {
-    f.kind = FaultKind::pitch_dynamics;
-    f.value = m.number("alpha_f1", between(0, 1));
-    f.value2 = m.number("alpha_f2", between(0, 1));
-  } else if (kind == "blade_aero_profile") {
-    f.kind = FaultKind::blade_aero_profile;
-    f.value = m.number("aero_torque_scale", {0.0, 1.0, true});
-  } else {
-    f.kind = FaultKind::drivetrain_efficiency;
-    f.value = m.number("efficiency", {0.0, 1.0, true});
+  switch (f.kind) {
+    case FaultKind::pitch_bias: f.value = m.number("bias_deg", between(-90, 90)) * kRadPerDeg; break;
+    case FaultKind::pitch_effectiveness: f.value = m.number("effectiveness", {0.0, 1.0, true}); break;
+    case FaultKind::pitch_dynamics:
+      f.value = m.number("alpha_f1", between(0, 1));
+      f.value2 = m.number("alpha_f2", between(0, 1));
+      break;
+    case FaultKind::blade_aero_profile: f.value = m.number("aero_torque_scale", {0.0, 1.0, true}); break;
+    case FaultKind::drivetrain_efficiency: f.value = m.number("efficiency", {0.0, 1.0, true}); break;
   }
   m.text_or("note", "");  // a free comment, e.g. which row of the paper's table
   m.finish();

@@ -6,14 +6,14 @@ namespace windpitch::services {
 
 void BusOptions::add_to(CLI::App& app) {
   const char* env_vendor = std::getenv("WINDPITCH_DDS");
-  vendor_name = env_vendor && *env_vendor ? env_vendor : "fastdds";
+  vendor_name = env_vendor && *env_vendor ? env_vendor : bus::to_string(bus::kDefaultVendor);
   app.add_option("--dds", vendor_name, "DDS implementation of this process: fastdds or cyclonedds")
       ->envname("WINDPITCH_DDS")
-      ->check(CLI::IsMember({"fastdds", "cyclonedds"}))
+      ->check(CLI::IsMember(bus::vendor_names()))
       ->capture_default_str();
-  app.add_option("--domain", domain_id, "DDS domain id (0 to 232)")
+  app.add_option("--domain", domain_id, "DDS domain id (0 to " + std::to_string(bus::kMaxDomainId) + ")")
       ->envname("WINDPITCH_DOMAIN")
-      ->check(CLI::Range(0, 232))
+      ->check(CLI::Range(0, bus::kMaxDomainId))
       ->capture_default_str();
 }
 

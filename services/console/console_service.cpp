@@ -21,12 +21,12 @@
 #include <thread>
 
 #include "../common/bus_options.hpp"
+#include "../common/fault_messages.hpp"
 #include "../common/sample_json.hpp"
 #include "../common/service_status.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
 #include "../common/wall_clock.hpp"
-#include "../plant/plant_messages.hpp"
 
 namespace windpitch::services {
 namespace {
@@ -247,21 +247,18 @@ class ConsoleService {
   void inject(const httplib::Request& req, httplib::Response& res) {
     try {
       const json body = json::parse(req.body);
-      msg::FaultCommand c{};
-      c.turbine_id = body.at("turbine_id").get<std::uint32_t>();
       const auto kind = msg::enum_from_name<msg::FaultKind>(body.at("kind").get<std::string>());
       if (!kind) return reply_error(res, 400, "unknown fault kind");
-      c.kind = *kind;
-      c.clear = body.value("clear", false);
+      msg::FaultCommand c = fault_command(body.at("turbine_id").get<std::uint32_t>(), *kind, body.value("clear", false));
       c.command_id = ++commands_;
       c.duration_s = body.value("duration_s", 0.0);
       c.blade_mask = body.value("blade_mask", 0u);
-      c.pitch_bias_rad = body.value("pitch_bias_rad", 0.0);
-      c.pitch_effectiveness = body.value("pitch_effectiveness", 1.0);
-      c.alpha_f1 = body.value("alpha_f1", 0.0);
-      c.alpha_f2 = body.value("alpha_f2", 0.0);
-      c.aero_torque_scale = body.value("aero_torque_scale", 1.0);
-      c.drivetrain_efficiency = body.value("drivetrain_efficiency", 0.97);
+      c.pitch_bias_rad = body.value("pitch_bias_rad", c.pitch_bias_rad);
+      c.pitch_effectiveness = body.value("pitch_effectiveness", c.pitch_effectiveness);
+      c.alpha_f1 = body.value("alpha_f1", c.alpha_f1);
+      c.alpha_f2 = body.value("alpha_f2", c.alpha_f2);
+      c.aero_torque_scale = body.value("aero_torque_scale", c.aero_torque_scale);
+      c.drivetrain_efficiency = body.value("drivetrain_efficiency", c.drivetrain_efficiency);
       if (!(c.duration_s >= 0)) return reply_error(res, 400, "duration_s must not be negative");
       if (!c.clear) plant::check_fault(to_fault(c));  // the plant's own rule, checked before sending
       c.issued_by.assign(body.value("by", std::string("console")));

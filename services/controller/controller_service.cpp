@@ -17,6 +17,7 @@
 #include "../common/service_status.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
+#include "controller_messages.hpp"
 #include "windpitch/config_path.hpp"
 #include "windpitch/control/law_config.hpp"
 #include "windpitch/plant/setup.hpp"
@@ -135,28 +136,7 @@ class ControllerService {
     commands_->write(command_);
     in->last_command = command_;
 
-    const control::ControllerSignals& s = out.signals;
-    state_.turbine_id = m.turbine_id;
-    state_.measurement_sequence = m.sample_sequence;
-    state_.sim_time_s = m.sim_time_s;
-    state_.e1_rad_s = s.e1_rad_s;
-    state_.e1_upper_rad_s = s.e1_upper_rad_s;
-    state_.e1_lower_rad_s = s.e1_lower_rad_s;
-    state_.e2_rad_s2 = s.e2_rad_s2;
-    state_.e2_upper_rad_s2 = s.e2_upper_rad_s2;
-    state_.e2_lower_rad_s2 = s.e2_lower_rad_s2;
-    state_.alpha1_rad_s2 = s.alpha1_rad_s2;
-    state_.alpha2_rad_s3 = s.alpha2_rad_s3;
-    state_.nussbaum_argument = s.nussbaum_argument;
-    state_.nussbaum_gain = s.nussbaum_gain;
-    state_.theta_f_estimate = s.theta_f_estimate;
-    state_.actuator_offset_estimate_rad = s.actuator_offset_estimate_rad;
-    state_.rotor_acceleration_estimate_rad_s2 = s.rotor_acceleration_estimate_rad_s2;
-    state_.integrator_state = s.integrator_state;
-    state_.pitch_reference_rad = out.pitch_reference_rad;
-    state_.output_saturated = s.output_saturated;
-    state_.compute_time_ns = compute_ns;
-    state_.deadline_overruns = 0;
+    fill_state(m, out, compute_ns, state_);
     states_.write(state_);
     ++answered_;
   }

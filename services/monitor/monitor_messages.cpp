@@ -21,7 +21,7 @@ msg::AlarmState to_msg(monitor::AlarmState s) {
 monitor::StateOfSample state_of(const msg::ControllerState& s) {
   monitor::StateOfSample o;
   o.sequence = s.measurement_sequence;
-  o.has_constraints = s.e1_upper_rad_s != 0 || s.e1_lower_rad_s != 0;
+  o.has_constraints = s.has_constraints;
   o.e1_upper_rad_s = s.e1_upper_rad_s;
   o.e1_lower_rad_s = s.e1_lower_rad_s;
   o.e2_upper_rad_s2 = s.e2_upper_rad_s2;

@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "../common/bus_options.hpp"
+#include "../common/fault_messages.hpp"
 #include "../common/operator_name.hpp"
 #include "../common/seconds.hpp"
 #include "../common/subcommands.hpp"
 #include "../common/wall_clock.hpp"
-#include "../plant/plant_messages.hpp"
 #include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/units.hpp"
 
@@ -36,16 +36,6 @@ struct InjectOptions {
   double timeout_s = 5;
 };
 
-const std::map<std::string, msg::FaultKind>& kinds() {
-  static const std::map<std::string, msg::FaultKind> k{
-      {"pitch_bias", msg::FaultKind::FAULT_PITCH_BIAS},
-      {"pitch_effectiveness", msg::FaultKind::FAULT_PITCH_EFFECTIVENESS},
-      {"pitch_dynamics", msg::FaultKind::FAULT_PITCH_DYNAMICS},
-      {"blade_aero_profile", msg::FaultKind::FAULT_BLADE_AERO_PROFILE},
-      {"drivetrain_efficiency", msg::FaultKind::FAULT_DRIVETRAIN_EFFICIENCY}};
-  return k;
-}
-
 // The value a kind needs (a clear needs none); its range is the plant's
 // (plant::check_fault), checked in command_of.
 double required(double value, const char* option) {
@@ -54,15 +44,10 @@ double required(double value, const char* option) {
 }
 
 msg::FaultCommand command_of(const InjectOptions& o) {
-  msg::FaultCommand c{};
-  c.turbine_id = o.turbine;
+  msg::FaultCommand c = fault_command(o.turbine, to_msg(*plant::fault_kind_from_string(o.kind)), o.clear);
   c.command_id = static_cast<std::uint64_t>(wall_time_ns() / 1000);  // unique per invocation [us]
-  c.kind = kinds().at(o.kind);
-  c.clear = o.clear;
   for (int b : o.blades) c.blade_mask |= 1u << b;
   c.duration_s = o.duration_s;
-  c.pitch_effectiveness = 1;
-  c.aero_torque_scale = 1;
   if (!o.clear) {
     switch (c.kind) {
       case msg::FaultKind::FAULT_PITCH_BIAS:
@@ -119,9 +104,7 @@ int run(const InjectOptions& o) {
 void add_inject_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<InjectOptions>();
   CLI::App* cmd = app.add_subcommand("inject", "Inject or clear a fault on a turbine (FaultCommand)");
-  std::vector<std::string> names;
-  for (const auto& [name, kind] : kinds()) names.push_back(name);
-  cmd->add_option("kind", o->kind, "The fault")->required()->check(CLI::IsMember(names));
+  cmd->add_option("kind", o->kind, "The fault")->required()->check(CLI::IsMember(plant::fault_kind_names()));
   cmd->add_option("--turbine", o->turbine, "Turbine id")->capture_default_str();
   cmd->add_flag("--clear", o->clear, "End this kind of fault now instead");
   cmd->add_option("--blades", o->blades, "Blades 0, 1, 2 (default: all)")->check(CLI::Range(0, 2))->delimiter(',');

@@ -1,9 +1,8 @@
 #pragma once
-// The plant library's signals as IDL samples (and back, for fault commands).
+// The plant library's signals as IDL samples (fault commands: common/fault_messages.hpp).
 // Plain copies into preallocated samples: nothing allocates.
 
 #include "windpitch/msg/windpitch.hpp"
-#include "windpitch/plant/faults.hpp"
 #include "windpitch/plant/plant_runtime.hpp"
 
 namespace windpitch::services {
@@ -17,9 +16,5 @@ struct CommandCounters {
 };
 void fill_truth(const plant::PlantRuntime& p, std::uint32_t turbine_id, const CommandCounters& counters,
                 msg::PlantTruth& out);
-
-// The library fault a FaultCommand asks for (its start is "now": 0).
-plant::Fault to_fault(const msg::FaultCommand& command);
-plant::FaultKind to_fault_kind(msg::FaultKind kind);
 
 }  // namespace windpitch::services

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "../common/bus_options.hpp"
+#include "../common/fault_messages.hpp"
 #include "../common/periodic.hpp"
 #include "../common/seconds.hpp"
 #include "../common/service_status.hpp"

@@ -36,7 +36,7 @@ using Clock = std::chrono::steady_clock;
 const std::vector<std::string> kServices{"plant", "controller", "monitor", "console"};
 
 struct UpOptions {
-  std::string dds = "fastdds";  // one vendor, or service=vendor,... for each
+  std::string dds = bus::to_string(bus::kDefaultVendor);  // one vendor, or service=vendor,... for each
   int domain = 0;
   std::string scenario = "scenarios/fault_free.yaml";
   std::uint32_t turbines = 1;
@@ -51,9 +51,9 @@ struct UpOptions {
 // services not named take fastdds).
 std::map<std::string, std::string> vendors_of(const std::string& spec) {
   std::map<std::string, std::string> v;
-  for (const std::string& s : kServices) v[s] = "fastdds";
+  for (const std::string& s : kServices) v[s] = bus::to_string(bus::kDefaultVendor);
   if (spec.find('=') == std::string::npos) {
-    if (spec != "fastdds" && spec != "cyclonedds") throw config::ConfigError("--dds: unknown vendor '" + spec + "'");
+    if (!bus::parse_vendor(spec)) throw config::ConfigError("--dds: unknown vendor '" + spec + "'");
     for (auto& [s, vendor] : v) vendor = spec;
     return v;
   }
@@ -64,7 +64,7 @@ std::map<std::string, std::string> vendors_of(const std::string& spec) {
     const std::size_t eq = item.find('=');
     const std::string service = item.substr(0, eq), vendor = eq == std::string::npos ? "" : item.substr(eq + 1);
     if (v.count(service) == 0) throw config::ConfigError("--dds: unknown service '" + service + "' in '" + spec + "'");
-    if (vendor != "fastdds" && vendor != "cyclonedds") {
+    if (!bus::parse_vendor(vendor)) {
       throw config::ConfigError("--dds: unknown vendor '" + vendor + "' for " + service);
     }
     v[service] = vendor;
@@ -239,7 +239,7 @@ void add_up_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--dds", o->dds,
                   "One vendor for all, or each: plant=fastdds,controller=cyclonedds,monitor=cyclonedds,console=fastdds")
       ->capture_default_str();
-  cmd->add_option("--domain", o->domain, "DDS domain")->check(CLI::Range(0, 232))->capture_default_str();
+  cmd->add_option("--domain", o->domain, "DDS domain")->check(CLI::Range(0, bus::kMaxDomainId))->capture_default_str();
   cmd->add_option("--scenario", o->scenario, "Scenario file")->capture_default_str();
   cmd->add_option("--turbines", o->turbines, "Turbines simulated")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->add_option("--law", o->law, "Pitch law")->check(CLI::IsMember(control::law_names()))->capture_default_str();

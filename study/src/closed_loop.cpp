@@ -60,8 +60,7 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, control::PitchLaw& law, s
     if (wr > limits.rotor_speed_limit_rad_s) ++s.rotor_speed_over_limit_samples;
 
     const control::ControllerSignals& c = out.signals;
-    const bool has_bounds = c.e1_upper_rad_s != 0 || c.e1_lower_rad_s != 0;
-    if (has_bounds) {
+    if (c.has_constraints) {
       const auto outside = [&c](double e1, double e2) {
         return e1 >= c.e1_upper_rad_s || e1 <= c.e1_lower_rad_s || e2 >= c.e2_upper_rad_s2 || e2 <= c.e2_lower_rad_s2;
       };

@@ -31,7 +31,7 @@ class BusError : public std::runtime_error {
 
 struct ParticipantConfig {
   Vendor vendor = Vendor::fastdds;
-  int domain_id = 0;         // 0 to 232
+  int domain_id = 0;         // 0 to kMaxDomainId
   std::string name;          // shown to other participants, e.g. "plant"
 };
 

@@ -20,6 +20,7 @@ struct ControllerInput {
 
 // The law's internal signals; fields a law does not have stay 0.
 struct ControllerSignals {
+  bool has_constraints = false;  // the law bounds e1 and e2 (MNACC): the bounds below are its
   double e1_rad_s = 0, e1_upper_rad_s = 0, e1_lower_rad_s = 0;
   double e2_rad_s2 = 0, e2_upper_rad_s2 = 0, e2_lower_rad_s2 = 0;
   double alpha1_rad_s2 = 0, alpha2_rad_s3 = 0;

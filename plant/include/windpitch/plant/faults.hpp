@@ -9,6 +9,9 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "windpitch/plant/pitch_actuator.hpp"
@@ -23,6 +26,9 @@ enum class FaultKind : std::uint8_t {
   drivetrain_efficiency,  // value: eta_dt [-] (paper: 0.97 * 0.95)
 };
 inline constexpr int kFaultKindCount = 5;
+inline constexpr std::array<FaultKind, kFaultKindCount> kAllFaultKinds{
+    FaultKind::pitch_bias, FaultKind::pitch_effectiveness, FaultKind::pitch_dynamics, FaultKind::blade_aero_profile,
+    FaultKind::drivetrain_efficiency};
 
 struct Fault {
   FaultKind kind = FaultKind::pitch_bias;
@@ -63,6 +69,8 @@ class FaultSchedule {
   std::vector<Fault> faults_;  // in order of start time (stable), so the latest start wins
 };
 
-const char* to_string(FaultKind kind);
+const char* to_string(FaultKind kind);  // "pitch_bias", ...: the one spelling of each kind
+std::optional<FaultKind> fault_kind_from_string(std::string_view name);
+std::vector<std::string> fault_kind_names();
 
 }  // namespace windpitch::plant

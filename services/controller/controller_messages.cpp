@@ -1,0 +1,32 @@
+#include "controller_messages.hpp"
+
+namespace windpitch::services {
+
+void fill_state(const msg::Measurement& m, const control::ControllerOutput& output, std::int64_t compute_time_ns,
+                msg::ControllerState& out) {
+  const control::ControllerSignals& s = output.signals;
+  out.turbine_id = m.turbine_id;
+  out.measurement_sequence = m.sample_sequence;
+  out.sim_time_s = m.sim_time_s;
+  out.has_constraints = s.has_constraints;
+  out.e1_rad_s = s.e1_rad_s;
+  out.e1_upper_rad_s = s.e1_upper_rad_s;
+  out.e1_lower_rad_s = s.e1_lower_rad_s;
+  out.e2_rad_s2 = s.e2_rad_s2;
+  out.e2_upper_rad_s2 = s.e2_upper_rad_s2;
+  out.e2_lower_rad_s2 = s.e2_lower_rad_s2;
+  out.alpha1_rad_s2 = s.alpha1_rad_s2;
+  out.alpha2_rad_s3 = s.alpha2_rad_s3;
+  out.nussbaum_argument = s.nussbaum_argument;
+  out.nussbaum_gain = s.nussbaum_gain;
+  out.theta_f_estimate = s.theta_f_estimate;
+  out.actuator_offset_estimate_rad = s.actuator_offset_estimate_rad;
+  out.rotor_acceleration_estimate_rad_s2 = s.rotor_acceleration_estimate_rad_s2;
+  out.integrator_state = s.integrator_state;
+  out.pitch_reference_rad = output.pitch_reference_rad;
+  out.output_saturated = s.output_saturated;
+  out.compute_time_ns = compute_time_ns;
+  out.deadline_overruns = 0;
+}
+
+}  // namespace windpitch::services
