@@ -47,8 +47,12 @@ void print(const msg::Alarm& a) {
 
 using AlarmKey = std::pair<std::uint32_t, int>;  // (turbine, kind)
 
-// Takes every Alarm sample available within `wait`, keeping the latest per key.
+// Takes every Alarm sample available within `wait` of the first matched
+// writer (the monitor's transient-local history comes only after discovery,
+// which a loaded machine may take a while to finish), waiting as long for that
+// match; keeps the latest per key.
 void gather(bus::Reader<msg::Alarm>& reader, std::map<AlarmKey, msg::Alarm>& alarms, std::chrono::nanoseconds wait) {
+  reader.wait_for_writers(1, wait);
   const auto until = Clock::now() + wait;
   msg::Alarm a{};
   while (Clock::now() < until) {
