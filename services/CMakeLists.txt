@@ -3,6 +3,7 @@
 # (plant/, monitor/, ...) and the bus; none includes a vendor header.
 add_library(windpitch_services_common STATIC
   common/bus_options.cpp
+  common/sample_validation.cpp
   common/periodic.cpp
   common/progress.cpp
   common/run_program.cpp
@@ -19,6 +20,7 @@ add_executable(windpitch
   controller/controller_service.cpp
   echo/echo.cpp
   monitor/alarm_log.cpp
+  monitor/input_gate.cpp
   monitor/monitor_messages.cpp
   operator/alarms_command.cpp
   operator/inject_command.cpp

@@ -20,6 +20,7 @@ add_subdirectory(plant)
 add_subdirectory(control)
 add_subdirectory(monitor)
 add_subdirectory(console)
+add_subdirectory(reliability)
 
 # A script of tests/ run by python3 on the windpitch binary and a work
 # directory of its own (build/tests/NAME), then ARGS:

@@ -1,6 +1,7 @@
 #include "windpitch/control/gp_derivative.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -50,6 +51,10 @@ GpDerivative::GpDerivative(const GpSettings& s, double dt, int order)
 void GpDerivative::reset(double value) {
   std::fill(ring_.begin(), ring_.end(), value);
   estimate_ = order_ == 0 ? value : 0.0;
+}
+
+bool GpDerivative::finite() const {
+  return std::isfinite(estimate_) && std::all_of(ring_.begin(), ring_.end(), [](double v) { return std::isfinite(v); });
 }
 
 double GpDerivative::update(double value) {

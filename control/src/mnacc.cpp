@@ -65,6 +65,16 @@ double Mnacc::core_function(const ControllerInput& in, double pitch, double pitc
          std::abs(c.c4 * in.generator_torque_nm) + c.torque_pitch_bound_nm_per_rad * std::abs(f1) + 1.0;
 }
 
+bool Mnacc::state_finite() const {
+  const double states[] = {reference_,     model_pitch_,          model_rate_,     observed_pitch_,
+                           observed_rate_, input_offset_,         observed_rotor_speed_, unknown_torque_,
+                           start_s_,       zeta1_,                theta_};
+  for (double v : states) {
+    if (!std::isfinite(v)) return false;
+  }
+  return rotor_speed_.finite() && rotor_acceleration_.finite() && pitch_acceleration_.finite();
+}
+
 void Mnacc::reset(const ControllerInput& first) {
   rotor_speed_.reset(first.rotor_speed_rad_s);
   rotor_acceleration_.reset(first.rotor_speed_rad_s);

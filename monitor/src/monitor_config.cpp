@@ -15,7 +15,7 @@ MonitorConfig load_monitor_config(const std::string& path) {
   MonitorLimits& l = c.limits;
   l.rotor_speed_reference_rad_s = turbine::nominal_rotor_speed_rad_s(t.turbine.drivetrain, t.turbine.generator);
   l.rated_power_w = t.turbine.generator.rated_power_w;
-  l.max_power_w = 3 * l.rated_power_w;
+  l.ranges = turbine::physical_ranges(plant::turbine_constants(t));
   l.min_pitch_rad = t.turbine.actuator.min_pitch_rad;
   l.max_pitch_rad = t.turbine.actuator.max_pitch_rad;
   l.sample_time_s = t.turbine.sample_time_s;

@@ -2,20 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "windpitch/power_metric.hpp"
+#include "windpitch/sample_check.hpp"
 
 namespace windpitch::monitor {
 namespace {
-
-// Physical ranges of a reading, beyond which a value is invalid (not a
-// breach to judge): a rotor turning back a little, a generator up to this
-// many times the rotor's largest speed (more than any gear ratio), a blade
-// just past +-90 deg.
-constexpr double kLowestRotorSpeedRadS = -0.1;
-constexpr double kLowestGeneratorSpeedRadS = -10.0;
-constexpr double kGeneratorToRotorSpeedBound = 200.0;
-constexpr double kLargestPitchMagnitudeRad = 1.6;
 
 constexpr Observation kFine{1.0, 0.0, 0.0};
 constexpr Observation kBreached{-1.0, 1.0, 0.0};
@@ -27,8 +20,6 @@ Observation inside_band(double e, double lower, double upper) {
   const bool high = e >= 0;
   return {high ? upper - e : e - lower, e, high ? upper : lower};
 }
-
-bool finite_and_within(double x, double low, double high) { return std::isfinite(x) && x >= low && x <= high; }
 
 }  // namespace
 
@@ -62,16 +53,19 @@ AlarmEvents TurbineMonitor::check_sample(const PlantSample& p, const ControllerS
   const MonitorLimits& l = limits_;
   const double t = p.time_s;
 
-  bool valid = finite_and_within(p.rotor_speed_rad_s, kLowestRotorSpeedRadS, l.max_rotor_speed_rad_s) &&
-               std::isfinite(p.rotor_acceleration_rad_s2) &&
-               finite_and_within(p.generator_speed_rad_s, kLowestGeneratorSpeedRadS,
-                                 l.max_rotor_speed_rad_s * kGeneratorToRotorSpeedBound) &&
-               finite_and_within(p.electrical_power_w, -l.max_power_w, l.max_power_w);
-  for (double b : p.pitch_rad) {
-    valid = valid && finite_and_within(b, -kLargestPitchMagnitudeRad, kLargestPitchMagnitudeRad);
+  SampleCheck check;
+  check.within("rotor_speed_rad_s", p.rotor_speed_rad_s, l.ranges.rotor_speed_rad_s)
+      .within("rotor_acceleration_rad_s2", p.rotor_acceleration_rad_s2, l.ranges.rotor_acceleration_rad_s2)
+      .within("generator_speed_rad_s", p.generator_speed_rad_s, l.ranges.generator_speed_rad_s)
+      .within("electrical_power_w", p.electrical_power_w, l.ranges.electrical_power_w)
+      .each_within("pitch_rad", p.pitch_rad.data(), 3, l.ranges.pitch_rad);
+  if (!check.ok()) {
+    char why[96];
+    std::snprintf(invalid_reason_, sizeof invalid_reason_, "PlantTruth: %s", check.describe(why, sizeof why));
+    ++invalid_inputs_;
   }
-  observe(AlarmKind::value_invalid, flag(!valid), t, out);
-  if (!valid) return out;  // nothing else can be judged on this sample
+  observe(AlarmKind::value_invalid, flag(!check.ok()), t, out);
+  if (!check.ok()) return out;  // nothing else can be judged on this sample
 
   const double e1 = p.rotor_speed_rad_s - l.rotor_speed_reference_rad_s;
   bool violated = false;
@@ -128,6 +122,14 @@ AlarmEvents TurbineMonitor::check_links(const LinkSample& links, double now_s) {
   return out;
 }
 
+AlarmEvents TurbineMonitor::note_invalid(const char* reason, double time_s) {
+  std::snprintf(invalid_reason_, sizeof invalid_reason_, "%s", reason);
+  ++invalid_inputs_;
+  AlarmEvents out;
+  observe(AlarmKind::value_invalid, kBreached, time_s, out);
+  return out;
+}
+
 AlarmEvents TurbineMonitor::acknowledge(AlarmKind kind, std::uint64_t occurrence, double time_s) {
   AlarmEvents out;
   const AlarmTransition t = trackers_[static_cast<int>(kind)].acknowledge(occurrence, time_s);
@@ -146,6 +148,7 @@ TurbineReport TurbineMonitor::report() const {
   r.constraint_checked_samples = constraint_checked_samples_;
   r.samples_without_controller_state = samples_without_controller_state_;
   r.last_sample_without_controller_state_s = last_sample_without_controller_state_s_;
+  r.invalid_inputs = invalid_inputs_;
   r.time_in_violation_s = static_cast<double>(violation_samples_) * limits_.sample_time_s;
   for (const AlarmTracker& a : trackers_) r.active_alarms += a.active() ? 1 : 0;
   return r;

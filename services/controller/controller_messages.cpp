@@ -29,4 +29,15 @@ void fill_state(const msg::Measurement& m, const control::ControllerOutput& outp
   out.deadline_overruns = 0;
 }
 
+msg::LawStatus to_msg(control::LawStatus status) {
+  switch (status) {
+    case control::LawStatus::ok: return msg::LawStatus::LAW_STATUS_OK;
+    case control::LawStatus::held_invalid_input: return msg::LawStatus::LAW_STATUS_HELD_INVALID_INPUT;
+    case control::LawStatus::held_law_failed: return msg::LawStatus::LAW_STATUS_HELD_LAW_FAILED;
+    case control::LawStatus::restarted: return msg::LawStatus::LAW_STATUS_RESTARTED;
+    case control::LawStatus::silent: return msg::LawStatus::LAW_STATUS_SILENT;
+  }
+  return msg::LawStatus::LAW_STATUS_OK;
+}
+
 }  // namespace windpitch::services

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "windpitch/control/guarded_law.hpp"
 #include "windpitch/control/pitch_law.hpp"
 #include "windpitch/msg/windpitch.hpp"
 
@@ -13,5 +14,7 @@ namespace windpitch::services {
 // service's, set once).
 void fill_state(const msg::Measurement& answered, const control::ControllerOutput& output,
                 std::int64_t compute_time_ns, msg::ControllerState& out);
+
+msg::LawStatus to_msg(control::LawStatus status);
 
 }  // namespace windpitch::services

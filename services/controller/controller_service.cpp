@@ -2,6 +2,13 @@
 // answered with a PitchCommand (and a ControllerState with the law's signals)
 // for the same turbine and sample. One law instance per turbine key, made
 // when the turbine is first heard of; nothing allocates per sample after that.
+//
+// Every Measurement is checked before the law sees it (docs/reliability.md):
+// its values against the turbine's physical ranges, its writer (one plant per
+// turbine is followed; another writer of the same key is not) and its
+// sequence number (forward only). A rejected sample of the followed plant is
+// answered with the last output, held (control::GuardedLaw); any rejection is
+// counted and named in the ControllerState, which the monitor alarms.
 
 #include <chrono>
 #include <cstdio>
@@ -17,8 +24,10 @@
 #include "../common/service_status.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
+#include "../common/sample_validation.hpp"
 #include "controller_messages.hpp"
 #include "windpitch/config_path.hpp"
+#include "windpitch/control/guarded_law.hpp"
 #include "windpitch/control/law_config.hpp"
 #include "windpitch/plant/setup.hpp"
 
@@ -52,12 +61,23 @@ msg::ControlLaw law_id(const std::string& law) {
   return msg::ControlLaw::LAW_GSPI;
 }
 
+// How long the followed plant of a turbine may be silent before another
+// writer of its Measurements is followed instead (a restarted plant).
+constexpr auto kFollowedPlantSilence = std::chrono::milliseconds(500);
+
 struct Instance {
+  Instance(std::uint32_t id, std::unique_ptr<control::PitchLaw> l, const turbine::PhysicalRanges& ranges,
+           double sample_time_s)
+      : turbine_id(id), law(std::move(l)), guard(*law, ranges, sample_time_s), plant(kFollowedPlantSilence) {}
   std::uint32_t turbine_id;
-  std::unique_ptr<control::PitchLaw> law;
-  std::uint64_t last_sequence = 0;
+  std::unique_ptr<control::PitchLaw> law;  // on the heap: the guard refers to it
+  control::GuardedLaw guard;
+  WriterFollower plant;                    // the Measurement writer followed
+  SequenceTracker sequence;                // of the followed writer's samples
   msg::PitchCommand last_command{};
-  bool started = false;
+  bool answered_last = false;              // last_command answers the latest sample
+  std::uint64_t rejected = 0;              // Measurements refused, for any reason
+  char last_rejection[112] = "";
 };
 
 class ControllerService {
@@ -65,6 +85,7 @@ class ControllerService {
   explicit ControllerService(const ControllerOptions& o)
       : options_(o),
         turbine_(plant::turbine_constants(plant::load_turbine(config_file(o.turbine)))),
+        ranges_(turbine::physical_ranges(turbine_)),
         law_file_(config_file(o.law_config.empty() ? control::default_law_file(o.law) : o.law_config)),
         participant_(bus::Participant::create(o.bus.participant(o.name))),
         measurements_(participant_->create_reader<msg::Measurement>()),
@@ -91,7 +112,7 @@ class ControllerService {
     while (!stop_requested() && (options_.duration_s <= 0 || Clock::now() < until)) {
       status_.tick(answered_, 0, instances_.size());
       if (!measurements_.wait(std::chrono::milliseconds(100))) continue;
-      while (measurements_.take(measurement_)) answer(measurement_);
+      while (measurements_.take(measurement_, &info_)) answer(measurement_, info_);
     }
     commands_->wait_for_acknowledgments(std::chrono::seconds(2));
     states_.wait_for_acknowledgments(std::chrono::seconds(2));
@@ -104,45 +125,81 @@ class ControllerService {
   Instance* instance_for(std::uint32_t turbine_id) {
     return entry_of_turbine(instances_, options_.max_turbines, turbine_id, [&] {
       std::fprintf(stderr, "windpitch controller: serving turbine %u\n", turbine_id);
-      return Instance{turbine_id, control::make_law(options_.law, law_file_, turbine_), 0, {}, false};
+      return Instance(turbine_id, control::make_law(options_.law, law_file_, turbine_), ranges_,
+                      turbine_.sample_time_s);
     });
   }
 
-  void answer(const msg::Measurement& m) {
+  // Counts a refused Measurement and keeps why, for the ControllerState.
+  static void refuse(Instance& in, const char* what, const SampleCheck& check) {
+    ++in.rejected;
+    char reason[96];
+    std::snprintf(in.last_rejection, sizeof in.last_rejection, "%s%s", what, check.describe(reason, sizeof reason));
+  }
+
+  void answer(const msg::Measurement& m, const bus::SampleInfo& info) {
     Instance* in = instance_for(m.turbine_id);
     if (in == nullptr) return;
-    const control::ControllerInput input{m.sim_time_s, m.rotor_speed_rad_s, m.generator_speed_rad_s, m.pitch_rad,
-                                         m.generator_torque_nm, m.electrical_power_w};
-    // A repeat of the last measurement (a lockstep plant that did not hear
-    // the answer) is answered again without stepping the law; a plant that
-    // restarts counts from 0 again, and the law starts afresh.
-    if (in->started && m.sample_sequence == in->last_sequence) {
-      commands_->write(in->last_command);
+    const auto now = Clock::now();
+    SampleCheck check = check_sample(m, ranges_);
+    if (!in->plant.follows(info.writer, now)) {
+      // Another writer of this turbine's Measurements: never answered, never
+      // stepped; counted and named in the next ControllerState.
+      refuse(*in, check.ok() ? "from a writer that is not the turbine's plant" : "from another writer: ", check);
       return;
     }
-    if (!in->started || m.sample_sequence < in->last_sequence) {
-      in->law->reset(input);
-      in->started = true;
+    if (check.ok() && in->plant.observe(info.writer, now) == FollowVerdict::adopted) {
+      in->sequence.reset();  // a new plant (or a restarted one) numbers from its own start
+      in->guard.restart();
+      in->answered_last = false;
     }
-    in->last_sequence = m.sample_sequence;
+    if (check.ok()) {
+      const SequenceVerdict order = in->sequence.observe(m.sample_sequence);
+      // A repeat of the last measurement (a lockstep plant that did not hear
+      // the answer) is answered again without stepping the law.
+      if (order == SequenceVerdict::repeat) {
+        if (in->answered_last) commands_->write(in->last_command);
+        return;
+      }
+      check.require(order != SequenceVerdict::backwards, "sample_sequence went backwards")
+          .require(order != SequenceVerdict::unconfirmed_jump,
+                   "sample_sequence jumped far forward (held until the next sample continues from it)");
+    }
     const auto started = Clock::now();
-    const control::ControllerOutput out = in->law->step(input, turbine_.sample_time_s);
+    if (check.ok()) {
+      in->guard.step({m.sim_time_s, m.rotor_speed_rad_s, m.generator_speed_rad_s, m.pitch_rad, m.generator_torque_nm,
+                      m.electrical_power_w});
+    } else {
+      refuse(*in, "", check);
+      in->guard.reject(in->last_rejection);
+    }
+    if (in->guard.status() == control::LawStatus::held_law_failed) refuse(*in, in->guard.last_rejection(), {});
     const auto compute_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - started).count();
 
-    command_.turbine_id = m.turbine_id;
-    command_.measurement_sequence = m.sample_sequence;
-    command_.sim_time_s = m.sim_time_s;
-    command_.pitch_reference_rad = out.pitch_reference_rad;
-    commands_->write(command_);
-    in->last_command = command_;
+    in->answered_last = in->guard.answer();
+    if (in->answered_last) {
+      command_.turbine_id = m.turbine_id;
+      command_.measurement_sequence = m.sample_sequence;
+      command_.sim_time_s = m.sim_time_s;
+      command_.pitch_reference_rad = in->guard.output().pitch_reference_rad;
+      commands_->write(command_);
+      in->last_command = command_;
+      ++answered_;
+    }
+    publish_state(*in, m, compute_ns);
+  }
 
-    fill_state(m, out, compute_ns, state_);
+  void publish_state(const Instance& in, const msg::Measurement& m, std::int64_t compute_ns) {
+    fill_state(m, in.guard.output(), compute_ns, state_);
+    state_.law_status = to_msg(in.guard.status());
+    state_.inputs_rejected = in.rejected;
+    state_.last_rejection.assign(in.last_rejection);
     states_.write(state_);
-    ++answered_;
   }
 
   ControllerOptions options_;
   turbine::TurbineConstants turbine_;  // what the laws are told of the turbine
+  turbine::PhysicalRanges ranges_;     // every Measurement is checked against them
   std::string law_file_;
   std::unique_ptr<bus::Participant> participant_;
   bus::Reader<msg::Measurement> measurements_;
@@ -151,6 +208,7 @@ class ControllerService {
   StatusAnnouncer status_;
   std::vector<Instance> instances_;
   msg::Measurement measurement_{};
+  bus::SampleInfo info_{};
   msg::PitchCommand command_{};
   msg::ControllerState state_{};
   std::uint64_t answered_ = 0;

@@ -105,6 +105,7 @@ nlohmann::json turbine_run_report(std::uint32_t turbine_id, const monitor::Turbi
           {"constraint_violation_samples", r.violation_samples},
           {"constraint_checked_samples", r.constraint_checked_samples},
           {"samples_without_controller_state", r.samples_without_controller_state},
+          {"invalid_inputs", r.invalid_inputs},
           {"last_sample_without_controller_state_s", r.last_sample_without_controller_state_s},
           {"time_in_violation_s", r.time_in_violation_s},
           {"alarms_raised", raised},

@@ -1,6 +1,7 @@
 // windpitch monitor: the constraint and PM monitor as a DDS participant. It
 // reads every turbine's PlantTruth, ControllerState, Measurement and
-// PitchCommand, runs monitor::TurbineMonitor on each sample, raises alarms
+// PitchCommand, checks each (input_gate.hpp: an invalid one raises
+// value_invalid and is not used), runs monitor::TurbineMonitor on each sample, raises alarms
 // (journaled, then published: alarm_log.hpp), takes AlarmAck, publishes a
 // MonitorReport per turbine ten times a second and writes a run report on
 // exit.
@@ -22,7 +23,9 @@
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
 #include "../common/wall_clock.hpp"
+#include "../common/sample_validation.hpp"
 #include "alarm_log.hpp"
+#include "input_gate.hpp"
 #include "monitor_messages.hpp"
 #include "windpitch/bus/qos.hpp"
 #include "windpitch/config_path.hpp"
@@ -56,9 +59,10 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 
 struct Turbine {
   Turbine(std::uint32_t id, const monitor::MonitorConfig& c, std::uint64_t* occurrences)
-      : turbine_id(id), monitor(c.limits, c.rules, occurrences) {}
+      : turbine_id(id), monitor(c.limits, c.rules, occurrences), gate(c.limits.ranges) {}
   std::uint32_t turbine_id;
   monitor::TurbineMonitor monitor;
+  InputGate gate;
   monitor::SampleJoin join;                  // truths waiting for their ControllerState
   bool controller_seen = false;
   msg::FixedString<15> controller_name;
@@ -148,15 +152,30 @@ class MonitorService {
       t->join.note_command(command_.pitch_reference_rad);
     }
     while (states_.take(state_)) {
-      if (Turbine* t = turbine(state_.turbine_id)) t->join.add_state(state_of(state_));
+      Turbine* t = turbine(state_.turbine_id);
+      if (t == nullptr) continue;
+      if (refused(*t, t->gate.check_state(state_))) continue;
+      refused(*t, t->gate.controller_refusals(state_));
+      t->join.add_state(state_of(state_));
     }
-    while (truths_->take(truth_)) {
+    while (truths_->take(truth_, &info_)) {
       Turbine* t = turbine(truth_.turbine_id);
       if (t == nullptr) continue;
+      if (refused(*t, t->gate.check_truth(truth_, info_.writer, now))) continue;
+      refused(*t, t->gate.plant_refusals(truth_));
       const monitor::TruthOfSample truth = truth_of(truth_);
       while (!t->join.add_truth(truth, now)) judge_oldest(*t);  // full: judge the oldest without waiting
     }
-    while (acks_.take(ack_)) acknowledge(ack_);
+    while (acks_.take(ack_)) {
+      if (check_sample(ack_).ok()) acknowledge(ack_);
+    }
+  }
+
+  // Raises value_invalid when there is a reason; true if there was.
+  bool refused(Turbine& t, const char* reason) {
+    if (reason == nullptr) return false;
+    publish(t, t.monitor.note_invalid(reason, t.last_sim_time_s));
+    return true;
   }
 
   // A truth is judged with the ControllerState of its own sample once that
@@ -228,6 +247,7 @@ class MonitorService {
         ++t.raised_count[k];
       }
       fill_alarm(t.turbine_id, e, tracker.rule().severity, t.last_sim_time_s, t.raised_wall_ns[k], alarm_);
+      if (e.kind == AlarmKind::value_invalid) alarm_.message.assign(t.monitor.invalid_reason());
       journal_.push(alarm_);
     }
   }
@@ -277,6 +297,7 @@ class MonitorService {
   msg::MonitorReport report_{};
   Clock::time_point started_;
   msg::PlantTruth truth_{};
+  bus::SampleInfo info_{};
   msg::ControllerState state_{};
   msg::Measurement measurement_{};
   msg::PitchCommand command_{};

@@ -58,7 +58,7 @@ void fill_truth(const plant::PlantRuntime& p, std::uint32_t turbine_id, const Co
   out.drivetrain_efficiency = t.faults.drivetrain_efficiency;
   out.commands_applied = p.guard().applied();
   out.commands_clamped = p.guard().clamped();
-  out.commands_rejected = p.guard().rejected();
+  out.commands_rejected = p.guard().rejected() + counters.invalid;
   out.commands_late = counters.late;
   out.last_command_latency_s = counters.last_latency_s;
 }

@@ -12,6 +12,7 @@ void fill_measurement(const plant::PlantRuntime& p, const plant::MeasuredSignals
 
 struct CommandCounters {
   std::uint64_t late = 0;         // commands that answered an older sample
+  std::uint64_t invalid = 0;      // refused before the guard: out of range, bad enum (sample_validation.hpp)
   double last_latency_s = 0;      // measurement written to its command taken
 };
 void fill_truth(const plant::PlantRuntime& p, std::uint32_t turbine_id, const CommandCounters& counters,

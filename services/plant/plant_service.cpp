@@ -17,6 +17,7 @@
 #include "../common/bus_options.hpp"
 #include "../common/fault_messages.hpp"
 #include "../common/periodic.hpp"
+#include "../common/sample_validation.hpp"
 #include "../common/seconds.hpp"
 #include "../common/service_status.hpp"
 #include "../common/shutdown.hpp"
@@ -67,7 +68,8 @@ class PlantService {
         truths_(participant_->create_writer<msg::PlantTruth>()),
         commands_(participant_->create_reader<msg::PitchCommand>()),
         faults_(participant_->create_reader<msg::FaultCommand>()),
-        status_(*participant_, o.name, msg::ServiceRole::ROLE_PLANT, msg::ControlLaw::LAW_NONE) {
+        status_(*participant_, o.name, msg::ServiceRole::ROLE_PLANT, msg::ControlLaw::LAW_NONE),
+        ranges_(turbine::physical_ranges(plant::turbine_constants(scenario_.turbine))) {
     const auto wind = plant::make_wind(scenario_, scenario_.turbine.turbine.sample_time_s);
     const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario_.noise_seed;
     for (std::uint32_t i = 0; i < o.turbines; ++i) {
@@ -151,12 +153,17 @@ class PlantService {
       for (Served& s : served_) {
         if (s.id != command_.turbine_id) continue;
         if (s.answered) continue;  // a second answer to a measurement written twice
+        // A refused command is no answer: a valid one may still come.
+        if (!check_sample(command_, ranges_).ok()) {
+          ++s.counters.invalid;  // never applied, not even clamped
+          continue;
+        }
         if (command_.measurement_sequence != s.runtime->sample()) {
           ++s.counters.late;  // answers an older sample: not applied
           continue;
         }
-        s.runtime->command(command_.pitch_reference_rad);
-        s.answered = true;
+        s.answered = s.runtime->command(command_.pitch_reference_rad) != plant::CommandVerdict::rejected;
+        if (!s.answered) continue;
         s.counters.last_latency_s = std::chrono::duration<double>(Clock::now() - s.measured_at).count();
       }
     }
@@ -195,6 +202,15 @@ class PlantService {
 
   void take_fault_commands() {
     while (faults_.take(fault_)) {
+      const SampleCheck check = check_sample(fault_);
+      if (!check.ok()) {
+        char why[96];
+        const std::string_view from = fault_.issued_by.view();
+        std::fprintf(stderr, "windpitch plant: fault command %llu from %.*s refused: %s\n",
+                     static_cast<unsigned long long>(fault_.command_id), static_cast<int>(from.size()), from.data(),
+                     check.describe(why, sizeof why));
+        continue;
+      }
       for (Served& s : served_) {
         if (fault_.turbine_id != 0 && fault_.turbine_id != s.id) continue;
         try {
@@ -222,7 +238,8 @@ class PlantService {
                    "clamped %llu, rejected %llu, late %llu; samples without an answer %llu\n",
                    s.id, static_cast<unsigned long long>(samples), s.runtime->time_s(),
                    plant::to_string(s.runtime->mode()), static_cast<unsigned long long>(g.applied()),
-                   static_cast<unsigned long long>(g.clamped()), static_cast<unsigned long long>(g.rejected()),
+                   static_cast<unsigned long long>(g.clamped()),
+                   static_cast<unsigned long long>(g.rejected() + s.counters.invalid),
                    static_cast<unsigned long long>(s.counters.late),
                    static_cast<unsigned long long>(s.runtime->missed_samples()));
     }
@@ -239,6 +256,7 @@ class PlantService {
   bus::Reader<msg::PitchCommand> commands_;
   bus::Reader<msg::FaultCommand> faults_;
   StatusAnnouncer status_;
+  turbine::PhysicalRanges ranges_;  // every PitchCommand is checked against them
   std::vector<Served> served_;
   msg::Measurement measurement_{};
   msg::PlantTruth truth_{};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "windpitch/control/guarded_law.hpp"
 #include "windpitch/running_statistics.hpp"
 
 namespace windpitch::study {
@@ -32,6 +33,9 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, control::PitchLaw& law, s
   const double rated = plant.turbine().config().generator.rated_power_w;
   const double speed_reference = turbine::nominal_rotor_speed_rad_s(plant.turbine().config().drivetrain,
                                                                   plant.turbine().config().generator);
+  // Behind the same checks as the controller service: a valid sample steps
+  // the law exactly as a bare call would.
+  control::GuardedLaw guarded(law, turbine::physical_ranges(plant::turbine_constants(plant.setup())), dt);
   RunSummary s;
   RunningStatistics pm_statistics;
   std::array<double, 3> last_pitch{};
@@ -40,9 +44,9 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, control::PitchLaw& law, s
     const plant::MeasuredSignals m = plant.measure();
     const control::ControllerInput in{plant.time_s(), m.rotor_speed_rad_s, m.generator_speed_rad_s, m.pitch_rad,
                              m.generator_torque_nm, m.electrical_power_w};
-    if (k == 0) law.reset(in);
-    const control::ControllerOutput out = law.step(in, dt);
-    plant.command(out.pitch_reference_rad);
+    const control::ControllerOutput& out = guarded.step(in);
+    if (guarded.answer()) plant.command(out.pitch_reference_rad);
+    if (guarded.status() != control::LawStatus::ok) ++s.guarded_samples;
 
     const double pm = power_metric_percent(truth.electrical_power_w, rated);
     const double wr = truth.drivetrain.rotor_speed_rad_s;

@@ -30,7 +30,9 @@ class PlantService : public ::testing::Test {
     std::vector<std::string> args{WINDPITCH_PATH, "plant", "--scenario", "scenarios/fault_free.yaml", "--duration",
                                   "60", "--domain", std::to_string(kDomain)};
     if (lockstep) {
-      args.insert(args.end(), {"--lockstep", "--turbines", "1"});
+      // A refused answer is no answer: the plant waits for another up to the
+      // command timeout, short here.
+      args.insert(args.end(), {"--lockstep", "--turbines", "1", "--command-timeout", "0.1"});
     } else {
       args.insert(args.end(), {"--speed", "4", "--turbines", "2"});
     }
@@ -89,8 +91,11 @@ class PlantServiceInLockstep : public PlantService {
 // odd ones with 10 rad. The truth of sample 40, published after the last of
 // them was taken, counts exactly 20 rejected and 20 clamped, none applied as
 // sent, none late.
-TEST_F(PlantServiceInLockstep, NeverAppliesACommandThatIsNotFiniteAndClampsOneOutOfRange) {
-  constexpr std::uint64_t kAnswers = 40;
+// Of every three answers: one not finite and one far outside any pitch (1e300
+// rad) are refused, never clamped to a limit; one outside the allowed range
+// but a pitch (2 rad, 115 deg) is clamped.
+TEST_F(PlantServiceInLockstep, NeverAppliesACommandThatIsNotFiniteOrNoPitchAndClampsOneOutOfRange) {
+  constexpr std::uint64_t kAnswers = 42;
   constexpr double kMaxReferenceRad = 90 * 0.017453292519943295;  // the turbine file's pitch_reference.max_deg
   auto commands = participant_->create_writer<msg::PitchCommand>();
   auto measurements = participant_->create_reader<msg::Measurement>();
@@ -105,7 +110,7 @@ TEST_F(PlantServiceInLockstep, NeverAppliesACommandThatIsNotFiniteAndClampsOneOu
       if (m.turbine_id != 1 || m.sample_sequence != next || next == kAnswers) continue;
       c.turbine_id = 1;
       c.measurement_sequence = m.sample_sequence;
-      const double v = next % 2 == 0 ? std::numeric_limits<double>::quiet_NaN() : 10.0;  // 10 rad: far too big
+      const double v = next % 3 == 0 ? 2.0 : next % 3 == 1 ? std::numeric_limits<double>::quiet_NaN() : 1e300;
       c.pitch_reference_rad = {v, v, v};
       commands.write(c);
       ++next;
@@ -113,8 +118,8 @@ TEST_F(PlantServiceInLockstep, NeverAppliesACommandThatIsNotFiniteAndClampsOneOu
   }
   ASSERT_EQ(next, kAnswers);
   ASSERT_TRUE(wait_for([](const msg::PlantTruth& t) { return t.sample_sequence == kAnswers; }));
-  EXPECT_EQ(last_.commands_rejected, kAnswers / 2);
-  EXPECT_EQ(last_.commands_clamped, kAnswers / 2);
+  EXPECT_EQ(last_.commands_rejected, 2 * kAnswers / 3);
+  EXPECT_EQ(last_.commands_clamped, kAnswers / 3);
   EXPECT_EQ(last_.commands_applied, 0u);
   EXPECT_EQ(last_.commands_late, 0u);
   for (double r : last_.pitch_reference_applied_rad) EXPECT_DOUBLE_EQ(r, kMaxReferenceRad);  // sample 39's, clamped

@@ -145,7 +145,10 @@ class CycloneddsReader final : public RawReader {
     dds_sample_info_t vendor_info;
     while (dds_take(reader_, buffers, &vendor_info, 1, 1) == 1) {
       if (!vendor_info.valid_data) continue;  // an instance was disposed or lost its writers
-      if (info != nullptr) info->source_timestamp_ns = vendor_info.source_timestamp;
+      if (info != nullptr) {
+        info->source_timestamp_ns = vendor_info.source_timestamp;
+        info->writer = vendor_info.publication_handle;
+      }
       return true;
     }
     return false;

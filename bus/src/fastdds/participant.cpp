@@ -203,13 +203,23 @@ class FastddsReader final : public RawReader {
     while (reader_->take_next_sample(sample_.get(), &vendor_info) == ReturnCode_t::RETCODE_OK) {
       if (!vendor_info.valid_data) continue;  // an instance was disposed or lost its writers
       sample_.hooks().from_vendor(sample_.get(), sample);
-      if (info != nullptr) info->source_timestamp_ns = vendor_info.source_timestamp.to_ns();
+      if (info != nullptr) {
+        info->source_timestamp_ns = vendor_info.source_timestamp.to_ns();
+        info->writer = writer_number(vendor_info.publication_handle);
+      }
       return true;
     }
     return false;
   }
 
   bool wait(std::chrono::nanoseconds timeout) override { return reader_->wait_for_unread_message(duration(timeout)); }
+
+  // The writer's 16-byte handle (its GUID) folded into a number (FNV-1a).
+  static std::uint64_t writer_number(const eprosima::fastrtps::rtps::InstanceHandle_t& handle) {
+    std::uint64_t h = 14695981039346656037ull;
+    for (int i = 0; i < 16; ++i) h = (h ^ handle.value[i]) * 1099511628211ull;
+    return h == 0 ? 1 : h;
+  }
 
   ReaderStatus status() override {
     ReaderStatus s;

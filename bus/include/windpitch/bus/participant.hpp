@@ -37,6 +37,9 @@ struct ParticipantConfig {
 
 struct SampleInfo {
   std::int64_t source_timestamp_ns = 0;  // writer's CLOCK_REALTIME at write [ns]
+  // Which writer sent it: the same number for every sample of one writer as
+  // this reader sees it, never 0 (not comparable across readers or vendors).
+  std::uint64_t writer = 0;
 };
 
 struct ReaderStatus {

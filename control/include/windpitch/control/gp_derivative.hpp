@@ -40,6 +40,8 @@ class GpDerivative {
   // Adds the newest sample and returns the estimate. No allocation.
   double update(double value);
   double estimate() const { return estimate_; }
+  // Every sample in the window and the estimate are finite.
+  bool finite() const;
   // Standard deviation of the estimate for white noise of sigma_n alone.
   double noise_gain() const;
   const std::vector<double>& weights() const { return weights_; }

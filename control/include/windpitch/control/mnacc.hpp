@@ -134,6 +134,7 @@ class Mnacc final : public PitchLaw {
   void reset(const ControllerInput& first) override;
   ControllerOutput step(const ControllerInput& input, double dt_s) override;
   const char* name() const override { return "mnacc"; }
+  bool state_finite() const override;
 
   // alpha_1 of eq. 41 at error e1 and time t (from the start of the run).
   template <class T>

@@ -14,6 +14,7 @@
 //   K_p = -(2 zeta w + A) / B,   K_i = -w^2 / B   (per rad/s of rotor speed).
 // Saturation and integrator clamping as the benchmark's.
 
+#include <cmath>
 #include <vector>
 
 #include "windpitch/control/pitch_law.hpp"
@@ -35,6 +36,7 @@ class BenchmarkPi final : public PitchLaw {
   void reset(const ControllerInput& first) override;
   ControllerOutput step(const ControllerInput& input, double dt_s) override;
   const char* name() const override { return "pi"; }
+  bool state_finite() const override { return std::isfinite(integral_deg_); }
 
  private:
   BenchmarkPiParameters p_;
@@ -71,6 +73,7 @@ class GainScheduledPi final : public PitchLaw {
   void reset(const ControllerInput& first) override;
   ControllerOutput step(const ControllerInput& input, double dt_s) override;
   const char* name() const override { return "gspi"; }
+  bool state_finite() const override { return std::isfinite(integral_rad_); }
   // The gains at a pitch (interpolated, held beyond the schedule's ends).
   GainPoint gains_at(double pitch_rad) const;
 

@@ -2,7 +2,8 @@
 // What every pitch law takes and gives, in SI units (angles in rad). A law is
 // a value object: reset() with the first measurement, then step() once per
 // sample with the measured signals and the sample time. step() allocates
-// nothing and never blocks.
+// nothing and never blocks. A law trusts its input: GuardedLaw
+// (guarded_law.hpp) checks it first.
 
 #include <array>
 #include <cstdint>
@@ -48,6 +49,8 @@ class PitchLaw {
   virtual void reset(const ControllerInput& first) = 0;
   virtual ControllerOutput step(const ControllerInput& input, double dt_s) = 0;
   virtual const char* name() const = 0;
+  // Every state variable is finite (GuardedLaw restarts a law that is not).
+  virtual bool state_finite() const = 0;
 };
 
 }  // namespace windpitch::control

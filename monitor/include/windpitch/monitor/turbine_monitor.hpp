@@ -10,9 +10,18 @@
 
 #include "windpitch/monitor/alarm.hpp"
 #include "windpitch/monitor/statistics.hpp"
+#include "windpitch/turbine/physical_ranges.hpp"
 #include "windpitch/units.hpp"
 
 namespace windpitch::monitor {
+
+// The benchmark's physical ranges (the default; a monitor's file names its turbine).
+inline turbine::PhysicalRanges benchmark_physical_ranges() {
+  turbine::TurbineConstants t;
+  t.min_pitch_rad = deg_to_rad(-2.0);
+  t.max_pitch_rad = deg_to_rad(90.0);
+  return turbine::physical_ranges(t);
+}
 
 struct MonitorLimits {
   double rotor_speed_reference_rad_s = 162.0 / 95.0;  // omega_r,d (e1 = omega_r - omega_r,d)
@@ -25,9 +34,8 @@ struct MonitorLimits {
   double min_pitch_rad = deg_to_rad(-2.0);  // the actuator's range
   double max_pitch_rad = deg_to_rad(90.0);
   double pitch_limit_tolerance_rad = 1e-4;
-  // Physical ranges outside which a value is invalid.
-  double max_rotor_speed_rad_s = 5.0;
-  double max_power_w = 3 * 4.8e6;
+  // Outside them a value is invalid: not judged, alarmed (value_invalid).
+  turbine::PhysicalRanges ranges = benchmark_physical_ranges();
   double window_s = 10.0;     // the sliding window of the PM statistics
   // The whole-run PM statistics from this simulation time on [s] (the
   // paper's x(0) gives PM(0) = 8.07 %, which would be every run's maximum;
@@ -111,6 +119,7 @@ struct TurbineReport {
   std::uint64_t constraint_checked_samples = 0;  // samples whose e1 and e2 were checked
   std::uint64_t samples_without_controller_state = 0;
   double last_sample_without_controller_state_s = -1;  // its simulation time; -1: none
+  std::uint64_t invalid_inputs = 0;        // samples refused as invalid, here or before (note_invalid)
   double time_in_violation_s = 0;
   int active_alarms = 0;
 };
@@ -129,6 +138,13 @@ class TurbineMonitor {
   AlarmEvents check_links(const LinkSample& links, double now_s);
   AlarmEvents check_streams(const StreamObservation& o, double now_s) { return check_links(links_from(o), now_s); }
   AlarmEvents acknowledge(AlarmKind kind, std::uint64_t occurrence, double time_s);
+  // An input of this turbine was refused before it reached the monitor (by
+  // the service's own checks, by the controller or by the plant): raises
+  // value_invalid at once, with `reason` (copied) as its message; the next
+  // valid sample returns it to normal.
+  AlarmEvents note_invalid(const char* reason, double time_s);
+  // Why value_invalid was last raised ("" if never).
+  const char* invalid_reason() const { return invalid_reason_; }
 
   const AlarmTracker& alarm(AlarmKind kind) const { return trackers_[static_cast<int>(kind)]; }
   TurbineReport report() const;
@@ -146,6 +162,8 @@ class TurbineMonitor {
   std::uint64_t violation_samples_ = 0;
   std::uint64_t samples_ = 0, constraint_checked_samples_ = 0, samples_without_controller_state_ = 0;
   double last_sample_without_controller_state_s_ = -1;
+  std::uint64_t invalid_inputs_ = 0;
+  char invalid_reason_[120] = "";
 };
 
 }  // namespace windpitch::monitor

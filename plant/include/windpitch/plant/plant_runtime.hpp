@@ -43,6 +43,7 @@ class PlantRuntime {
   const TurbineTruth& truth() const { return turbine_.truth(); }
   const CommandGuard& guard() const { return guard_; }
   const Turbine& turbine() const { return turbine_; }
+  const TurbineSetup& setup() const { return setup_; }
   std::uint64_t missed_samples() const { return missed_total_; }
   // The reference the actuators got in the last step [rad].
   const std::array<double, 3>& applied_reference() const { return applied_; }

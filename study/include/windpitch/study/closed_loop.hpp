@@ -66,6 +66,9 @@ struct RunSummary {
   double min_rotor_speed_rad_s = 0;
   double pitch_travel_rad = 0;                     // sum over blades of |d beta|
   std::uint64_t saturated_samples = 0;
+  // Samples the guard did not step the law for as usual (input rejected, law
+  // failed or restarted): 0 in a sound run.
+  std::uint64_t guarded_samples = 0;
   bool finite = true;                              // every signal stayed finite
 };
 

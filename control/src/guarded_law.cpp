@@ -1,0 +1,103 @@
+#include "windpitch/control/guarded_law.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "windpitch/sample_check.hpp"
+
+namespace windpitch::control {
+namespace {
+
+bool output_finite(const ControllerOutput& out) {
+  for (double v : out.pitch_reference_rad) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+const char* to_string(LawStatus status) {
+  switch (status) {
+    case LawStatus::ok: return "ok";
+    case LawStatus::held_invalid_input: return "held_invalid_input";
+    case LawStatus::held_law_failed: return "held_law_failed";
+    case LawStatus::restarted: return "restarted";
+    case LawStatus::silent: return "silent";
+  }
+  return "?";
+}
+
+GuardedLaw::GuardedLaw(PitchLaw& law, const turbine::PhysicalRanges& ranges, double sample_time_s,
+                       GuardSettings settings)
+    : law_(&law), ranges_(ranges), sample_time_s_(sample_time_s), settings_(settings) {}
+
+bool GuardedLaw::input_valid(const ControllerInput& in) {
+  SampleCheck check;
+  check.within("time_s", in.time_s, ranges_.time_s)
+      .within("rotor_speed_rad_s", in.rotor_speed_rad_s, ranges_.rotor_speed_rad_s)
+      .within("generator_speed_rad_s", in.generator_speed_rad_s, ranges_.generator_speed_rad_s)
+      .each_within("pitch_rad", in.pitch_rad.data(), 3, ranges_.pitch_rad)
+      .within("generator_torque_nm", in.generator_torque_nm, ranges_.generator_torque_nm)
+      .within("electrical_power_w", in.electrical_power_w, ranges_.electrical_power_w)
+      .require(!started_ || in.time_s > last_time_s_, "time_s did not move forward");
+  if (check.ok()) return true;
+  check.describe(rejection_, sizeof rejection_);
+  ++rejected_inputs_;
+  return false;
+}
+
+void GuardedLaw::hold(LawStatus status) {
+  ++held_in_row_;
+  status_ = held_in_row_ > settings_.max_held_samples ? LawStatus::silent : status;
+}
+
+const ControllerOutput& GuardedLaw::reject(const char* why) {
+  std::snprintf(rejection_, sizeof rejection_, "%s", why);
+  ++rejected_inputs_;
+  hold(LawStatus::held_invalid_input);
+  return output_;
+}
+
+const ControllerOutput& GuardedLaw::step(const ControllerInput& in) {
+  if (!input_valid(in)) {
+    hold(LawStatus::held_invalid_input);
+    return output_;
+  }
+  LawStatus status = LawStatus::ok;
+  const bool gap = started_ && in.time_s - last_time_s_ > settings_.max_gap_s;
+  if (gap && !(jump_pending_ && in.time_s > jumped_to_s_ && in.time_s - jumped_to_s_ <= settings_.max_gap_s)) {
+    jump_pending_ = true;
+    jumped_to_s_ = in.time_s;
+    char why[sizeof rejection_];
+    std::snprintf(why, sizeof why, "time_s jumped %g s forward (held until the next sample continues from it)",
+                  in.time_s - last_time_s_);
+    return reject(why);
+  }
+  jump_pending_ = false;
+  if (!started_ || gap) {
+    if (gap) {
+      status = LawStatus::restarted;
+      ++restarts_;
+    }
+    law_->reset(in);
+    started_ = true;
+  }
+  last_time_s_ = in.time_s;
+  const ControllerOutput out = law_->step(in, sample_time_s_);
+  if (!output_finite(out) || !law_->state_finite()) {
+    std::snprintf(rejection_, sizeof rejection_, "the %s law's state or output became non-finite: restarted",
+                  law_->name());
+    ++law_failures_;
+    started_ = false;  // reset from the next valid sample
+    hold(LawStatus::held_law_failed);
+    return output_;
+  }
+  output_ = out;
+  has_output_ = true;
+  held_in_row_ = 0;
+  status_ = status;
+  return output_;
+}
+
+}  // namespace windpitch::control
