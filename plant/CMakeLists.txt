@@ -1,5 +1,6 @@
 # The benchmark turbine as a pure library: no DDS, no I/O in the step.
 add_library(windpitch_plant STATIC
+  src/command_arbiter.cpp
   src/command_guard.cpp
   src/drivetrain.cpp
   src/faults.cpp
@@ -15,7 +16,7 @@ target_link_libraries(windpitch_plant PUBLIC windpitch_core PRIVATE windpitch_wa
 if(WINDPITCH_BUILD_TESTS)
   add_executable(plant_test test/drivetrain_test.cpp test/pitch_actuator_test.cpp
                             test/wind_test.cpp test/faults_test.cpp test/turbine_test.cpp
-                            test/setup_test.cpp)
+                            test/setup_test.cpp test/command_arbiter_test.cpp)
   target_compile_definitions(plant_test PRIVATE WINDPITCH_CQ_TABLE="${PROJECT_SOURCE_DIR}/config/turbine/cq_table.csv"
                                                WINDPITCH_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   target_link_libraries(plant_test PRIVATE windpitch_plant GTest::gtest_main windpitch_warnings)

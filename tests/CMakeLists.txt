@@ -67,3 +67,16 @@ add_test(NAME compose_on_a_real_engine
                  ${CMAKE_CURRENT_BINARY_DIR}/compose_test 18490)
 set_tests_properties(compose_on_a_real_engine PROPERTIES LABELS "multiprocess" TIMEOUT 1500 RUN_SERIAL TRUE
                      SKIP_RETURN_CODE 77)
+
+# Hot standby in real time: the primary killed or hung, same vendor and across
+# (run alone: the takeover is timed in control periods).
+foreach(case "fastdds;cyclonedds;kill;94" "cyclonedds;fastdds;kill;95" "cyclonedds;cyclonedds;stop;96"
+             "fastdds;fastdds;stop;97" "fastdds;cyclonedds;stop;98" "cyclonedds;cyclonedds;kill;99")
+  list(GET case 0 primary)
+  list(GET case 1 backup)
+  list(GET case 2 how)
+  list(GET case 3 domain)
+  windpitch_script_test(failover_${how}_${primary}_to_${backup} reliability/failover_test.py
+                        ARGS ${primary} ${backup} ${how} ${domain}
+                        PROPERTIES LABELS "multiprocess" TIMEOUT 90 RUN_SERIAL TRUE)
+endforeach()

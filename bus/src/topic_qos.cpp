@@ -50,9 +50,11 @@ const std::array<Entry, 9>& table() {
            "queues. Reliable: the one sample a lockstep plant waits on is repaired if a datagram is lost, "
            "instead of stalling the loop until a timeout.")},
       {"windpitch/PitchCommand",
-       qos(R::reliable, D::volatile_, H::keep_last, 1, kStreamDeadline, kLiveliness,
-           "The control loop's output, answering one Measurement: as Measurement. Shared ownership today; "
-           "exclusive ownership with a strength per controller gives hot standby.")},
+       qos(R::reliable, D::volatile_, H::keep_last, 8, kStreamDeadline, kLiveliness,
+           "The control loop's output, answering one Measurement. Keep-last 8 per turbine: the answers of every "
+           "standby controller to one sample are all kept, and the plant applies the strongest controller in "
+           "command (plant/command_arbiter.hpp): the vendors' exclusive ownership hands over only after a "
+           "deadline or lease, too late for the loop (docs/reliability.md).")},
       {"windpitch/PlantTruth",
        qos(R::reliable, D::transient_local, H::keep_last, 1000, kStreamDeadline, kLiveliness,
            "Every sample counts for the monitor's statistics: reliable with 10 s of history at 100 Hz, so a "

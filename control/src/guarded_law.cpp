@@ -47,21 +47,22 @@ bool GuardedLaw::input_valid(const ControllerInput& in) {
   return false;
 }
 
-void GuardedLaw::hold(LawStatus status) {
+void GuardedLaw::hold(LawStatus status, double time_s) {
   ++held_in_row_;
-  status_ = held_in_row_ > settings_.max_held_samples ? LawStatus::silent : status;
+  const bool stale = time_s - output_time_s_ > settings_.max_gap_s;  // false for a time that is not a number
+  status_ = held_in_row_ > settings_.max_held_samples || stale ? LawStatus::silent : status;
 }
 
-const ControllerOutput& GuardedLaw::reject(const char* why) {
+const ControllerOutput& GuardedLaw::reject(const char* why, double time_s) {
   std::snprintf(rejection_, sizeof rejection_, "%s", why);
   ++rejected_inputs_;
-  hold(LawStatus::held_invalid_input);
+  hold(LawStatus::held_invalid_input, time_s);
   return output_;
 }
 
 const ControllerOutput& GuardedLaw::step(const ControllerInput& in) {
   if (!input_valid(in)) {
-    hold(LawStatus::held_invalid_input);
+    hold(LawStatus::held_invalid_input, in.time_s);
     return output_;
   }
   LawStatus status = LawStatus::ok;
@@ -72,7 +73,7 @@ const ControllerOutput& GuardedLaw::step(const ControllerInput& in) {
     char why[sizeof rejection_];
     std::snprintf(why, sizeof why, "time_s jumped %g s forward (held until the next sample continues from it)",
                   in.time_s - last_time_s_);
-    return reject(why);
+    return reject(why, in.time_s);
   }
   jump_pending_ = false;
   if (!started_ || gap) {
@@ -90,11 +91,12 @@ const ControllerOutput& GuardedLaw::step(const ControllerInput& in) {
                   law_->name());
     ++law_failures_;
     started_ = false;  // reset from the next valid sample
-    hold(LawStatus::held_law_failed);
+    hold(LawStatus::held_law_failed, in.time_s);
     return output_;
   }
   output_ = out;
   has_output_ = true;
+  output_time_s_ = in.time_s;
   held_in_row_ = 0;
   status_ = status;
   return output_;

@@ -56,7 +56,8 @@ std::vector<ControllerInput> bad_inputs(int k) {
   ControllerInput backwards = good(k);
   backwards.time_s = (k - 50) * kDt;  // an old sample replayed
   ControllerInput same_time = good(k - 1);
-  ControllerInput far_ahead = good(k + 100000);  // 1000 s ahead, once
+  ControllerInput far_ahead = good(k);
+  far_ahead.time_s += 1000;  // 1000 s ahead, once
   bad.insert(bad.end(), {backwards, same_time, far_ahead});
   return bad;
 }
@@ -78,7 +79,10 @@ TEST_P(EveryLaw, NoBadInputChangesItsState) {
   for (const ControllerInput& in : bad_inputs(k)) {
     const ControllerOutput held = guard.output();
     const ControllerOutput& out = guard.step(in);
-    EXPECT_EQ(guard.status(), LawStatus::held_invalid_input) << guard.last_rejection();
+    // Held; or not sent at all where the sample's time makes the held output
+    // look stale (the sample far ahead).
+    EXPECT_TRUE(guard.status() == LawStatus::held_invalid_input || guard.status() == LawStatus::silent)
+        << guard.last_rejection();
     EXPECT_EQ(out.pitch_reference_rad, held.pitch_reference_rad);  // the last output, held
     EXPECT_TRUE(guarded_law->state_finite());
     EXPECT_NE(std::string(guard.last_rejection()), "");
@@ -124,12 +128,13 @@ TEST_P(EveryLaw, RestartsAfterAGapInTime) {
   std::unique_ptr<PitchLaw> law = make_law(GetParam(), config_file(default_law_file(GetParam())), t);
   GuardedLaw guard(*law, turbine::physical_ranges(t), kDt);
   for (int k = 0; k < 100; ++k) guard.step(good(k));
-  guard.step(good(100000));  // one corrupt time, far ahead
-  EXPECT_EQ(guard.status(), LawStatus::held_invalid_input);
+  guard.step(good(100000));  // one corrupt time, far ahead: not stepped, and not answered
+  EXPECT_EQ(guard.status(), LawStatus::silent);
   guard.step(good(100));     // does not make the next samples old
   EXPECT_EQ(guard.status(), LawStatus::ok);
   guard.step(good(101 + 300));  // 3 s later: a plant, or this controller, was paused
-  EXPECT_EQ(guard.status(), LawStatus::held_invalid_input);
+  EXPECT_EQ(guard.status(), LawStatus::silent);  // held, but what it holds is 3 s old: not sent
+  EXPECT_FALSE(guard.answer());
   guard.step(good(102 + 300));  // the next sample continues from it: the law starts afresh
   EXPECT_EQ(guard.status(), LawStatus::restarted);
   EXPECT_EQ(guard.restarts(), 1u);

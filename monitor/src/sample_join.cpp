@@ -6,6 +6,9 @@ namespace windpitch::monitor {
 
 void SampleJoin::add_state(const StateOfSample& s) {
   const std::size_t slot = s.sequence % kCapacity;
+  // Two controllers' states of one sample (hot standby, before the plant has
+  // said who is in command): the stronger's is the one judged.
+  if (state_filled_[slot] && states_[slot].sequence == s.sequence && states_[slot].strength > s.strength) return;
   states_[slot] = s;
   state_filled_[slot] = true;
 }

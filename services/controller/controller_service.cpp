@@ -42,6 +42,7 @@ struct ControllerOptions {
   std::string law_config;
   std::string turbine = "turbine/benchmark_4p8mw.yaml";
   std::string name = "controller";
+  std::int32_t strength = 100;      // hot standby: the plant follows the strongest controller in command
   std::uint32_t max_turbines = 64;  // law instances made at most (each made once)
   double duration_s = 0;            // wall time to run; 0: until stopped
   // Offer commands (create the PitchCommand writer a plant waits for) only
@@ -96,12 +97,14 @@ class ControllerService {
     command_.law = state_.law = law_id(o.law);
     command_.vendor = state_.vendor = to_msg(participant_->vendor());
     command_.controller_name.assign(o.name);
+    command_.ownership_strength = state_.ownership_strength = o.strength;
     state_.controller_name.assign(o.name);
   }
 
   int run() {
-    std::fprintf(stderr, "windpitch controller: law %s (%s) on %s domain %d\n", options_.law.c_str(),
-                 law_file_.c_str(), bus::to_string(participant_->vendor()), participant_->domain_id());
+    std::fprintf(stderr, "windpitch controller: law %s (%s), strength %d, on %s domain %d\n", options_.law.c_str(),
+                 law_file_.c_str(), options_.strength, bus::to_string(participant_->vendor()),
+                 participant_->domain_id());
     const auto until = Clock::now() + from_seconds(options_.duration_s);
     if (options_.state_readers > 0 &&
         !states_.wait_for_readers(options_.state_readers, from_seconds(options_.wait_for_peers_s))) {
@@ -171,7 +174,7 @@ class ControllerService {
                       m.electrical_power_w});
     } else {
       refuse(*in, "", check);
-      in->guard.reject(in->last_rejection);
+      in->guard.reject(in->last_rejection, m.sim_time_s);
     }
     if (in->guard.status() == control::LawStatus::held_law_failed) refuse(*in, in->guard.last_rejection(), {});
     const auto compute_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - started).count();
@@ -227,6 +230,10 @@ void add_controller_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-turbines", o->max_turbines, "Most turbines served (a law instance each)")->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "Wall-clock seconds to run (0: until Ctrl-C)");
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
+  cmd->add_option("--strength", o->strength,
+                  "Hot standby: ownership strength; the plant applies the strongest controller that answers")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--wait-for-state-readers", o->state_readers,
                   "Offer commands only once this many ControllerState readers (monitors) are matched (lockstep runs)")
       ->check(CLI::NonNegativeNumber)

@@ -21,6 +21,7 @@ msg::AlarmState to_msg(monitor::AlarmState s) {
 monitor::StateOfSample state_of(const msg::ControllerState& s) {
   monitor::StateOfSample o;
   o.sequence = s.measurement_sequence;
+  o.strength = s.ownership_strength;
   o.has_constraints = s.has_constraints;
   o.e1_upper_rad_s = s.e1_upper_rad_s;
   o.e1_lower_rad_s = s.e1_lower_rad_s;

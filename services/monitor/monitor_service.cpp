@@ -65,7 +65,8 @@ struct Turbine {
   InputGate gate;
   monitor::SampleJoin join;                  // truths waiting for their ControllerState
   bool controller_seen = false;
-  msg::FixedString<15> controller_name;
+  msg::FixedString<15> controller_name;   // in command, as the plant says
+  std::uint64_t controller_changes = 0;   // as the plant counts them
   bool controller_changed = false;
   Clock::time_point last_measurement{}, last_command{};
   double last_sim_time_s = 0;
@@ -140,35 +141,42 @@ class MonitorService {
     while (measurements_.take(measurement_)) {
       if (Turbine* t = turbine(measurement_.turbine_id)) t->last_measurement = now;
     }
+    // With hot standby every controller answers: only the one in command
+    // (as the plant says, PlantTruth.controller_in_command) is judged.
     while (commands_.take(command_)) {
       Turbine* t = turbine(command_.turbine_id);
       if (t == nullptr) continue;
       t->last_command = now;
-      if (t->controller_seen && t->controller_name.view() != command_.controller_name.view()) {
-        t->controller_changed = true;
-      }
       t->controller_seen = true;
-      t->controller_name = command_.controller_name;
-      t->join.note_command(command_.pitch_reference_rad);
+      if (in_command(*t, command_.controller_name)) t->join.note_command(command_.pitch_reference_rad);
     }
     while (states_.take(state_)) {
       Turbine* t = turbine(state_.turbine_id);
       if (t == nullptr) continue;
       if (refused(*t, t->gate.check_state(state_))) continue;
       refused(*t, t->gate.controller_refusals(state_));
-      t->join.add_state(state_of(state_));
+      if (in_command(*t, state_.controller_name)) t->join.add_state(state_of(state_));
     }
     while (truths_->take(truth_, &info_)) {
       Turbine* t = turbine(truth_.turbine_id);
       if (t == nullptr) continue;
       if (refused(*t, t->gate.check_truth(truth_, info_.writer, now))) continue;
       refused(*t, t->gate.plant_refusals(truth_));
+      if (truth_.controller_changes > t->controller_changes) t->controller_changed = true;
+      t->controller_changes = truth_.controller_changes;
+      if (!truth_.controller_in_command.empty()) t->controller_name = truth_.controller_in_command;
       const monitor::TruthOfSample truth = truth_of(truth_);
       while (!t->join.add_truth(truth, now)) judge_oldest(*t);  // full: judge the oldest without waiting
     }
     while (acks_.take(ack_)) {
       if (check_sample(ack_).ok()) acknowledge(ack_);
     }
+  }
+
+  // Whether `name` is the controller in command of the turbine (any, until
+  // the plant has said).
+  static bool in_command(const Turbine& t, const msg::FixedString<15>& name) {
+    return t.controller_name.empty() || t.controller_name == name;
   }
 
   // Raises value_invalid when there is a reason; true if there was.

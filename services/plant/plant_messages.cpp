@@ -59,6 +59,8 @@ void fill_truth(const plant::PlantRuntime& p, std::uint32_t turbine_id, const Co
   out.commands_applied = p.guard().applied();
   out.commands_clamped = p.guard().clamped();
   out.commands_rejected = p.guard().rejected() + counters.invalid;
+  out.controller_in_command = counters.controller_in_command;
+  out.controller_changes = counters.controller_changes;
   out.commands_late = counters.late;
   out.last_command_latency_s = counters.last_latency_s;
 }

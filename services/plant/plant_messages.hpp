@@ -14,6 +14,8 @@ struct CommandCounters {
   std::uint64_t late = 0;         // commands that answered an older sample
   std::uint64_t invalid = 0;      // refused before the guard: out of range, bad enum (sample_validation.hpp)
   double last_latency_s = 0;      // measurement written to its command taken
+  msg::FixedString<15> controller_in_command;  // whose command was applied last
+  std::uint64_t controller_changes = 0;
 };
 void fill_truth(const plant::PlantRuntime& p, std::uint32_t turbine_id, const CommandCounters& counters,
                 msg::PlantTruth& out);

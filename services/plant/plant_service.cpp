@@ -1,11 +1,13 @@
 // windpitch plant: the benchmark turbine(s) as a DDS participant.
 //
 // Each sample, for every turbine: publish Measurement and PlantTruth, take the
-// PitchCommand that answers it, step. Real time: paced by absolute deadlines
+// PitchCommands that answer it, apply the one of the controller in command
+// (plant::CommandArbiter: hot standby), step. Real time: paced by absolute deadlines
 // on the monotonic clock (--speed scales them). Lockstep: wait for the answer
 // to every turbine's measurement before stepping, so the closed loop is
 // deterministic and as fast as the round trip.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -24,6 +26,7 @@
 #include "../common/subcommands.hpp"
 #include "plant_messages.hpp"
 #include "windpitch/config_path.hpp"
+#include "windpitch/plant/command_arbiter.hpp"
 #include "windpitch/plant/setup.hpp"
 
 namespace windpitch::services {
@@ -46,16 +49,24 @@ struct PlantOptions {
   double duration_s = 0;             // 0: the scenario's
   double wait_for_peers_s = 30.0;    // lockstep: how long to wait for a controller at start
   std::int32_t truth_readers = 0;    // lockstep: also wait for this many PlantTruth readers (a monitor)
+  std::int32_t controllers = 1;      // lockstep: wait for this many PitchCommand writers (hot standby: 2)
+  double failback_after_s = 1.0;     // a stronger controller takes command back after answering this long; 0: never
 };
 
 // One turbine served by this process.
 struct Served {
   std::uint32_t id;
   std::unique_ptr<plant::PlantRuntime> runtime;
+  plant::CommandArbiter arbiter;
   CommandCounters counters;
   Clock::time_point measured_at;
   plant::MeasuredSignals last_measured;  // what was published for the present sample
-  bool answered = false;
+  // The owner's answer came (lockstep waits for it); while no controller is
+  // in command yet, the answers of all `controllers` (so that the strongest
+  // is in command from the first sample on).
+  bool answered(int controllers = 1) const {
+    return arbiter.owner_answered() || (arbiter.owner() == 0 && arbiter.offers() >= std::max(1, controllers));
+  }
 };
 
 class PlantService {
@@ -72,9 +83,11 @@ class PlantService {
         ranges_(turbine::physical_ranges(plant::turbine_constants(scenario_.turbine))) {
     const auto wind = plant::make_wind(scenario_, scenario_.turbine.turbine.sample_time_s);
     const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario_.noise_seed;
+    const int failback_samples =
+        static_cast<int>(std::llround(o.failback_after_s / scenario_.turbine.turbine.sample_time_s));
     for (std::uint32_t i = 0; i < o.turbines; ++i) {
-      served_.push_back({o.first_turbine_id + i, std::make_unique<plant::PlantRuntime>(scenario_, wind, seed + i), {},
-                         {}, {}, false});
+      served_.push_back({o.first_turbine_id + i, std::make_unique<plant::PlantRuntime>(scenario_, wind, seed + i),
+                         plant::CommandArbiter(failback_samples), {}, {}, {}});
     }
   }
 
@@ -103,7 +116,9 @@ class PlantService {
         // The first answer is the handshake: discovery may still be one-sided
         // for a moment after both ends match locally, so wait for it as long
         // as for the controller itself.
-        await_answers(k == 0 ? options_.wait_for_peers_s : options_.command_timeout_s);
+        // It is also when every controller matched is heard, so that the
+        // strongest is in command from the first sample on.
+        await_answers(k == 0 ? options_.wait_for_peers_s : options_.command_timeout_s, k == 0);
         // Paced to its truth readers too: a monitor that falls a history
         // (1000 samples) behind would lose samples, and lockstep is for runs
         // that must be exact. Every 250 samples, wait until they have them.
@@ -114,6 +129,7 @@ class PlantService {
         schedule.wait_for_next_cycle();
         take_commands();
       }
+      apply_answers();
       take_fault_commands();
       for (Served& s : served_) s.runtime->step();
       status_.tick(k + 1, schedule.overruns(), served_.size());
@@ -129,7 +145,8 @@ class PlantService {
   void wait_for_controller() {
     const auto until = Clock::now() + from_seconds(options_.wait_for_peers_s);
     while (!stop_requested() && Clock::now() < until &&
-           (commands_.status().matched_writers < 1 || measurements_.status().matched_readers < 1 ||
+           (commands_.status().matched_writers < options_.controllers ||
+            measurements_.status().matched_readers < options_.controllers ||
             truths_.status().matched_readers < options_.truth_readers)) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
@@ -140,19 +157,19 @@ class PlantService {
       s.last_measured = s.runtime->measure();
       fill_measurement(*s.runtime, s.last_measured, s.id, measurement_);
       fill_truth(*s.runtime, s.id, s.counters, truth_);
-      s.answered = false;
+      s.arbiter.begin_sample();
       s.measured_at = Clock::now();
       measurements_.write(measurement_);
       truths_.write(truth_);
     }
   }
 
-  // Applies every command taken; true when each turbine has its answer.
+  // Offers every command taken to its turbine's arbiter; true when each
+  // turbine has the answer it waits for.
   bool take_commands() {
-    while (commands_.take(command_)) {
+    while (commands_.take(command_, &info_)) {
       for (Served& s : served_) {
         if (s.id != command_.turbine_id) continue;
-        if (s.answered) continue;  // a second answer to a measurement written twice
         // A refused command is no answer: a valid one may still come.
         if (!check_sample(command_, ranges_).ok()) {
           ++s.counters.invalid;  // never applied, not even clamped
@@ -162,15 +179,35 @@ class PlantService {
           ++s.counters.late;  // answers an older sample: not applied
           continue;
         }
-        s.answered = s.runtime->command(command_.pitch_reference_rad) != plant::CommandVerdict::rejected;
-        if (!s.answered) continue;
-        s.counters.last_latency_s = std::chrono::duration<double>(Clock::now() - s.measured_at).count();
+        plant::CommandOffer offer{info_.writer, command_.ownership_strength, command_.pitch_reference_rad,
+                                  std::chrono::duration<double>(Clock::now() - s.measured_at).count(), {}};
+        const std::string_view name = command_.controller_name.view();
+        name.copy(offer.name.data(), std::min(name.size(), offer.name.size() - 1));
+        s.arbiter.offer(offer);
       }
     }
+    const int controllers = commands_.status().matched_writers;
     for (const Served& s : served_) {
-      if (!s.answered) return false;
+      if (!s.answered(controllers)) return false;
     }
     return true;
+  }
+
+  // Applies, for each turbine, the answer of the controller in command.
+  void apply_answers() {
+    for (Served& s : served_) {
+      const std::uint64_t owner = s.arbiter.owner();
+      const plant::CommandOffer* chosen = s.arbiter.choose();
+      if (chosen == nullptr) continue;  // the runtime counts the sample as missed
+      if (s.runtime->command(chosen->pitch_reference_rad) == plant::CommandVerdict::rejected) continue;
+      s.counters.last_latency_s = chosen->latency_s;
+      s.counters.controller_in_command.assign(chosen->name.data());
+      s.counters.controller_changes = s.arbiter.changes();
+      if (owner != 0 && owner != s.arbiter.owner()) {
+        std::fprintf(stderr, "windpitch plant: turbine %u: %s in command from t = %.2f s\n", s.id, chosen->name.data(),
+                     s.runtime->time_s());
+      }
+    }
   }
 
   // Lockstep: waits for every turbine's answer. A measurement still
@@ -178,11 +215,19 @@ class PlantService {
   // reliable reader that matched an instant after the first write (at start
   // up) would otherwise never see it. Controllers answer a repeat again
   // without stepping.
-  void await_answers(double timeout_s) {
-    const auto until = Clock::now() + from_seconds(timeout_s);
+  void await_answers(double timeout_s, bool from_every_controller) {
+    auto until = Clock::now() + from_seconds(timeout_s);
     auto resend_at = Clock::now() + std::chrono::milliseconds(100);
+    bool offered = false;
     while (!take_commands()) {
       const auto now = Clock::now();
+      // Not every controller matched has answered (a standby, or a writer
+      // that is no controller): 200 ms more after the first answer, 2 s at
+      // the first sample.
+      if (!offered && std::any_of(served_.begin(), served_.end(), [](const Served& s) { return s.arbiter.offers() > 0; })) {
+        offered = true;
+        until = std::min(until, now + std::chrono::milliseconds(from_every_controller ? 2000 : 200));
+      }
       if (now >= until || stop_requested()) return;  // counted as missed by the runtime
       if (now >= resend_at) {
         resend_unanswered();
@@ -194,7 +239,7 @@ class PlantService {
 
   void resend_unanswered() {
     for (Served& s : served_) {
-      if (s.answered) continue;
+      if (s.answered()) continue;
       fill_measurement(*s.runtime, s.last_measured, s.id, measurement_);
       measurements_.write(measurement_);
     }
@@ -261,6 +306,7 @@ class PlantService {
   msg::Measurement measurement_{};
   msg::PlantTruth truth_{};
   msg::PitchCommand command_{};
+  bus::SampleInfo info_{};
   msg::FaultCommand fault_{};
 };
 
@@ -295,6 +341,14 @@ void add_plant_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--wait-for-truth-readers", o->truth_readers,
                   "Lockstep: also wait for this many PlantTruth readers (monitors) before the first sample, "
                   "and pace the run to them")
+      ->capture_default_str();
+  cmd->add_option("--wait-for-controllers", o->controllers,
+                  "Lockstep: wait for this many controllers before the first sample (hot standby: 2)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--failback-after", o->failback_after_s,
+                  "Hot standby: a stronger controller takes command back after answering this long [s]; 0: never")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
   o->bus.add_to(*cmd);

@@ -45,7 +45,15 @@ struct UpOptions {
   double speed = 1;
   double duration_s = 0;         // 0: until Ctrl-C
   std::string run_dir = "out/up";  // the monitor's journal and report
+  bool standby = false;          // a second controller, on the other vendor, weaker: hot standby
 };
+
+// The standby controller's vendor: the other one, so that a vendor's fault
+// does not take both controllers.
+std::string other_vendor(const std::string& vendor) {
+  return bus::to_string(*bus::parse_vendor(vendor) == bus::Vendor::fastdds ? bus::Vendor::cyclonedds
+                                                                            : bus::Vendor::fastdds);
+}
 
 // "fastdds" for all, or "plant=fastdds,controller=cyclonedds,..." (the
 // services not named take fastdds).
@@ -158,7 +166,8 @@ std::string how_it_ended(const Child& c, bool stopped_by_us) {
 }
 
 int run(const UpOptions& o) {
-  const std::map<std::string, std::string> vendor = vendors_of(o.dds);
+  std::map<std::string, std::string> vendor = vendors_of(o.dds);
+  vendor["standby"] = other_vendor(vendor.at("controller"));
   char self[4096];
   const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
   if (n <= 0) throw std::runtime_error("cannot find this executable (/proc/self/exe)");
@@ -167,7 +176,7 @@ int run(const UpOptions& o) {
   std::filesystem::create_directories(o.run_dir);
 
   auto common = [&](const std::string& service, std::vector<std::string> args) {
-    args.insert(args.begin(), {exe, service});
+    args.insert(args.begin(), {exe, service == "standby" ? "controller" : service});
     args.insert(args.end(), {"--dds", vendor.at(service), "--domain", domain});
     return args;
   };
@@ -176,14 +185,17 @@ int run(const UpOptions& o) {
                                      o.run_dir + "/monitor-report.json"})},
       {"console", common("console", {"--port", std::to_string(o.port)})},
       {"controller", common("controller", {"--law", o.law})},
+      {"standby", common("standby", {"--law", o.law, "--name", "standby", "--strength", "50"})},
       {"plant", common("plant", {"--scenario", o.scenario, "--turbines", std::to_string(o.turbines), "--speed",
                                  std::to_string(o.speed)})},
   };
+  std::vector<std::string> order{"monitor", "console", "controller", "plant"};
+  if (o.standby) order.insert(order.begin() + 3, "standby");
   std::vector<Child> children;
-  children.reserve(kServices.size());
+  children.reserve(order.size());
   // The plant last, so that its first samples are answered and watched.
-  for (const char* name : {"monitor", "console", "controller", "plant"}) {
-    std::printf("[up] starting %s on %s\n", name, vendor.at(name).c_str());
+  for (const std::string& name : order) {
+    std::printf("[up] starting %s on %s\n", name.c_str(), vendor.at(name).c_str());
     children.push_back(spawn_child(name, commands.at(name)));
     pump(children, std::chrono::milliseconds(300));
   }
@@ -249,6 +261,8 @@ void add_up_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "Wall-clock seconds to run (0: until Ctrl-C)");
   cmd->add_option("--run-dir", o->run_dir, "Where the monitor's journal and report go")->capture_default_str();
+  cmd->add_flag("--standby", o->standby,
+                "Also start a standby controller on the other vendor (strength 50, the primary's 100): hot standby");
   cmd->callback([o, &exit_code] { exit_code = run(*o); });
 }
 

@@ -2,7 +2,8 @@
 // 20 s to 50 s, one sample in fifty is NaN, infinite, 1e300, an old sample
 // replayed or one far ahead in time (the first row: unguarded, the
 // law's state went NaN for good and the plant feathered). Behind GuardedLaw
-// the law's state stays finite at every sample, each corrupt sample is held,
+// the law's state stays finite at every sample, each corrupt sample is held
+// (or, far ahead in time, not answered: the plant holds),
 // and the loop regulates as well as without them: the rotor below its limit,
 // PM's maximum below the paper's best (Table 5, Set 1) and within 0.05
 // percentage points of the clean run's.
@@ -63,7 +64,10 @@ LoopRun run(bool with_corruption) {
       ++r.corrupted;
     }
     guard.step(in);
-    if (guard.status() == control::LawStatus::held_invalid_input) ++r.held;
+    // Held, or not answered (the time far ahead makes the held output look stale).
+    if (guard.status() == control::LawStatus::held_invalid_input || guard.status() == control::LawStatus::silent) {
+      ++r.held;
+    }
     if (!law->state_finite()) ++r.non_finite_states;
     if (guard.answer()) plant.command(guard.output().pitch_reference_rad);
     const plant::TurbineTruth& truth = plant.truth();

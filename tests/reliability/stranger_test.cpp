@@ -14,6 +14,7 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <tuple>
@@ -139,7 +140,7 @@ TEST_P(AStranger, NeverChangesTheLoopAndIsAlarmed) {
   auto participant = bus::Participant::create({controller_vendor, domain, "stranger"});
   auto truths = participant->create_reader<msg::PlantTruth>();
   auto states = participant->create_reader<msg::ControllerState>();
-  Stranger stranger(*participant);
+  std::optional<Stranger> stranger;  // made after the first sample: the plant waits for every writer's answer to it
   const std::string d = std::to_string(domain);
   test::ChildProcess controller({WINDPITCH_PATH, "controller", "--law", "mnacc", "--duration", "200",
                                  "--wait-for-state-readers", "1", "--dds", bus::to_string(controller_vendor),
@@ -153,7 +154,7 @@ TEST_P(AStranger, NeverChangesTheLoopAndIsAlarmed) {
 
   std::vector<State> over_dds(kSamples);
   std::vector<bool> seen(kSamples, false);
-  std::uint64_t received = 0, plant_writer = 0, next_bad = 100;
+  std::uint64_t received = 0, plant_writer = 0, next_bad = 1000;  // discovery of the stranger's writers first
   msg::PlantTruth t{}, last{};
   msg::ControllerState s{}, last_state{};
   bus::SampleInfo info;
@@ -161,14 +162,17 @@ TEST_P(AStranger, NeverChangesTheLoopAndIsAlarmed) {
   while (received < kSamples && std::chrono::steady_clock::now() < until) {
     truths.wait(20ms);
     while (truths.take(t, &info)) {
-      if (plant_writer == 0) plant_writer = info.writer;  // the plant's, heard before the stranger speaks
+      if (plant_writer == 0) {
+        plant_writer = info.writer;  // the plant's, heard before the stranger speaks
+        stranger.emplace(*participant);
+      }
       if (info.writer != plant_writer || t.sample_sequence >= kSamples || seen[t.sample_sequence]) continue;
       seen[t.sample_sequence] = true;
       last = t;
       over_dds[t.sample_sequence] = state_of(t);
       ++received;
       if (t.sample_sequence >= next_bad) {
-        stranger.send(t.sample_sequence + 1);  // about the sample being answered now
+        stranger->send(t.sample_sequence + 1);  // about the sample being answered now
         next_bad = t.sample_sequence + 10;
       }
     }
@@ -201,7 +205,8 @@ TEST_P(AStranger, NeverChangesTheLoopAndIsAlarmed) {
   EXPECT_EQ(turbine.at("pm_percent").at("max").get<double>(), expected.summary.pm_max_percent);
   EXPECT_EQ(turbine.at("pm_percent").at("min").get<double>(), expected.summary.pm_min_percent);
   // Every bad truth and state (reliable, deep histories: none is replaced) was refused.
-  EXPECT_GE(turbine.at("invalid_inputs").get<int>(), stranger.truths_sent + stranger.states_sent);
+  ASSERT_TRUE(stranger.has_value());
+  EXPECT_GE(turbine.at("invalid_inputs").get<int>(), stranger->truths_sent + stranger->states_sent);
   std::set<std::string> said;
   std::ifstream journal(dir + "/alarms.jsonl");
   for (std::string line; std::getline(journal, line);) {
@@ -219,6 +224,69 @@ TEST_P(AStranger, NeverChangesTheLoopAndIsAlarmed) {
   EXPECT_TRUE(said_that("PlantTruth from a writer that is not the turbine's plant"));
   EXPECT_TRUE(said_that("ControllerState: e1_upper_rad_s = nan"));
   EXPECT_TRUE(said_that("the plant refused")) << "the plant's refusals were not alarmed";
+}
+
+// Hot standby in lockstep: a primary (MNACC, strength 100) and a weaker
+// standby that runs another law (PI, strength 50, the other vendor) answer
+// every sample. Not one of the standby's commands is applied: the loop equals
+// the in-process MNACC loop bit for bit (one PI command would change it), the
+// plant never changed controller, and the monitor judged the primary's states.
+TEST(AWeakerStandby, NeverHasACommandApplied) {
+  const int domain = 93;
+  const std::string dir = ::testing::TempDir() + "/standby_lockstep";
+  std::filesystem::create_directories(dir);
+  const InProcess expected = in_process();
+  auto participant = bus::Participant::create({bus::Vendor::cyclonedds, domain, "standby_test"});
+  auto truths = participant->create_reader<msg::PlantTruth>();
+  const std::string d = std::to_string(domain);
+  test::ChildProcess primary({WINDPITCH_PATH, "controller", "--law", "mnacc", "--name", "primary", "--strength", "100",
+                              "--duration", "200", "--wait-for-state-readers", "1", "--dds", "fastdds", "--domain", d});
+  test::ChildProcess standby({WINDPITCH_PATH, "controller", "--law", "pi", "--name", "standby", "--strength", "50",
+                              "--duration", "200", "--wait-for-state-readers", "1", "--dds", "cyclonedds", "--domain",
+                              d});
+  test::ChildProcess monitor({WINDPITCH_PATH, "monitor", "--wait-for-state-writers", "2", "--dds", "fastdds",
+                              "--domain", d, "--journal", dir + "/alarms.jsonl", "--report", dir + "/report.json"});
+  // Both controllers matched before the first sample: the plant waits for
+  // two PitchCommand writers' answers to it.
+  ASSERT_TRUE(participant->create_reader<msg::PitchCommand>().wait_for_writers(2, 30s));
+  test::ChildProcess plant({WINDPITCH_PATH, "plant", "--lockstep", "--wait-for-truth-readers", "2",
+                            "--wait-for-controllers", "2", "--scenario", "scenarios/single_fault.yaml", "--duration",
+                            "60", "--dds", "cyclonedds", "--domain", d});
+  std::vector<State> over_dds(kSamples);
+  std::vector<bool> seen(kSamples, false);
+  std::uint64_t received = 0;
+  msg::PlantTruth t{}, last{};
+  const auto until = std::chrono::steady_clock::now() + 200s;
+  while (received < kSamples && std::chrono::steady_clock::now() < until) {
+    if (!truths.wait(100ms)) continue;
+    while (truths.take(t)) {
+      if (t.sample_sequence >= kSamples || seen[t.sample_sequence]) continue;
+      seen[t.sample_sequence] = true;
+      over_dds[t.sample_sequence] = state_of(t);
+      last = t;
+      ++received;
+    }
+  }
+  EXPECT_EQ(plant.wait(30s), 0);
+  ASSERT_EQ(received, kSamples);
+  for (std::uint64_t k = 0; k < kSamples; ++k) {
+    ASSERT_EQ(over_dds[k], expected.states[k]) << "sample " << k << ": a standby command was applied";
+  }
+  EXPECT_EQ(last.controller_in_command.view(), "primary");
+  EXPECT_EQ(last.controller_changes, 0u);
+  monitor.terminate();
+  ASSERT_EQ(monitor.wait(10s), 0);
+  const nlohmann::json report = nlohmann::json::parse(std::ifstream(dir + "/report.json"));
+  const nlohmann::json& turbine = report.at("turbines").at(0);
+  EXPECT_EQ(turbine.at("alarms_raised").at("controller_changed").get<std::uint64_t>(), 0u);
+  EXPECT_EQ(turbine.at("pm_percent").at("max").get<double>(), expected.summary.pm_max_percent);
+  // Judged with the primary's states: all but at most samples 0 and 1, which
+  // may be judged before the plant has named the controller in command
+  // (PlantTruth k + 1 names the owner of sample k), with the first state that
+  // came (the standby's PI has no constraints to check).
+  EXPECT_GE(turbine.at("constraint_checked_samples").get<std::uint64_t>(), kSamples - 2)
+      << turbine.at("samples_without_controller_state") << " without a state, the last at "
+      << turbine.at("last_sample_without_controller_state_s") << " s";
 }
 
 INSTANTIATE_TEST_SUITE_P(BothWays, AStranger,

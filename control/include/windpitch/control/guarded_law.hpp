@@ -13,9 +13,11 @@
 //     paper's constraints hold from arbitrary initial conditions (Section 5).
 //     The first sample after the gap is held until the next continues from
 //     it: one corrupt time must not make every later sample look old;
-//   - after max_held_samples held outputs in a row, answer() is false: the
-//     caller stops answering and the plant's own hold-then-feather takes over
-//     (silent), rather than a blade held for ever on a stale reference.
+//   - after max_held_samples held outputs in a row, or when the output held
+//     is older than max_gap_s (this controller was paused), answer() is
+//     false: the caller stops answering and the plant's own hold-then-feather
+//     (or a standby controller) takes over (silent), rather than a blade held
+//     on a stale reference.
 //
 // Like ros2_control's return_type and ROSCO's aviFAIL, the status says what
 // happened to each sample. Allocates nothing per sample.
@@ -44,7 +46,7 @@ class GuardedLaw {
   const ControllerOutput& step(const ControllerInput& input);
   // A sample the caller's own checks refused (`why` is kept): the law is not
   // stepped and the last output is held, as for an invalid input.
-  const ControllerOutput& reject(const char* why);
+  const ControllerOutput& reject(const char* why, double time_s);
   // The law starts afresh with the next sample (a new writer followed).
   void restart() { started_ = false; }
 
@@ -61,7 +63,7 @@ class GuardedLaw {
 
  private:
   bool input_valid(const ControllerInput& input);
-  void hold(LawStatus status);
+  void hold(LawStatus status, double time_s);
 
   PitchLaw* law_;
   turbine::PhysicalRanges ranges_;
@@ -69,6 +71,7 @@ class GuardedLaw {
   GuardSettings settings_;
   ControllerOutput output_{};
   bool has_output_ = false;
+  double output_time_s_ = 0;  // of the input the output answers
   bool started_ = false;
   double last_time_s_ = 0;
   bool jump_pending_ = false;  // a sample far ahead in time came, not yet confirmed

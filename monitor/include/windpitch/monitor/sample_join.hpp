@@ -17,6 +17,7 @@ namespace windpitch::monitor {
 // What the controller said of one sample (from ControllerState).
 struct StateOfSample {
   std::uint64_t sequence = 0;  // the measurement it answers
+  std::int32_t strength = 0;   // the controller's ownership strength: of two states of one sample, the stronger's
   bool has_constraints = false;
   double e1_upper_rad_s = 0, e1_lower_rad_s = 0;
   double e2_upper_rad_s2 = 0, e2_lower_rad_s2 = 0;
