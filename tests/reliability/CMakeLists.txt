@@ -5,3 +5,12 @@ target_link_libraries(stranger_test PRIVATE windpitch_study windpitch_bus windpi
                                             nlohmann_json::nlohmann_json GTest::gtest_main windpitch_warnings)
 add_dependencies(stranger_test windpitch)
 gtest_discover_tests(stranger_test PROPERTIES LABELS "multiprocess" TIMEOUT 300)
+
+add_executable(ownership_writer ownership_writer.cpp)
+target_link_libraries(ownership_writer PRIVATE windpitch_services_common windpitch_warnings)
+add_executable(vendor_ownership_test vendor_ownership_test.cpp)
+target_compile_definitions(vendor_ownership_test PRIVATE OWNERSHIP_WRITER_PATH="$<TARGET_FILE:ownership_writer>")
+target_link_libraries(vendor_ownership_test PRIVATE windpitch_bus windpitch_test_common GTest::gtest_main
+                                                    windpitch_warnings)
+add_dependencies(vendor_ownership_test ownership_writer)
+gtest_discover_tests(vendor_ownership_test PROPERTIES LABELS "multiprocess" TIMEOUT 60 RUN_SERIAL TRUE)
