@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""windpitch up with mixed vendors and two turbines: the console's JSON API
-reports live data from every service and turbine; every child's lines carry
+"""windpitch up with mixed vendors, two turbines and --standby: the console's
+JSON API reports live data from every service (the standby controller on
+the other vendor) and turbine, the primary in command; every child's lines carry
 its name; SIGTERM stops every child cleanly, each reported, and nothing is
 left running. A bad --dds is refused before anything starts.
 
@@ -35,8 +36,9 @@ def main():
         failures.append(f"an unknown vendor was not refused: {bad.returncode} {bad.stderr!r}")
 
     vendors = {"plant": "cyclonedds", "controller": "fastdds", "monitor": "cyclonedds", "console": "fastdds"}
+    expected = dict(vendors, standby="cyclonedds")  # --standby: a second controller on the other vendor
     up = subprocess.Popen([windpitch, "up", "--dds", ",".join(f"{k}={v}" for k, v in vendors.items()),
-                           "--turbines", "2", "--domain", domain, "--port", port, "--run-dir", work],
+                           "--turbines", "2", "--standby", "--domain", domain, "--port", port, "--run-dir", work],
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     live, pids = False, []
     deadline = time.time() + 30
@@ -48,16 +50,19 @@ def main():
             continue
         services = {x["service_name"]: x for x in s["services"] if x["alive"]}
         turbines = [t for t in s["turbines"] if {"truth", "controller", "report"} <= t.keys()]
-        live = set(vendors) <= services.keys() and len(turbines) == 2 and all(
-            services[n]["vendor"] == "VENDOR_" + v.upper() for n, v in vendors.items())
+        live = set(expected) <= services.keys() and len(turbines) == 2 and all(
+            services[n]["vendor"] == "VENDOR_" + v.upper() for n, v in expected.items())
         pids = [x["process_id"] for x in services.values()]
     if not live:
         failures.append("the console never reported every service alive on its vendor with both turbines")
     else:
         t1 = state(port)["turbines"][0]["truth"]["sim_time_s"]
         time.sleep(1)
-        if state(port)["turbines"][0]["truth"]["sim_time_s"] <= t1:
+        truth = state(port)["turbines"][0]["truth"]
+        if truth["sim_time_s"] <= t1:
             failures.append("the turbines' data is not live")
+        if truth.get("controller_in_command") != "controller":
+            failures.append(f"the primary is not in command: {truth.get('controller_in_command')!r}")
 
     up.send_signal(signal.SIGTERM)
     try:
@@ -68,8 +73,8 @@ def main():
         failures.append("windpitch up did not stop within 20 s")
     if up.returncode != 0:
         failures.append(f"windpitch up ended with {up.returncode}")
-    for name in vendors:
-        if f"[{name}] windpitch {name}" not in out:
+    for name in expected:
+        if f"[{name}] windpitch {'controller' if name == 'standby' else name}" not in out:
             failures.append(f"no line of {name} prefixed with its name")
         if not any(l.startswith(f"[up] {name} ") and ("status 0" in l or "as asked" in l) for l in out.splitlines()):
             failures.append(f"how {name} ended is not reported as clean")
