@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::Error& e) {
-    return app.exit(e);
+    // --help and --version are not errors; every usage error is status 2.
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const windpitch::config::ConfigError& e) {
     std::cerr << "windpitch: configuration: " << e.what() << "\n";
     return 2;

@@ -80,3 +80,8 @@ foreach(case "fastdds;cyclonedds;kill;94" "cyclonedds;fastdds;kill;95" "cycloned
                         ARGS ${primary} ${backup} ${how} ${domain}
                         PROPERTIES LABELS "multiprocess" TIMEOUT 90 RUN_SERIAL TRUE)
 endforeach()
+
+# Every configuration file kind kept outside config/, each kind of mistake:
+# status 2, the file, the line and the key.
+windpitch_script_test(bad_configuration_exits_2_naming_file_line_key config/bad_config_test.py
+                      ARGS ${PROJECT_SOURCE_DIR}/config PROPERTIES LABELS "multiprocess" TIMEOUT 120)

@@ -3,6 +3,10 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <system_error>
+#include <vector>
+
+#include "windpitch/config_path.hpp"
 
 namespace windpitch::config {
 namespace {
@@ -53,8 +57,15 @@ YamlMap::YamlMap(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
 void YamlMap::fail(const std::string& key, const std::string& problem) const {
+  const YAML::Node value = node_[key];
+  fail_at(key, problem, value.IsDefined() ? value.Mark().line : node_.Mark().line);
+}
+
+void YamlMap::fail_at(const std::string& key, const std::string& problem, int line) const {
   const std::string where = path_.empty() ? key : path_ + "." + key;
-  throw ConfigError(file_ + ": " + where + ": " + problem);
+  // yaml-cpp counts lines from 0, and -1 where it knows none (a merged node).
+  const std::string at = line >= 0 ? ":" + std::to_string(line + 1) : "";
+  throw ConfigError(file_ + at + ": " + where + ": " + problem);
 }
 
 bool YamlMap::has(const std::string& key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }
@@ -157,14 +168,37 @@ std::vector<YamlMap> YamlMap::list_of_maps(const std::string& key) const {
 void YamlMap::finish() const {
   for (const auto& entry : node_) {
     const std::string key = entry.first.as<std::string>();
-    if (read_.count(key) == 0) fail(key, "is not a known key here (a typo?)");
+    if (read_.count(key) == 0) fail_at(key, "is not a known key here (a typo?)", entry.first.Mark().line);
   }
 }
 
-std::string YamlMap::resolve_path(const std::string& relative) const {
-  const std::filesystem::path p(relative);
+std::string YamlMap::path(const std::string& key, const std::string& fallback) const {
+  namespace fs = std::filesystem;
+  const std::string relative = fallback.empty() ? text(key) : text_or(key, fallback);
+  const fs::path p(relative);
   if (p.is_absolute()) return p.string();
-  return (std::filesystem::path(file_).parent_path() / p).lexically_normal().string();
+  std::error_code ec;
+  const fs::path beside = (fs::path(file_).parent_path() / p).lexically_normal();
+  if (fs::is_regular_file(beside, ec)) return beside.string();
+  // A file kept outside config/ names the shipped files as they are named
+  // from inside it: "../turbine/x.yaml" is config/turbine/x.yaml, and
+  // "cq_table.csv" is in one of config/'s folders.
+  fs::path within = p;
+  while (!within.empty() && *within.begin() == "..") within = within.lexically_relative("..");
+  std::vector<std::string> tried{beside.string()};
+  for (const std::string& dir : config_dirs()) {
+    std::vector<fs::path> candidates{fs::path(dir) / within};
+    for (const fs::directory_entry& sub : fs::directory_iterator(dir, ec)) {
+      if (sub.is_directory(ec)) candidates.push_back(sub.path() / within);
+    }
+    for (const fs::path& c : candidates) {
+      if (fs::is_regular_file(c, ec)) return c.lexically_normal().string();
+    }
+    tried.push_back(dir);
+  }
+  std::string places = tried[0] + " (beside this file)";
+  for (std::size_t i = 1; i < tried.size(); ++i) places += ", nor in " + tried[i] + " or its folders";
+  fail(key, "'" + relative + "' is neither " + places);
 }
 
 }  // namespace windpitch::config

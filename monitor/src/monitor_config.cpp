@@ -10,7 +10,7 @@ using config::positive;
 
 MonitorConfig load_monitor_config(const std::string& path) {
   const config::YamlMap top = config::YamlMap::load_file(path);
-  const plant::TurbineSetup t = plant::load_turbine(top.resolve_path(top.text("turbine")));
+  const plant::TurbineSetup t = plant::load_turbine(top.path("turbine"));
   MonitorConfig c;
   MonitorLimits& l = c.limits;
   l.rotor_speed_reference_rad_s = turbine::nominal_rotor_speed_rad_s(t.turbine.drivetrain, t.turbine.generator);

@@ -112,7 +112,7 @@ void read_turbine_body(const YamlMap& top, TurbineSetup& s) {
     v.resume_after_s = m.number("resume_after_s", positive());
     m.finish();
   }
-  const std::string table = top.resolve_path(top.text("aero_table"));
+  const std::string table = top.path("aero_table");
   try {
     s.aero = std::make_shared<const turbine::AeroTable>(turbine::AeroTable::load_csv(table));
   } catch (const std::runtime_error& e) {
@@ -155,7 +155,7 @@ WindSetup read_wind(const YamlMap& m) {
     w.turbulence.seed = static_cast<std::uint64_t>(m.integer("seed", at_least(0)));
   } else {
     w.kind = WindSetup::Kind::csv;
-    w.csv_file = m.resolve_path(m.text("file"));
+    w.csv_file = m.path("file");
   }
   if (m.has("rescale")) {
     const YamlMap r = m.map("rescale");
@@ -212,7 +212,7 @@ Scenario load_scenario(const std::string& path) {
       f.fail("kind", e.what());
     }
   }
-  const std::string turbine = top.resolve_path(top.text_or("turbine", "../turbine/benchmark_4p8mw.yaml"));
+  const std::string turbine = top.path("turbine", "../turbine/benchmark_4p8mw.yaml");
   const std::string fault_model = top.choice_or("actuator_fault_model", "", {"paper", "benchmark"});
   top.finish();
   s.turbine = load_turbine(turbine);

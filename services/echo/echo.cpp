@@ -49,7 +49,7 @@ int echo(const EchoOptions& options) {
     if (options.timeout_s > 0 && std::chrono::steady_clock::now() - started > timeout) {
       std::cerr << "windpitch echo: " << printed << " sample(s) of " << options.topic << " within "
                 << options.timeout_s << " s\n";
-      return options.count > 0 ? 2 : 0;
+      return options.count > 0 ? 4 : 0;  // 2 is a usage error (README: exit status)
     }
     if (!reader.wait(std::chrono::milliseconds(100))) continue;
     while (reader.take(sample)) {
@@ -86,7 +86,7 @@ void add_echo_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--turbine", options->turbine, "Only samples of this turbine_id");
   cmd->add_option("--count", options->count, "Stop after this many samples (0: until Ctrl-C)");
   cmd->add_option("--timeout", options->timeout_s,
-                  "Stop after this many seconds; exit code 2 if --count samples did not arrive by then");
+                  "Stop after this many seconds; exit status 4 if --count samples did not arrive by then");
   options->bus.add_to(*cmd);
   cmd->callback([options, &exit_code] { exit_code = run(*options); });
 }

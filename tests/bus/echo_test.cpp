@@ -40,7 +40,7 @@ TEST(Echo, FiltersByTurbine) {
   // The distinct sample's turbine_id is 101: asking for another prints nothing.
   test::ChildProcess echo({WINDPITCH_PATH, "echo", "PitchCommand", "--domain", std::to_string(domain), "--turbine",
                            "7", "--count", "1", "--timeout", "3"});
-  EXPECT_EQ(echo.wait(10s), 2);
+  EXPECT_EQ(echo.wait(10s), 4);
   EXPECT_EQ(echo.drain_output(), "");
 }
 

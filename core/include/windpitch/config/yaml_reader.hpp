@@ -55,12 +55,17 @@ class YamlMap {
   std::vector<YamlMap> list_of_maps(const std::string& key) const;
   void finish() const;
 
-  // A path relative to this file's directory, or absolute.
-  std::string resolve_path(const std::string& relative) const;
+  // The file the text at `key` names: absolute, or relative to this file's
+  // folder, or else (a file kept outside config/ naming shipped ones) found
+  // in config/ or one of its folders; fails naming every place tried. A
+  // non-empty fallback is the text when the key is not there.
+  std::string path(const std::string& key, const std::string& fallback = "") const;
+  // Throws ConfigError "FILE:LINE: KEY: PROBLEM".
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
   const std::string& file() const { return file_; }
 
  private:
+  [[noreturn]] void fail_at(const std::string& key, const std::string& problem, int line) const;
   YAML::Node get(const std::string& key) const;
   double checked(const std::string& key, double value, Range range) const;
 

@@ -1,0 +1,102 @@
+#!/usr/bin/env python3
+"""Every YAML configuration file kind (turbine, scenario, law, monitor), kept
+outside config/ as a user would keep it: a copy of the shipped file works
+(its references to shipped files are found in config/), and a missing file,
+bad YAML, an unknown key, a wrong type and a value out of range each end the
+command with status 2 and a message naming the file, the line and the key.
+A usage error on the command line is status 2 too.
+
+usage: bad_config_test.py WINDPITCH WORK_DIR CONFIG_DIR
+"""
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
+from script_test import fresh_directory, verdict  # noqa: E402
+
+# kind: (shipped file, the command that reads it ({} is the file), a key and
+# its line's text as shipped, a wrong type for it, a value out of its range)
+KINDS = {
+    "turbine": ("turbine/benchmark_4p8mw.yaml", ["controller", "--turbine", "{}", "--duration", "0.1"],
+                "gear_ratio", "  gear_ratio: 95.0", "  gear_ratio: ninety-five", "  gear_ratio: -95"),
+    "scenario": ("scenarios/fault_free.yaml", ["sim", "--scenario", "{}", "--duration", "1", "--out", "OUT"],
+                 "duration_s", "duration_s: 1000", "duration_s: [1000]", "duration_s: -5"),
+    "law": ("controller/mnacc.yaml", ["sim", "--law", "mnacc", "--law-config", "{}", "--duration", "1", "--out", "OUT"],
+            "actuator_observer_pole_rad_s", "actuator_observer_pole_rad_s: 40.0",
+            "actuator_observer_pole_rad_s: {pole: 40}", "actuator_observer_pole_rad_s: -40.0"),
+    "monitor": ("monitor/monitor.yaml", ["monitor", "--config", "{}", "--duration", "0.1", "--journal", "OUT/j.jsonl",
+                                         "--report", "OUT/r.json"],
+                "window_s", "window_s: 10.0", "window_s: ten", "window_s: -1"),
+}
+
+
+def run(windpitch, work, argv, path):
+    out = os.path.join(work, "out")
+    os.makedirs(out, exist_ok=True)
+    args = [a.replace("{}", path).replace("OUT", out) for a in argv]
+    env = dict(os.environ, WINDPITCH_DOMAIN="43")
+    return subprocess.run([windpitch] + args, capture_output=True, text=True, timeout=120, env=env)
+
+
+def main():
+    windpitch, work, config = sys.argv[1], sys.argv[2], sys.argv[3]
+    fresh_directory(work)
+    failures = []
+    for kind, (shipped, argv, key, line, wrong_type, out_of_range) in KINDS.items():
+        original = open(os.path.join(config, shipped)).read()
+        if original.count(line + " ") + original.count(line + "\n") != 1:
+            failures.append(f"{kind}: the line {line!r} is not once in {shipped} (update this test)")
+            continue
+        line_number = original[:original.index(line)].count("\n") + 1
+        outside = os.path.join(work, kind)
+        os.makedirs(outside, exist_ok=True)
+
+        def case(name, text):
+            path = os.path.join(outside, f"{name}.yaml")
+            if text is not None:
+                open(path, "w").write(text)
+            return path, run(windpitch, outside, argv, path)
+
+        path, r = case("copy", original)
+        if r.returncode != 0:
+            failures.append(f"{kind}: the shipped file copied to {outside} did not work: {r.returncode} "
+                            f"{r.stderr.strip()[-300:]}")
+        mistakes = {
+            "missing": (None, None, None),
+            "bad_yaml": (original.replace(line, line + "\n  : - ]["), None, None),
+            "unknown_key": (original + "\nmy_typo_key: 1\n", "my_typo_key", original.count("\n") + 2),
+            "wrong_type": (original.replace(line, wrong_type), key, line_number),
+            "out_of_range": (original.replace(line, out_of_range), key, line_number),
+        }
+        for name, (text, named_key, at_line) in mistakes.items():
+            path, r = case(name, text)
+            said = r.stderr.strip()
+            what = f"{kind} {name}"
+            if r.returncode != 2:
+                failures.append(f"{what}: status {r.returncode}, not 2: {said[-300:]}")
+            if path not in said:
+                failures.append(f"{what}: the message does not name the file: {said[-300:]}")
+            if name == "bad_yaml" and not re.search(re.escape(path) + r":\d+:", said):
+                failures.append(f"{what}: the message does not give the line: {said[-300:]}")
+            if named_key and f"{path}:{at_line}: " not in said:
+                failures.append(f"{what}: the message does not give line {at_line}: {said[-300:]}")
+            if named_key and named_key + ":" not in said:
+                failures.append(f"{what}: the message does not name the key {named_key}: {said[-300:]}")
+            print(f"{what}: {r.returncode}: {said.splitlines()[-1] if said else ''}")
+
+    for argv in (["sim", "--no-such-option"], ["sim", "--law", "nope"], ["no-such-command"], ["plant", "--speed", "x"]):
+        r = subprocess.run([windpitch] + argv, capture_output=True, text=True, timeout=30)
+        if r.returncode != 2:
+            failures.append(f"usage error {argv}: status {r.returncode}, not 2")
+    if subprocess.run([windpitch, "sim", "--help"], capture_output=True, timeout=30).returncode != 0:
+        failures.append("--help is not status 0")
+    shutil.rmtree(os.path.join(work, "scenario", "out"), ignore_errors=True)
+    return verdict(failures, work)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
