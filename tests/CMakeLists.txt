@@ -41,6 +41,7 @@ windpitch_script_test(montecarlo_reduced_study sim/montecarlo_test.py PROPERTIES
 # MNACC and both baselines (`ctest -R claims`); both cores.
 windpitch_script_test(claims_of_the_montecarlo_study sim/claims_test.py ARGS 10
                       PROPERTIES LABELS "study" TIMEOUT 900 PROCESSORS 2)
+windpitch_script_test(ctrl_c_stops_sim_and_montecarlo_promptly sim/interrupt_test.py PROPERTIES LABELS "unit" TIMEOUT 120)
 windpitch_script_test(tune_writes_a_file_the_controller_accepts sim/tune_test.py PROPERTIES LABELS "unit")
 windpitch_script_test(sim_plot_draws_the_papers_figures sim/plot_test.py PROPERTIES LABELS "unit")
 windpitch_script_test(up_starts_and_stops_the_system up/up_test.py ARGS 87 18487

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "../common/progress.hpp"
+#include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
 #include "montecarlo_report.hpp"
 #include "run_files.hpp"
@@ -67,9 +68,12 @@ study::RunSummary run_one(const MonteCarloOptions& o, const plant::Scenario& bas
   }
   bool written = true;
   const study::RunSummary summary =
-      study::run_closed_loop(plant, *law, samples, o.limits, [&](const study::SampleRecord& x) {
-        if (csv != nullptr) written = write_timeseries_row(csv, x) && written;
-      });
+      study::run_closed_loop(
+          plant, *law, samples, o.limits,
+          [&](const study::SampleRecord& x) {
+            if (csv != nullptr) written = write_timeseries_row(csv, x) && written;
+          },
+          [] { return stop_requested(); });
   if (csv != nullptr && (std::fclose(csv) != 0 || !written)) {
     throw std::runtime_error("writing " + series_path(o.out_dir, r) + " failed");
   }
@@ -115,7 +119,7 @@ int run(const MonteCarloOptions& o) {
   std::vector<std::thread> workers;
   for (unsigned j = 0; j < jobs; ++j) {
     workers.emplace_back([&] {
-      for (std::size_t i = next++; i < plan.size() && !failed; i = next++) {
+      for (std::size_t i = next++; i < plan.size() && !failed && !stop_requested(); i = next++) {
         try {
           results[i] = run_one(o, base, wind, law_files.at(plan[i].noise_set), samples, plan[i]);
         } catch (...) {
@@ -127,14 +131,16 @@ int run(const MonteCarloOptions& o) {
       }
     });
   }
+  // Runs never started (Ctrl-C) are written as not completed, with 0 samples.
   Progress progress("montecarlo " + o.law, plan.size(), "runs");
-  while (done < plan.size() && !failed) {
+  while (done < plan.size() && !failed && !stop_requested()) {
     progress.update(done);
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
   for (std::thread& w : workers) w.join();
   if (error) std::rethrow_exception(error);
-  progress.update(plan.size());
+  const bool interrupted = stop_requested();
+  progress.update(done);
   progress.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
@@ -150,14 +156,25 @@ int run(const MonteCarloOptions& o) {
   d.jobs = jobs;
   d.wall_time_s = wall;
   d.law_files = law_files;
+  d.interrupted = interrupted;
   write_file(o.out_dir + "/runs.csv", runs_csv(plan, results, samples));
-  write_file(o.out_dir + "/table.csv", table_csv(plan, results));
-  write_file(o.out_dir + "/table.json", table_json(d, plan, results, samples).dump(2) + "\n");
-  const std::string markdown = table_markdown(d, plan, results, samples);
+  // Interrupted: the tables are of the runs that completed.
+  std::vector<study::StudyRun> table_plan;
+  std::vector<study::RunSummary> table_results;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    if (interrupted && results[i].samples != samples) continue;
+    table_plan.push_back(plan[i]);
+    table_results.push_back(results[i]);
+  }
+  write_file(o.out_dir + "/table.csv", table_csv(table_plan, table_results));
+  write_file(o.out_dir + "/table.json", table_json(d, table_plan, table_results, samples).dump(2) + "\n");
+  const std::string markdown = table_markdown(d, table_plan, table_results, samples);
   write_file(o.out_dir + "/table.md", markdown);
   std::fputs(markdown.c_str(), stdout);
-  std::printf("\n%zu runs in %.0f s on %u threads; %s/{runs.csv,table.csv,table.json,table.md}\n", plan.size(), wall,
-              jobs, o.out_dir.c_str());
+  std::printf("\n%zu runs in %.0f s on %u threads; %s/{runs.csv,table.csv,table.json,table.md}%s\n",
+              static_cast<std::size_t>(done), wall, jobs, o.out_dir.c_str(),
+              interrupted ? " (INTERRUPTED: the runs not completed are marked so)" : "");
+  if (interrupted) return 130;
   const bool all_completed = std::all_of(results.begin(), results.end(), [&](const study::RunSummary& s) {
     return s.finite && s.samples == samples;
   });

@@ -168,6 +168,7 @@ nlohmann::json table_json(const StudyDescription& d, const std::vector<StudyRun>
           {"duration_s", d.duration_s},
           {"pm_statistics_from_s", d.pm_statistics_from_s},
           {"jobs", d.jobs},
+          {"interrupted", d.interrupted},
           {"wall_time_s", d.wall_time_s},
           {"cells", cells}};
 }
@@ -180,6 +181,7 @@ std::string table_markdown(const StudyDescription& d, const std::vector<StudyRun
       << d.duration_s << " s, noise seeds " << d.first_seed << " to " << d.first_seed + d.runs_per_cell - 1
       << "; PM from " << d.pm_statistics_from_s
       << " s on); B, A, W: best, average and worst over the runs; the paper's Table 5 in parentheses.\n";
+  if (d.interrupted) out << "\nINTERRUPTED (Ctrl-C): only the runs completed are in this table; runs.csv lists all.\n";
   const auto block = [&](PmStatistic first, PmStatistic second, const char* first_name, const char* second_name) {
     out << "\n| Set | Case | " << first_name << " B | " << first_name << " A | " << first_name << " W | "
         << second_name << " B | " << second_name << " A | " << second_name << " W |\n";

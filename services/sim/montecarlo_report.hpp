@@ -22,6 +22,7 @@ struct StudyDescription {
   unsigned jobs = 0;
   double wall_time_s = 0;
   std::map<int, std::string> law_files;  // per noise set
+  bool interrupted = false;              // Ctrl-C: not every run is complete
 };
 
 // `results[i]` is the run of `plan[i]`; a run is complete when it simulated

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../common/progress.hpp"
+#include "../common/shutdown.hpp"
 #include "../common/run_program.hpp"
 #include "../common/subcommands.hpp"
 #include "run_files.hpp"
@@ -71,8 +72,9 @@ int run(const SimOptions& o) {
       plant, *law, samples, o.limits, [&](const study::SampleRecord& r) {
         if (csv != nullptr && r.sample % static_cast<std::uint64_t>(o.every) == 0) write_timeseries_row(csv, r);
         if (r.sample % 1000 == 0) progress.update(r.sample);
-      });
-  progress.update(samples);
+      },
+      [] { return stop_requested(); });
+  progress.update(s.samples);
   progress.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (csv != nullptr) std::fclose(csv);
@@ -89,7 +91,7 @@ int run(const SimOptions& o) {
       {"rotor_speed_over_limit_samples", s.rotor_speed_over_limit_samples},
       {"peak_rotor_speed_rad_s", s.peak_rotor_speed_rad_s}, {"min_rotor_speed_rad_s", s.min_rotor_speed_rad_s},
       {"pitch_travel_deg", rad_to_deg(s.pitch_travel_rad)}, {"saturated_samples", s.saturated_samples},
-      {"finite", s.finite}, {"completed", s.samples == samples}, {"wall_time_s", wall},
+      {"finite", s.finite}, {"completed", s.samples == samples}, {"interrupted", s.interrupted}, {"wall_time_s", wall},
       {"rotor_speed_reference_rad_s", turbine::nominal_rotor_speed_rad_s(scenario.turbine.turbine.drivetrain,
                                                                       scenario.turbine.turbine.generator)},
       {"gear_ratio", scenario.turbine.turbine.drivetrain.gear_ratio},
@@ -101,7 +103,9 @@ int run(const SimOptions& o) {
       scenario.name.c_str(), o.law.c_str(), static_cast<unsigned long long>(seed), s.pm_max_percent, s.pm_mean_percent,
       s.pm_std_percent, static_cast<unsigned long long>(s.constraint_violation_samples),
       static_cast<unsigned long long>(s.estimated_constraint_violation_samples), s.peak_rotor_speed_rad_s,
-      static_cast<double>(s.samples) * dt, wall, s.finite ? "" : " (STOPPED: a signal stopped being finite)");
+      static_cast<double>(s.samples) * dt, wall,
+      !s.finite ? " (STOPPED: a signal stopped being finite)" : s.interrupted ? " (INTERRUPTED: not complete)" : "");
+  if (s.interrupted) return 130;  // as a shell reports a command stopped by SIGINT
   if (o.plot && plot_run(o.out_dir, o.compare_dir) != 0) return 6;
   return s.finite && s.samples == samples ? 0 : 4;
 }

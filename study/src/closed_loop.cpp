@@ -28,7 +28,8 @@ void place_violation(RunSummary& s, double time_s) {
 }  // namespace
 
 RunSummary run_closed_loop(plant::PlantRuntime& plant, control::PitchLaw& law, std::uint64_t samples, const RunLimits& limits,
-                           const std::function<void(const SampleRecord&)>& observe) {
+                           const std::function<void(const SampleRecord&)>& observe,
+                           const std::function<bool()>& stop) {
   const double dt = plant.turbine().config().sample_time_s;
   const double rated = plant.turbine().config().generator.rated_power_w;
   const double speed_reference = turbine::nominal_rotor_speed_rad_s(plant.turbine().config().drivetrain,
@@ -40,6 +41,10 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, control::PitchLaw& law, s
   RunningStatistics pm_statistics;
   std::array<double, 3> last_pitch{};
   for (std::uint64_t k = 0; k < samples; ++k) {
+    if (stop && k % 100 == 0 && stop()) {
+      s.interrupted = true;
+      break;
+    }
     const plant::TurbineTruth& truth = plant.truth();  // unchanged until plant.step() below
     const plant::MeasuredSignals m = plant.measure();
     const control::ControllerInput in{plant.time_s(), m.rotor_speed_rad_s, m.generator_speed_rad_s, m.pitch_rad,

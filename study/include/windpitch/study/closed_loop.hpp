@@ -70,11 +70,14 @@ struct RunSummary {
   // failed or restarted): 0 in a sound run.
   std::uint64_t guarded_samples = 0;
   bool finite = true;                              // every signal stayed finite
+  bool interrupted = false;                        // `stop` said so before the end
 };
 
 // Runs `samples` samples; calls `observe` (if given) for each. Stops early if
-// a signal stops being finite.
+// a signal stops being finite, or when `stop` (if given, asked every 100
+// samples: a millisecond or so) says so.
 RunSummary run_closed_loop(plant::PlantRuntime& plant, control::PitchLaw& law, std::uint64_t samples, const RunLimits& limits,
-                           const std::function<void(const SampleRecord&)>& observe = {});
+                           const std::function<void(const SampleRecord&)>& observe = {},
+                           const std::function<bool()>& stop = {});
 
 }  // namespace windpitch::study
