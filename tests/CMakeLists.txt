@@ -86,3 +86,10 @@ endforeach()
 # status 2, the file, the line and the key.
 windpitch_script_test(bad_configuration_exits_2_naming_file_line_key config/bad_config_test.py
                       ARGS ${PROJECT_SOURCE_DIR}/config PROPERTIES LABELS "multiprocess" TIMEOUT 120)
+
+# A controller killed mid-run and started again (no standby): briefly (the
+# plant holds) and long enough for the plant to feather.
+windpitch_script_test(controller_restart_mid_run_briefly reliability/restart_test.py ARGS cyclonedds 0.5 85
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 90 RUN_SERIAL TRUE)
+windpitch_script_test(controller_restart_mid_run_after_feathering reliability/restart_test.py ARGS fastdds 3 84
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 90 RUN_SERIAL TRUE)
