@@ -97,7 +97,7 @@ SampleCheck check_sample(const msg::FaultCommand& f) {
 
 SampleCheck check_sample(const msg::AlarmAck& a) {
   SampleCheck c;
-  c.require(enum_within(a.kind, msg::AlarmKind::ALARM_CONTROLLER_STATE_MISSING), "kind is not an AlarmKind");
+  c.require(enum_within(a.kind, msg::AlarmKind::ALARM_CONTROLLER_STATE_MISSING), "kind is not an alarm of a turbine");
   return c;
 }
 

@@ -51,17 +51,23 @@ void AlarmJournal::write_one(const msg::Alarm& alarm) {
   line["journal_wall_time_ns"] = wall_time_ns();
   const std::string text = line.dump() + "\n";
   std::size_t done = 0;
+  int error = 0;
   while (done < text.size()) {
     const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      std::fprintf(stderr, "windpitch monitor: writing %s failed: %s\n", path_.c_str(), std::strerror(errno));
+    if (n <= 0) {
+      error = n < 0 ? errno : EIO;
       break;
     }
     done += static_cast<std::size_t>(n);
   }
-  ::fdatasync(fd_);  // on disk before anyone is told
-  writer_.write(alarm);
+  if (::fdatasync(fd_) != 0 && error == 0) error = errno;  // on disk before anyone is told
+  if (error != 0) {
+    // Loudly, each time: the monitor raises journal_failed and exits non-zero.
+    std::fprintf(stderr, "windpitch monitor: ALARM JOURNAL NOT WRITTEN: %s: %s\n", path_.c_str(), std::strerror(error));
+    ++write_failures_;
+  }
+  writer_.write(alarm);  // an operator must see the alarm even if the disk does not keep it
   ++written_;
 }
 

@@ -33,6 +33,8 @@ class AlarmJournal {
   bool drain(std::chrono::milliseconds timeout);
   std::uint64_t dropped() const { return dropped_; }
   std::uint64_t written() const { return written_; }
+  // Transitions that could not be put on disk (published all the same).
+  std::uint64_t write_failures() const { return write_failures_; }
 
  private:
   void run();
@@ -42,7 +44,7 @@ class AlarmJournal {
   std::array<msg::Alarm, kCapacity> ring_{};
   std::atomic<std::size_t> head_{0}, tail_{0};  // single producer (push), single consumer (run)
   std::atomic<bool> stopping_{false};
-  std::atomic<std::uint64_t> dropped_{0}, written_{0};
+  std::atomic<std::uint64_t> dropped_{0}, written_{0}, write_failures_{0};
   bus::Writer<msg::Alarm>& writer_;
   std::string path_;
   int fd_ = -1;

@@ -3,8 +3,12 @@
 namespace windpitch::services {
 namespace {
 
+// monitor::AlarmKind follows the IDL's AlarmKind; after it, only the
+// service's own ALARM_JOURNAL_FAILED.
 static_assert(static_cast<int>(msg::AlarmKind::ALARM_CONTROLLER_STATE_MISSING) == monitor::kAlarmKindCount - 1,
               "monitor::AlarmKind follows the IDL's AlarmKind");
+static_assert(static_cast<int>(msg::AlarmKind::ALARM_JOURNAL_FAILED) == monitor::kAlarmKindCount,
+              "ALARM_JOURNAL_FAILED is the monitor service's own, after the turbines' alarms");
 
 msg::AlarmState to_msg(monitor::AlarmState s) {
   switch (s) {

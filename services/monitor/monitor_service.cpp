@@ -109,7 +109,10 @@ class MonitorService {
     while (!stop_requested() && (options_.duration_s <= 0 || seconds_since(started_) < options_.duration_s)) {
       take_inputs();
       process_pending();
-      if (cycle % 10 == 0) check_links_and_report();
+      if (cycle % 10 == 0) {
+        check_links_and_report();
+        check_journal();
+      }
       status_.tick(samples_, tick.overruns(), turbines_.size());
       ++cycle;
       tick.wait_for_next_cycle();
@@ -123,6 +126,11 @@ class MonitorService {
     }
     write_run_report();
     alarms_.wait_for_acknowledgments(std::chrono::seconds(2));
+    if (journal_.write_failures() > 0) {
+      std::fprintf(stderr, "windpitch monitor: %llu alarm transition(s) were not written to %s\n",
+                   static_cast<unsigned long long>(journal_.write_failures()), options_.journal.c_str());
+      return 1;
+    }
     return 0;
   }
 
@@ -171,6 +179,23 @@ class MonitorService {
     while (acks_.take(ack_)) {
       if (check_sample(ack_).ok()) acknowledge(ack_);
     }
+  }
+
+  // The journal's first write failure raises journal_failed (the monitor's
+  // own alarm, turbine_id 0), once.
+  void check_journal() {
+    if (journal_failed_raised_ || journal_.write_failures() == 0) return;
+    journal_failed_raised_ = true;
+    msg::Alarm a{};
+    a.turbine_id = 0;
+    a.kind = msg::AlarmKind::ALARM_JOURNAL_FAILED;
+    a.alarm_id = occurrences_++;
+    a.severity = msg::AlarmSeverity::SEVERITY_CRITICAL;
+    a.state = msg::AlarmState::ALARM_ACTIVE_UNACKED;
+    a.value = static_cast<double>(journal_.write_failures());
+    a.raised_wall_time_ns = wall_time_ns();
+    a.message.assign("the alarm journal cannot be written: alarms are not kept on disk");
+    journal_.push(a);
   }
 
   // Whether `name` is the controller in command of the turbine (any, until
@@ -275,6 +300,7 @@ class MonitorService {
                                    {"alarm_journal", options_.journal},
                                    {"alarm_transitions_journaled", journal_.written()},
                                    {"alarm_transitions_dropped", journal_.dropped()},
+                                   {"alarm_journal_write_failures", journal_.write_failures()},
                                    {"turbines", turbines}};
     std::ofstream f(options_.report);
     f << report.dump(2) << "\n";
@@ -298,6 +324,7 @@ class MonitorService {
   std::chrono::nanoseconds stream_deadline_;
   std::vector<Turbine> turbines_;
   std::uint64_t occurrences_ = 1;
+  bool journal_failed_raised_ = false;
   std::uint64_t samples_ = 0;
   bool plant_seen_ = false, controller_seen_ = false;
   std::optional<Clock::time_point> state_writer_matched_at_;  // the first ControllerState writer's, ever

@@ -30,13 +30,14 @@ using namespace std::chrono_literals;
 class MonitorService : public ::testing::Test {
  protected:
   virtual int domain() const { return 80; }
+  virtual std::string journal_file() const { return ""; }  // "": one in the test's directory
 
   void SetUp() override {
     kDomain = domain();
     dir_ = std::filesystem::path(::testing::TempDir()) / ("monitor_service_test_" + std::to_string(kDomain));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
-    journal_ = (dir_ / "alarms.jsonl").string();
+    journal_ = journal_file().empty() ? (dir_ / "alarms.jsonl").string() : journal_file();
     participant_ = bus::Participant::create({bus::Vendor::cyclonedds, kDomain, "monitor_service_test"});
     alarms_ = std::make_unique<bus::Reader<msg::Alarm>>(participant_->create_reader<msg::Alarm>());
     monitor_ = std::make_unique<test::ChildProcess>(std::vector<std::string>{
@@ -190,6 +191,25 @@ TEST_F(MonitorServiceExit, JournalsEveryTransitionItPublishedAndDropsNone) {
   for (const auto& s : seen_) {
     EXPECT_TRUE(in_journal.count(s)) << "alarm " << s.first << " " << s.second << " was published but not journaled";
   }
+}
+
+// A journal that cannot be written (/dev/full: every write fails with
+// ENOSPC): the monitor says so loudly, with its own critical alarm
+// (journal_failed, turbine_id 0) and a failing exit, and still publishes
+// every alarm so that the operator sees them.
+class MonitorServiceDiskFull : public MonitorService {
+ protected:
+  int domain() const override { return 82; }
+  std::string journal_file() const override { return "/dev/full"; }
+};
+
+TEST_F(MonitorServiceDiskFull, SaysSoWithAnAlarmAndAFailingExit) {
+  ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_PLANT_SAFE_MODE, msg::AlarmState::ALARM_ACTIVE_UNACKED));
+  ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_JOURNAL_FAILED, msg::AlarmState::ALARM_ACTIVE_UNACKED));
+  EXPECT_EQ(last_.turbine_id, 0u);
+  EXPECT_EQ(last_.severity, msg::AlarmSeverity::SEVERITY_CRITICAL);
+  monitor_->terminate();
+  EXPECT_EQ(monitor_->wait(10s), 1);
 }
 
 }  // namespace
