@@ -62,10 +62,6 @@ msg::ControlLaw law_id(const std::string& law) {
   return msg::ControlLaw::LAW_GSPI;
 }
 
-// How long the followed plant of a turbine may be silent before another
-// writer of its Measurements is followed instead (a restarted plant).
-constexpr auto kFollowedPlantSilence = std::chrono::milliseconds(500);
-
 struct Instance {
   Instance(std::uint32_t id, std::unique_ptr<control::PitchLaw> l, const turbine::PhysicalRanges& ranges,
            double sample_time_s)

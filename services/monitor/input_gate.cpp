@@ -7,8 +7,6 @@
 namespace windpitch::services {
 namespace {
 
-// As the controller's: a plant silent this long is replaced by the next one heard.
-constexpr auto kFollowedPlantSilence = std::chrono::milliseconds(500);
 // A monitor that fell behind PlantTruth's history (10 s) skips samples; a
 // jump further than 100 s is a corrupt number until the next confirms it.
 constexpr std::uint64_t kLargestTruthJump = 10000;

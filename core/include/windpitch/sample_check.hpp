@@ -68,6 +68,12 @@ class SequenceTracker {
 // turbine's key must not take turns with the loop.
 enum class FollowVerdict : std::uint8_t { followed, adopted, other };
 
+// How long the plant followed for a turbine may be silent before another
+// writer of its samples is followed instead (the controller's and the
+// monitor's): fifty samples at 100 Hz, far past any jitter, and well inside
+// the plant's own feather_after_s.
+inline constexpr std::chrono::milliseconds kFollowedPlantSilence{500};
+
 class WriterFollower {
  public:
   using Clock = std::chrono::steady_clock;
