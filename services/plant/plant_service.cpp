@@ -221,12 +221,14 @@ class PlantService {
     bool offered = false;
     while (!take_commands()) {
       const auto now = Clock::now();
-      // Not every controller matched has answered (a standby, or a writer
-      // that is no controller): 200 ms more after the first answer, 2 s at
-      // the first sample.
-      if (!offered && std::any_of(served_.begin(), served_.end(), [](const Served& s) { return s.arbiter.offers() > 0; })) {
+      // At the first sample, not every controller matched has answered (a
+      // standby, or a writer that is no controller): 2 s more after the first
+      // answer. Later the owner is waited for up to the command timeout: a
+      // lockstep run is exact only if a standby never takes over by speed.
+      if (from_every_controller && !offered &&
+          std::any_of(served_.begin(), served_.end(), [](const Served& s) { return s.arbiter.offers() > 0; })) {
         offered = true;
-        until = std::min(until, now + std::chrono::milliseconds(from_every_controller ? 2000 : 200));
+        until = std::min(until, now + std::chrono::seconds(2));
       }
       if (now >= until || stop_requested()) return;  // counted as missed by the runtime
       if (now >= resend_at) {

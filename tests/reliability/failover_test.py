@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Hot standby: a primary controller (strength 100) and a backup (strength 50)
-answer every sample of a real-time plant at 100 Hz; at 8 s of simulation
-the primary is killed (SIGKILL) or hung (SIGSTOP, then SIGCONT 3 s later).
+answer every sample of a real-time plant at 100 Hz; from 8 s of simulation
+on, once the primary has been in command for IN_COMMAND_S (a loaded machine
+may have made it miss a deadline and hand over before), the primary is
+killed (SIGKILL) or hung (SIGSTOP, then SIGCONT 3 s later).
 
 From the plant's own record of every sample (PlantTruth, through
 `windpitch echo`): the primary is in command before the fault (a hand-over
@@ -27,9 +29,10 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.p
 from script_test import fresh_directory, verdict  # noqa: E402
 
 SAMPLE_TIME_S = 0.01
-FAULT_AT_S = 8.0            # simulation time of the kill or the stop
+FAULT_AT_S = 8.0            # simulation time of the kill or the stop, at the earliest
+IN_COMMAND_S = 1.5          # the primary in command this long before it
 RESUME_AFTER_S = 3.0        # SIGCONT this long after SIGSTOP
-RUN_S = 16.0
+RUN_S = 20.0
 MAX_TAKEOVER_SAMPLES = 3    # the issue's aim: within 3 control periods at 100 Hz
 CONSTRAINT_ALARMS = {"ALARM_E1_CONSTRAINT", "ALARM_E2_CONSTRAINT", "ALARM_ROTOR_SPEED_LIMIT",
                      "ALARM_ROTOR_ACCELERATION_LIMIT"}
@@ -54,10 +57,13 @@ def main():
     plant = start(["plant", "--scenario", "scenarios/fault_free.yaml", "--duration", str(RUN_S)], "fastdds")
 
     truths, faulted_at, resumed = [], None, False
+    window = round(IN_COMMAND_S / SAMPLE_TIME_S)
     for line in echo.stdout:
         t = json.loads(line)
         truths.append(t)
-        if faulted_at is None and t["sim_time_s"] >= FAULT_AT_S:
+        primary_in_command = len(truths) > window and all(
+            x["controller_in_command"] == "primary" for x in truths[-window:])
+        if faulted_at is None and t["sim_time_s"] >= FAULT_AT_S and primary_in_command:
             primary.send_signal(signal.SIGKILL if how == "kill" else signal.SIGSTOP)
             faulted_at = t["sim_time_s"]
         if how == "stop" and not resumed and faulted_at is not None and t["sim_time_s"] >= faulted_at + RESUME_AFTER_S:
@@ -75,7 +81,7 @@ def main():
         except subprocess.TimeoutExpired:
             p.kill()
     if faulted_at is None:
-        return verdict([f"the run never reached {FAULT_AT_S} s"], work)
+        return verdict([f"the primary was never in command for {IN_COMMAND_S} s from {FAULT_AT_S} s on"], work)
 
     # Who was applied at each sample k: PlantTruth k+1 carries the count of
     # applied commands and whose was applied last.
@@ -93,8 +99,8 @@ def main():
     handovers = [k for i, k in enumerate(before) if i > 0 and applied[k] != applied[before[i - 1]]]
     print(f"hand-overs before the fault (a deadline missed on a loaded machine): {len(handovers)} {handovers[:6]}")
     last_primary = max((k for k in applied if applied[k] == "primary" and k <= fault_k + 50), default=None)
-    if last_primary is None or last_primary < fault_k - 150:
-        failures.append(f"the primary was not in command in the 1.5 s before the fault (last: {last_primary})")
+    if last_primary is None or last_primary < fault_k - 5:
+        failures.append(f"the primary was not in command at the fault (its last applied sample: {last_primary})")
     first_backup = min((k for k in applied if applied[k] == "backup" and last_primary is not None and
                         k > last_primary), default=None)
     if last_primary is None or first_backup is None:

@@ -61,8 +61,15 @@ def main():
         truth = state(port)["turbines"][0]["truth"]
         if truth["sim_time_s"] <= t1:
             failures.append("the turbines' data is not live")
-        if truth.get("controller_in_command") != "controller":
-            failures.append(f"the primary is not in command: {truth.get('controller_in_command')!r}")
+        # The primary is in command; on a loaded machine it may miss a
+        # deadline and hand over to the standby, and take command back after
+        # the plant's --failback-after (1 s) of answers: give it 10 s.
+        in_command, until = truth.get("controller_in_command"), time.time() + 10
+        while in_command != "controller" and time.time() < until:
+            time.sleep(0.2)
+            in_command = state(port)["turbines"][0]["truth"].get("controller_in_command")
+        if in_command != "controller":
+            failures.append(f"the primary is not in command: {in_command!r}")
 
     up.send_signal(signal.SIGTERM)
     try:
