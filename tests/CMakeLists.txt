@@ -93,3 +93,8 @@ windpitch_script_test(controller_restart_mid_run_briefly reliability/restart_tes
                       PROPERTIES LABELS "multiprocess" TIMEOUT 90 RUN_SERIAL TRUE)
 windpitch_script_test(controller_restart_mid_run_after_feathering reliability/restart_test.py ARGS fastdds 3 84
                       PROPERTIES LABELS "multiprocess" TIMEOUT 90 RUN_SERIAL TRUE)
+
+# The monitor and the console killed mid-run and started again: every alarm
+# is listed again with its id and state, and acknowledgements go on.
+windpitch_script_test(monitor_and_console_restart_keep_every_alarm reliability/console_restart_test.py ARGS 110 18410
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 90)

@@ -110,4 +110,16 @@ AlarmTransition AlarmTracker::acknowledge(std::uint64_t occurrence, double time_
   return {state_, state_, occurrence_, value_, limit_, time_s};
 }
 
+void AlarmTracker::restore(AlarmState state, std::uint64_t occurrence, double raised_s, double changed_s,
+                           double value, double limit) {
+  if (state == AlarmState::normal) return;
+  state_ = state;
+  occurrence_ = occurrence;
+  raised_s_ = raised_s;
+  changed_s_ = changed_s;
+  value_ = value;
+  limit_ = limit;
+  breach_since_s_ = -1;  // a breach still there is seen again by the next sample
+}
+
 }  // namespace windpitch::monitor

@@ -130,6 +130,12 @@ AlarmEvents TurbineMonitor::note_invalid(const char* reason, double time_s) {
   return out;
 }
 
+void TurbineMonitor::restore(AlarmKind kind, AlarmState state, std::uint64_t occurrence, double raised_s,
+                             double changed_s, double value, double limit, const char* message) {
+  trackers_[static_cast<int>(kind)].restore(state, occurrence, raised_s, changed_s, value, limit);
+  if (kind == AlarmKind::value_invalid) std::snprintf(invalid_reason_, sizeof invalid_reason_, "%s", message);
+}
+
 AlarmEvents TurbineMonitor::acknowledge(AlarmKind kind, std::uint64_t occurrence, double time_s) {
   AlarmEvents out;
   const AlarmTransition t = trackers_[static_cast<int>(kind)].acknowledge(occurrence, time_s);

@@ -77,6 +77,33 @@ TEST(Alarm, ReturnedThenAcknowledgedIsClearedAndABreachBeforeTheAckReactivatesIt
   EXPECT_EQ(r.tracker.acknowledge(id, 4).to, AlarmState::normal);
 }
 
+// A monitor restarted mid-run takes up what its journal says: the same
+// occurrence goes on (a breach still there raises nothing new, the operator's
+// acknowledgement of the old id still counts) and returns as usual.
+TEST(Alarm, ARestoredAlarmGoesOnAsTheSameOccurrence) {
+  Signal acked(AlarmRule{Severity::major, 0.05, 0.0});
+  acked.next = 10;
+  acked.tracker.restore(AlarmState::active_acked, 7, 1.0, 2.0, 3.0, 4.0);
+  EXPECT_TRUE(acked.tracker.active());
+  for (int i = 0; i < 10; ++i) acked.sample(-1, 3 + i * 0.01);  // still breached
+  EXPECT_EQ(acked.raised, 0);
+  EXPECT_EQ(acked.tracker.occurrence(), 7u);
+  EXPECT_EQ(acked.tracker.raised_time_s(), 1.0);
+  acked.sample(1, 4);
+  EXPECT_EQ(acked.last.to, AlarmState::normal);  // it was acknowledged: back inside clears it
+
+  Signal unacked(AlarmRule{});
+  unacked.tracker.restore(AlarmState::active_unacked, 7, 1.0, 1.0, 0.0, 0.0);
+  unacked.sample(1, 2);
+  EXPECT_EQ(unacked.last.to, AlarmState::returned_unacked);
+  EXPECT_EQ(unacked.tracker.acknowledge(7, 3).to, AlarmState::normal);
+
+  Signal cleared(AlarmRule{});
+  cleared.tracker.restore(AlarmState::normal, 7, 1.0, 1.0, 0.0, 0.0);
+  EXPECT_EQ(cleared.tracker.state(), AlarmState::normal);
+  EXPECT_EQ(cleared.tracker.occurrence(), 0u);
+}
+
 TEST(Alarm, ANotANumberIsABreach) {
   Signal r(AlarmRule{});
   r.sample(std::nan(""), 0);

@@ -3,10 +3,13 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
+#include <utility>
 
 #include "../common/sample_json.hpp"
 #include "../common/wall_clock.hpp"
@@ -82,6 +85,38 @@ void AlarmJournal::run() {
     write_one(ring_[tail]);
     tail_.store((tail + 1) % kCapacity, std::memory_order_release);
   }
+}
+
+JournalRecovery read_alarm_journal(const std::string& path) {
+  JournalRecovery out;
+  std::ifstream in(path);
+  if (!in) {
+    if (errno == ENOENT) return out;
+    throw std::runtime_error("cannot read the alarm journal " + path + ": " + std::strerror(errno));
+  }
+  std::map<std::pair<std::uint32_t, int>, msg::Alarm> last;
+  std::string line;
+  while (std::getline(in, line)) {
+    ++out.lines;
+    msg::Alarm a{};
+    std::int64_t journaled_ns = 0;
+    try {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      from_json(j, a);
+      journaled_ns = j.at("journal_wall_time_ns").get<std::int64_t>();
+    } catch (const std::exception&) {
+      ++out.unreadable_lines;
+      continue;
+    }
+    out.next_alarm_id = std::max(out.next_alarm_id, a.alarm_id + 1);
+    std::int64_t& judged = out.judged_until_wall_ns[a.turbine_id];
+    judged = std::max(judged, journaled_ns);
+    last[{a.turbine_id, static_cast<int>(a.kind)}] = a;
+  }
+  for (const auto& [key, a] : last) {
+    if (a.state != msg::AlarmState::ALARM_CLEARED) out.unresolved.push_back(a);
+  }
+  return out;
 }
 
 }  // namespace windpitch::services

@@ -10,8 +10,10 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "windpitch/bus/participant.hpp"
 
@@ -50,5 +52,20 @@ class AlarmJournal {
   int fd_ = -1;
   std::thread thread_;
 };
+
+// What a monitor's journal says is still to be dealt with: the last
+// transition of each (turbine, kind) alarm that is not cleared, for a
+// monitor restarted mid-run to take up. Lines that are not whole (a crash in
+// the middle of a write) are skipped and counted. A missing file is an empty
+// journal; one that cannot be read throws std::runtime_error.
+struct JournalRecovery {
+  std::vector<msg::Alarm> unresolved;
+  std::uint64_t next_alarm_id = 1;  // above every id in the journal
+  // Per turbine, the wall time its last transition was journaled
+  // (CLOCK_REALTIME [ns]): every sample written before had been judged.
+  std::map<std::uint32_t, std::int64_t> judged_until_wall_ns;
+  std::size_t lines = 0, unreadable_lines = 0;
+};
+JournalRecovery read_alarm_journal(const std::string& path);
 
 }  // namespace windpitch::services

@@ -20,7 +20,25 @@ msg::AlarmState to_msg(monitor::AlarmState s) {
   return msg::AlarmState::ALARM_CLEARED;
 }
 
+monitor::AlarmState from_msg(msg::AlarmState s) {
+  switch (s) {
+    case msg::AlarmState::ALARM_ACTIVE_UNACKED: return monitor::AlarmState::active_unacked;
+    case msg::AlarmState::ALARM_ACTIVE_ACKED: return monitor::AlarmState::active_acked;
+    case msg::AlarmState::ALARM_RETURNED_UNACKED: return monitor::AlarmState::returned_unacked;
+    case msg::AlarmState::ALARM_CLEARED: return monitor::AlarmState::normal;
+  }
+  return monitor::AlarmState::normal;
+}
+
 }  // namespace
+
+bool restore_alarm(const msg::Alarm& a, monitor::TurbineMonitor& m) {
+  const int kind = static_cast<int>(a.kind);
+  if (kind < 0 || kind >= monitor::kAlarmKindCount) return false;
+  m.restore(static_cast<monitor::AlarmKind>(kind), from_msg(a.state), a.alarm_id, a.raised_sim_time_s,
+            a.changed_sim_time_s, a.value, a.limit, a.message.c_str());
+  return true;
+}
 
 monitor::StateOfSample state_of(const msg::ControllerState& s) {
   monitor::StateOfSample o;
@@ -53,7 +71,7 @@ monitor::TruthOfSample truth_of(const msg::PlantTruth& p) {
 }
 
 void fill_alarm(std::uint32_t turbine_id, const monitor::AlarmEvent& e, monitor::Severity severity,
-                double sim_time_s, std::int64_t raised_wall_time_ns, msg::Alarm& out) {
+                double raised_sim_time_s, double sim_time_s, std::int64_t raised_wall_time_ns, msg::Alarm& out) {
   out.turbine_id = turbine_id;
   out.kind = static_cast<msg::AlarmKind>(static_cast<int>(e.kind));
   out.alarm_id = e.transition.occurrence;
@@ -61,7 +79,7 @@ void fill_alarm(std::uint32_t turbine_id, const monitor::AlarmEvent& e, monitor:
   out.state = to_msg(e.transition.to);
   out.value = e.transition.value;
   out.limit = e.transition.limit;
-  out.raised_sim_time_s = sim_time_s;
+  out.raised_sim_time_s = raised_sim_time_s;
   out.changed_sim_time_s = sim_time_s;
   out.raised_wall_time_ns = raised_wall_time_ns;
   char text[128];

@@ -20,7 +20,11 @@ monitor::TruthOfSample truth_of(const msg::PlantTruth& p);
 
 // One alarm transition as its Alarm sample, with the operator's text.
 void fill_alarm(std::uint32_t turbine_id, const monitor::AlarmEvent& e, monitor::Severity severity,
-                double sim_time_s, std::int64_t raised_wall_time_ns, msg::Alarm& out);
+                double raised_sim_time_s, double sim_time_s, std::int64_t raised_wall_time_ns, msg::Alarm& out);
+
+// Takes up an alarm a previous monitor journaled (TurbineMonitor::restore);
+// false for a kind that is not a turbine's.
+bool restore_alarm(const msg::Alarm& a, monitor::TurbineMonitor& m);
 
 // The turbine's statistics as its MonitorReport sample. `latency` is not
 // const: its percentiles sort a buffer of its own.

@@ -6,9 +6,11 @@
 // MonitorReport per turbine ten times a second and writes a run report on
 // exit.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <nlohmann/json.hpp>
@@ -53,7 +55,14 @@ struct MonitorOptions {
   // outruns the repair of the states sent before (monitor::SampleJoin).
   std::int32_t state_writers = 0;
   double wait_for_peers_s = 30.0;
+  bool recover = true;  // take up the alarms the journal leaves unresolved
 };
+
+// How long a restarted monitor gives the streams of the turbines it takes up
+// to come back before it calls them stale: discovery across vendors after a
+// restart has taken 2.4 s here (a turbine first heard of is judged only from
+// its first sample on).
+constexpr std::chrono::seconds kRediscovery{10};
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -70,6 +79,11 @@ struct Turbine {
   bool controller_changed = false;
   Clock::time_point last_measurement{}, last_command{};
   double last_sim_time_s = 0;
+  // A monitor restarted mid-run: its predecessor judged every sample written
+  // before its journal's last transition (CLOCK_REALTIME [ns]), and
+  // PlantTruth's history replays them: they are not judged again.
+  std::int64_t judged_until_wall_ns = 0;
+  std::array<double, monitor::kAlarmKindCount> raised_sim_s{};
   std::array<std::int64_t, monitor::kAlarmKindCount> raised_wall_ns{};
   std::array<std::uint64_t, monitor::kAlarmKindCount> raised_count{};
   monitor::WindowStatistics latency{1000};  // the latest command latencies [s]
@@ -97,6 +111,7 @@ class MonitorService {
   int run() {
     std::fprintf(stderr, "windpitch monitor: %s domain %d, journal %s\n", bus::to_string(participant_->vendor()),
                  participant_->domain_id(), options_.journal.c_str());
+    if (options_.recover) recover_alarms();
     if (options_.state_writers > 0 &&
         !states_.wait_for_writers(options_.state_writers, from_seconds(options_.wait_for_peers_s))) {
       std::fprintf(stderr, "windpitch monitor: fewer than %d ControllerState writer(s) after %.0f s; reading\n",
@@ -139,6 +154,9 @@ class MonitorService {
     return entry_of_turbine(turbines_, options_.max_turbines, id, [&] {
       std::fprintf(stderr, "windpitch monitor: watching turbine %u\n", id);
       Turbine t(id, config_, &occurrences_);
+      if (const auto judged = judged_until_wall_ns_.find(id); judged != judged_until_wall_ns_.end()) {
+        t.judged_until_wall_ns = judged->second;
+      }
       if (state_writer_matched_at_) t.join.state_writer_matched(*state_writer_matched_at_);
       return t;
     });
@@ -170,6 +188,7 @@ class MonitorService {
       if (t == nullptr) continue;
       if (refused(*t, t->gate.check_truth(truth_, info_.writer, now))) continue;
       refused(*t, t->gate.plant_refusals(truth_));
+      if (info_.source_timestamp_ns <= t->judged_until_wall_ns) continue;
       if (truth_.controller_changes > t->controller_changes) t->controller_changed = true;
       t->controller_changes = truth_.controller_changes;
       if (!truth_.controller_in_command.empty()) t->controller_name = truth_.controller_in_command;
@@ -179,6 +198,33 @@ class MonitorService {
     while (acks_.take(ack_)) {
       if (check_sample(ack_).ok()) acknowledge(ack_);
     }
+  }
+
+  // A monitor restarted mid-run carries on with every alarm its journal
+  // leaves active or unacknowledged: the same ids, published again (a
+  // console started since sees them), returning or clearing as usual.
+  void recover_alarms() {
+    const JournalRecovery r = read_alarm_journal(options_.journal);
+    occurrences_ = std::max(occurrences_, r.next_alarm_id);
+    judged_until_wall_ns_ = r.judged_until_wall_ns;
+    std::size_t taken_up = 0;
+    for (const msg::Alarm& a : r.unresolved) {
+      Turbine* t = a.turbine_id == 0 ? nullptr : turbine(a.turbine_id);
+      if (t == nullptr || !restore_alarm(a, t->monitor)) continue;  // a previous run's journal_failed: its own
+      const int k = static_cast<int>(a.kind);
+      t->raised_sim_s[k] = a.raised_sim_time_s;
+      t->raised_wall_ns[k] = a.raised_wall_time_ns;
+      // Not stale before discovery could bring the streams back.
+      t->last_measurement = t->last_command = Clock::now() + kRediscovery;
+      t->last_sim_time_s = std::max(t->last_sim_time_s, a.changed_sim_time_s);
+      alarms_.write(a);
+      ++taken_up;
+    }
+    if (r.unreadable_lines > 0) {
+      std::fprintf(stderr, "windpitch monitor: %zu of %zu journal line(s) unreadable (a write cut short?), skipped\n",
+                   r.unreadable_lines, r.lines);
+    }
+    if (taken_up > 0) std::fprintf(stderr, "windpitch monitor: took up %zu unresolved alarm(s) from the journal\n", taken_up);
   }
 
   // The journal's first write failure raises journal_failed (the monitor's
@@ -276,10 +322,12 @@ class MonitorService {
       const int k = static_cast<int>(e.kind);
       const monitor::AlarmTracker& tracker = t.monitor.alarm(e.kind);
       if (e.transition.from == monitor::AlarmState::normal) {
+        t.raised_sim_s[k] = t.last_sim_time_s;
         t.raised_wall_ns[k] = wall_time_ns();
         ++t.raised_count[k];
       }
-      fill_alarm(t.turbine_id, e, tracker.rule().severity, t.last_sim_time_s, t.raised_wall_ns[k], alarm_);
+      fill_alarm(t.turbine_id, e, tracker.rule().severity, t.raised_sim_s[k], t.last_sim_time_s, t.raised_wall_ns[k],
+                 alarm_);
       if (e.kind == AlarmKind::value_invalid) alarm_.message.assign(t.monitor.invalid_reason());
       journal_.push(alarm_);
     }
@@ -324,6 +372,7 @@ class MonitorService {
   std::chrono::nanoseconds stream_deadline_;
   std::vector<Turbine> turbines_;
   std::uint64_t occurrences_ = 1;
+  std::map<std::uint32_t, std::int64_t> judged_until_wall_ns_;  // from the journal, per turbine
   bool journal_failed_raised_ = false;
   std::uint64_t samples_ = 0;
   bool plant_seen_ = false, controller_seen_ = false;
@@ -360,6 +409,8 @@ void add_monitor_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--wait-for-peers", o->wait_for_peers_s, "How long to wait for them [s]")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_flag("!--no-recover", o->recover,
+                "Start with no alarm: do not take up those the journal leaves active or unacknowledged");
   o->bus.add_to(*cmd);
   cmd->callback([o, &exit_code] { exit_code = MonitorService(*o).run(); });
 }

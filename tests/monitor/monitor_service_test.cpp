@@ -5,11 +5,13 @@
 // and sends one with it; the journal survives a kill -9 of the monitor dealt
 // the instant a transition arrives, with that one and every other transition
 // published before it; on a normal exit every transition published is in the
-// journal and none was dropped.
+// journal and none was dropped; a monitor restarted mid-run takes up every
+// alarm its journal leaves unresolved.
 
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -32,6 +34,14 @@ class MonitorService : public ::testing::Test {
   virtual int domain() const { return 80; }
   virtual std::string journal_file() const { return ""; }  // "": one in the test's directory
 
+  void start_monitor(const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> argv{WINDPITCH_PATH, "monitor",  "--dds",     "fastdds",
+                                  "--domain",     std::to_string(kDomain), "--journal", journal_,
+                                  "--report",     (dir_ / "report.json").string()};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    monitor_ = std::make_unique<test::ChildProcess>(argv);
+  }
+
   void SetUp() override {
     kDomain = domain();
     dir_ = std::filesystem::path(::testing::TempDir()) / ("monitor_service_test_" + std::to_string(kDomain));
@@ -40,9 +50,7 @@ class MonitorService : public ::testing::Test {
     journal_ = journal_file().empty() ? (dir_ / "alarms.jsonl").string() : journal_file();
     participant_ = bus::Participant::create({bus::Vendor::cyclonedds, kDomain, "monitor_service_test"});
     alarms_ = std::make_unique<bus::Reader<msg::Alarm>>(participant_->create_reader<msg::Alarm>());
-    monitor_ = std::make_unique<test::ChildProcess>(std::vector<std::string>{
-        WINDPITCH_PATH, "monitor", "--dds", "fastdds", "--domain", std::to_string(kDomain), "--journal", journal_,
-        "--report", (dir_ / "report.json").string()});
+    start_monitor();
     plant_ = std::make_unique<test::ChildProcess>(std::vector<std::string>{
         WINDPITCH_PATH, "plant", "--domain", std::to_string(kDomain), "--duration", "60"});
   }
@@ -98,6 +106,17 @@ class MonitorService : public ::testing::Test {
     return lines;
   }
 
+  void acknowledge(const msg::Alarm& alarm) {
+    if (!acks_) acks_ = std::make_unique<bus::Writer<msg::AlarmAck>>(participant_->create_writer<msg::AlarmAck>());
+    ASSERT_TRUE(acks_->wait_for_readers(1, 10s));
+    msg::AlarmAck ack{};
+    ack.turbine_id = alarm.turbine_id;
+    ack.kind = alarm.kind;
+    ack.alarm_id = alarm.alarm_id;
+    ack.acknowledged_by.assign("monitor_service_test");
+    ASSERT_TRUE(acks_->write(ack));
+  }
+
   std::string run_tool(const std::vector<std::string>& args) {
     std::vector<std::string> argv{WINDPITCH_PATH};
     argv.insert(argv.end(), args.begin(), args.end());
@@ -112,6 +131,7 @@ class MonitorService : public ::testing::Test {
   std::string journal_;
   std::unique_ptr<bus::Participant> participant_;
   std::unique_ptr<bus::Reader<msg::Alarm>> alarms_;
+  std::unique_ptr<bus::Writer<msg::AlarmAck>> acks_;
   std::unique_ptr<test::ChildProcess> monitor_, plant_;
   std::set<std::pair<std::uint64_t, std::string>> seen_;  // (alarm id, state) of every sample taken
   std::vector<msg::Alarm> taken_;
@@ -147,14 +167,7 @@ TEST_F(MonitorService, LateAlarmsListAckAndAJournalThatSurvivesKill9) {
   // that transition and every other one published is in the journal, which
   // a monitor that published before it journaled would not have.
   ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_CONTROLLER_STATE_MISSING, msg::AlarmState::ALARM_ACTIVE_UNACKED));
-  auto acks = participant_->create_writer<msg::AlarmAck>();
-  ASSERT_TRUE(acks.wait_for_readers(1, 10s));
-  msg::AlarmAck ack{};
-  ack.turbine_id = last_.turbine_id;
-  ack.kind = last_.kind;
-  ack.alarm_id = last_.alarm_id;
-  ack.acknowledged_by.assign("monitor_service_test");
-  ASSERT_TRUE(acks.write(ack));
+  acknowledge(last_);
   ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_CONTROLLER_STATE_MISSING, msg::AlarmState::ALARM_ACTIVE_ACKED,
                        [&] { ASSERT_EQ(::kill(monitor_->pid(), SIGKILL), 0); }));
   EXPECT_EQ(monitor_->wait(5s), 128 + SIGKILL);
@@ -190,6 +203,63 @@ TEST_F(MonitorServiceExit, JournalsEveryTransitionItPublishedAndDropsNone) {
   ASSERT_FALSE(seen_.empty());
   for (const auto& s : seen_) {
     EXPECT_TRUE(in_journal.count(s)) << "alarm " << s.first << " " << s.second << " was published but not journaled";
+  }
+}
+
+// A monitor killed mid-run and started again with its journal: every alarm
+// left unresolved is published again with its id and state (a reader that
+// joins after the restart sees it), the breach still there raises no new
+// occurrence, an acknowledgement of the old id is taken, and new alarms get
+// ids above the old ones.
+class MonitorServiceRestart : public MonitorService {
+ protected:
+  int domain() const override { return 83; }
+};
+
+TEST_F(MonitorServiceRestart, TakesUpEveryUnresolvedAlarmFromItsJournal) {
+  // No controller: the plant feathers (plant_safe_mode) and every sample is
+  // judged without a controller's state (controller_state_missing), both for
+  // the whole run. One is acknowledged before the crash, one is not.
+  ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_PLANT_SAFE_MODE, msg::AlarmState::ALARM_ACTIVE_UNACKED));
+  const msg::Alarm safe_mode = last_;
+  acknowledge(safe_mode);
+  ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_PLANT_SAFE_MODE, msg::AlarmState::ALARM_ACTIVE_ACKED));
+  ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_CONTROLLER_STATE_MISSING, msg::AlarmState::ALARM_ACTIVE_UNACKED));
+  const msg::Alarm missing = last_;
+  drain(300ms);
+  std::uint64_t highest_id = 0;
+  std::set<std::uint64_t> ids_before;
+  for (const msg::Alarm& a : taken_) {
+    highest_id = std::max(highest_id, a.alarm_id);
+    ids_before.insert(a.alarm_id);
+  }
+  ASSERT_EQ(::kill(monitor_->pid(), SIGKILL), 0);
+  EXPECT_EQ(monitor_->wait(5s), 128 + SIGKILL);
+
+  // A reader that joins after the restart, as a restarted console would.
+  alarms_ = std::make_unique<bus::Reader<msg::Alarm>>(participant_->create_reader<msg::Alarm>());
+  taken_.clear();
+  start_monitor();
+  ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_PLANT_SAFE_MODE, msg::AlarmState::ALARM_ACTIVE_ACKED));
+  EXPECT_EQ(last_.alarm_id, safe_mode.alarm_id);
+  EXPECT_EQ(last_.raised_sim_time_s, safe_mode.raised_sim_time_s);
+  ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_CONTROLLER_STATE_MISSING, msg::AlarmState::ALARM_ACTIVE_UNACKED));
+  EXPECT_EQ(last_.alarm_id, missing.alarm_id);
+
+  acknowledge(missing);  // the old id, to the new monitor
+  ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_CONTROLLER_STATE_MISSING, msg::AlarmState::ALARM_ACTIVE_ACKED));
+  EXPECT_EQ(last_.alarm_id, missing.alarm_id);
+  drain(2s);  // both breaches go on: neither is raised again
+  for (const msg::Alarm& a : taken_) {
+    if (a.kind == msg::AlarmKind::ALARM_PLANT_SAFE_MODE) {
+      EXPECT_EQ(a.alarm_id, safe_mode.alarm_id);
+    }
+    if (a.kind == msg::AlarmKind::ALARM_CONTROLLER_STATE_MISSING) {
+      EXPECT_EQ(a.alarm_id, missing.alarm_id);
+    }
+    if (ids_before.count(a.alarm_id) == 0) {
+      EXPECT_GT(a.alarm_id, highest_id) << msg::enum_name(a.kind) << " took an id the journal has";
+    }
   }
 }
 

@@ -80,6 +80,11 @@ class AlarmTracker {
   AlarmTransition observe(const Observation& o, double time_s, std::uint64_t& next_occurrence);
   // An operator's acknowledgement of `occurrence`; ignored for another one.
   AlarmTransition acknowledge(std::uint64_t occurrence, double time_s);
+  // Takes up an alarm a previous monitor left in `state` (from its journal):
+  // the same occurrence goes on, acknowledged or not, and returns or clears
+  // as if this tracker had raised it. Ignored for `normal`.
+  void restore(AlarmState state, std::uint64_t occurrence, double raised_s, double changed_s, double value,
+               double limit);
 
   AlarmState state() const { return state_; }
   bool active() const { return state_ == AlarmState::active_unacked || state_ == AlarmState::active_acked; }

@@ -143,6 +143,10 @@ class TurbineMonitor {
   // value_invalid at once, with `reason` (copied) as its message; the next
   // valid sample returns it to normal.
   AlarmEvents note_invalid(const char* reason, double time_s);
+  // Takes up an alarm a previous monitor left active or unacknowledged
+  // (AlarmTracker::restore); `message` (copied) is value_invalid's reason.
+  void restore(AlarmKind kind, AlarmState state, std::uint64_t occurrence, double raised_s, double changed_s,
+               double value, double limit, const char* message);
   // Why value_invalid was last raised ("" if never).
   const char* invalid_reason() const { return invalid_reason_; }
 

@@ -1,0 +1,119 @@
+#!/usr/bin/env python3
+"""The monitor and the console killed mid-run (kill -9, both at once) and
+started again: the console lists every alarm it listed before, with the same
+id and state, and the alarms go on (one acknowledged before the crash is
+still acknowledged; acknowledging another through the restarted console
+works).
+
+A plant with no controller: it holds, then feathers, so plant_safe_mode and
+controller_state_missing stay active for the whole run.
+
+usage: console_restart_test.py WINDPITCH WORK_DIR DOMAIN PORT
+"""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+import urllib.request
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
+from script_test import fresh_directory, verdict  # noqa: E402
+
+
+def get(port, path):
+    with urllib.request.urlopen(f"http://127.0.0.1:{port}{path}", timeout=1) as r:
+        return json.loads(r.read())
+
+
+def post(port, path, body):
+    request = urllib.request.Request(f"http://127.0.0.1:{port}{path}", data=json.dumps(body).encode(),
+                                     headers={"Content-Type": "application/json"}, method="POST")
+    with urllib.request.urlopen(request, timeout=2) as r:
+        return r.status
+
+
+def alarms(port):
+    """{kind: (alarm_id, state)} of turbine 1, as the console lists them; {} while it is not up."""
+    try:
+        return {a["kind"]: (a["alarm_id"], a["state"]) for a in get(port, "/api/alarms") if a["turbine_id"] == 1}
+    except OSError:
+        return {}
+
+
+def wait_until(what, timeout_s=15):
+    until = time.monotonic() + timeout_s
+    while time.monotonic() < until:
+        result = what()
+        if result:
+            return result
+        time.sleep(0.2)
+    return None
+
+
+def main():
+    windpitch, work, domain, port = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
+    fresh_directory(work)
+    log = open(os.path.join(work, "services.log"), "w")
+    dds = ["--domain", domain]
+    journal = os.path.join(work, "alarms.jsonl")
+
+    def monitor():
+        return subprocess.Popen([windpitch, "monitor", "--dds", "cyclonedds", "--journal", journal, "--report",
+                                 os.path.join(work, "report.json")] + dds, stdout=log, stderr=log)
+
+    def console():
+        return subprocess.Popen([windpitch, "console", "--dds", "fastdds", "--port", port] + dds,
+                                stdout=log, stderr=log)
+
+    plant = subprocess.Popen([windpitch, "plant", "--duration", "40"] + dds, stdout=log, stderr=log)
+    services = [monitor(), console()]
+    failures = []
+    try:
+        safe, missing = "ALARM_PLANT_SAFE_MODE", "ALARM_CONTROLLER_STATE_MISSING"
+        before = wait_until(lambda: (lambda a: a if safe in a and missing in a else None)(alarms(port)))
+        if before is None:
+            return verdict(["the console never listed plant_safe_mode and controller_state_missing"], work)
+        post(port, "/api/ack", {"turbine_id": 1, "kind": safe, "alarm_id": before[safe][0]})
+        before = wait_until(lambda: (lambda a: a if a.get(safe, (0, ""))[1] == "ALARM_ACTIVE_ACKED" else None)(
+            alarms(port)))
+        if before is None:
+            return verdict(["acknowledging plant_safe_mode through the console did not take"], work)
+        time.sleep(0.5)
+        before = alarms(port)
+        print("before the crash:", before)
+
+        for p in services:
+            p.send_signal(signal.SIGKILL)
+            p.wait(timeout=5)
+        time.sleep(1.0)
+        services = [monitor(), console()]
+        after = wait_until(lambda: (lambda a: a if all(k in a for k in before) else None)(alarms(port)), 20)
+        print("after the restart:", after)
+        if after is None:
+            return verdict([f"the restarted console did not list every alarm it listed before: {alarms(port)}"], work)
+        for kind, (alarm_id, state) in before.items():
+            if state == "ALARM_CLEARED":
+                continue
+            if after[kind][0] != alarm_id:
+                failures.append(f"{kind}: id {after[kind][0]} after the restart, {alarm_id} before")
+            if after[kind][1] != state and not (state == "ALARM_ACTIVE_UNACKED" and
+                                                after[kind][1] == "ALARM_RETURNED_UNACKED"):
+                failures.append(f"{kind}: {after[kind][1]} after the restart, {state} before")
+
+        post(port, "/api/ack", {"turbine_id": 1, "kind": missing, "alarm_id": before[missing][0]})
+        acked = wait_until(lambda: alarms(port).get(missing, (0, ""))[1] == "ALARM_ACTIVE_ACKED", 10)
+        if not acked:
+            failures.append(f"acknowledging {missing} (id {before[missing][0]}) after the restart did not take")
+    finally:
+        for p in services + [plant]:
+            if p.poll() is None:
+                p.send_signal(signal.SIGTERM)
+                p.wait(timeout=10)
+    return verdict(failures, work)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
