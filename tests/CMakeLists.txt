@@ -61,6 +61,16 @@ windpitch_script_test(realtime_severe_fault integration/realtime_test.py
 windpitch_script_test(netns_three_hosts integration/netns_test.py ARGS ${PROJECT_SOURCE_DIR}/config
                       PROPERTIES LABELS "multiprocess" TIMEOUT 150 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 
+# The same hosts on bad networks: loss, delay with jitter, a partition
+# (iptables and tests/integration/net_delay: this machine's kernel has no
+# netem). Root only, as the namespaces.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETFILTER_QUEUE REQUIRED IMPORTED_TARGET libnetfilter_queue)
+add_executable(net_delay integration/net_delay.cpp)
+target_link_libraries(net_delay PRIVATE PkgConfig::NETFILTER_QUEUE)
+windpitch_script_test(bad_networks integration/netem_test.py ARGS ${PROJECT_SOURCE_DIR}/config $<TARGET_FILE:net_delay>
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 400 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+
 # docker-compose on a real engine: builds the image, so it runs alone and long.
 # Skipped (77, with the reason) only where no engine can run at all.
 add_test(NAME compose_on_a_real_engine

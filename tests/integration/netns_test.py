@@ -17,6 +17,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, skip, verdict  # noqa: E402
+import test_network  # noqa: E402
 
 PREFIX = "wpt"  # every namespace this test makes starts with it
 HOSTS = {"plant": ("10.77.0.1", "cyclonedds"), "controller": ("10.77.0.2", "fastdds"),
@@ -25,58 +26,22 @@ CONSOLE_PORT = 18491
 SAMPLES = 1500
 
 
-def sh(*args):
-    r = subprocess.run(list(args), capture_output=True, text=True)
-    if r.returncode != 0:
-        raise RuntimeError(f"{' '.join(args)}: {r.stderr.strip()}")
-
-
-def teardown():
-    names = subprocess.run(["ip", "netns", "list"], capture_output=True, text=True).stdout.split()
-    for name in names:
-        if name.startswith(PREFIX + "-"):
-            subprocess.run(["ip", "netns", "delete", name], capture_output=True)
-
-
-def build_network():
-    switch = f"{PREFIX}-switch"
-    sh("ip", "netns", "add", switch)
-    sh("ip", "-n", switch, "link", "add", "br0", "type", "bridge", "mcast_snooping", "0")
-    sh("ip", "-n", switch, "link", "set", "br0", "up")
-    for name, (address, _) in HOSTS.items():
-        ns = f"{PREFIX}-{name}"
-        sh("ip", "netns", "add", ns)
-        sh("ip", "link", "add", "wp0", "netns", ns, "type", "veth", "peer", "name", f"to-{name}", "netns", switch)
-        sh("ip", "-n", switch, "link", "set", f"to-{name}", "master", "br0", "up")
-        sh("ip", "-n", ns, "addr", "add", address + "/24", "dev", "wp0")
-        sh("ip", "-n", ns, "link", "set", "wp0", "up")
-        sh("ip", "-n", ns, "link", "set", "lo", "up")
-        sh("ip", "-n", ns, "route", "add", "224.0.0.0/4", "dev", "wp0")
-
-
 def main():
     windpitch, work, config = sys.argv[1], sys.argv[2], sys.argv[3]
     if os.geteuid() != 0:
         return skip("network namespaces need root (CI runs scripts/test as root)")
     fresh_directory(work)
     failures = []
-    teardown()
+    test_network.teardown(PREFIX)
     try:
         try:
-            build_network()
+            test_network.build(PREFIX, {name: address for name, (address, _) in HOSTS.items()})
         except RuntimeError as e:
             failures.append(f"cannot make the test network: {e}")
-            teardown()
+            test_network.teardown(PREFIX)
             return finish(failures, work)
-        # No host has a way out of the test's network: no default route, no
-        # interface but its loopback and its veth.
-        for name in HOSTS:
-            routes = subprocess.run(["ip", "-n", f"{PREFIX}-{name}", "route"], capture_output=True, text=True).stdout
-            links = subprocess.run(["ip", "-n", f"{PREFIX}-{name}", "-o", "link"], capture_output=True, text=True).stdout
-            if "default" in routes or len(links.strip().splitlines()) != 2:
-                failures.append(f"{name}'s namespace reaches beyond the test network: {routes} {links}")
-        env = dict(os.environ, FASTRTPS_DEFAULT_PROFILES_FILE=os.path.join(config, "dds/network/fastdds.xml"),
-                   CYCLONEDDS_URI="file://" + os.path.join(config, "dds/network/cyclonedds.xml"))
+        failures += test_network.escapes(PREFIX, HOSTS)
+        env = test_network.dds_environment(config)
         args = {
             "monitor": ["monitor", "--wait-for-state-writers", "1", "--journal", os.path.join(work, "alarms.jsonl"),
                         "--report", os.path.join(work, "report.json")],
@@ -88,8 +53,8 @@ def main():
         procs = {}
         for name in ("console", "monitor", "controller", "plant"):
             log = open(os.path.join(work, name + ".log"), "w")
-            procs[name] = subprocess.Popen(["ip", "netns", "exec", f"{PREFIX}-{name}", windpitch, *args[name],
-                                            "--dds", HOSTS[name][1], "--domain", "0"],
+            procs[name] = subprocess.Popen(test_network.in_host(PREFIX, name, [windpitch, *args[name], "--dds",
+                                                                               HOSTS[name][1], "--domain", "0"]),
                                            stdout=log, stderr=subprocess.STDOUT, env=env)
         try:
             plant_rc = procs["plant"].wait(timeout=90)
@@ -101,7 +66,7 @@ def main():
         # The console, on its own host, has heard every service and the turbine.
         query = ("import json, urllib.request; print(json.dumps(json.load(urllib.request.urlopen("
                  f"'http://127.0.0.1:{CONSOLE_PORT}/api/state', timeout=5))))")
-        got = subprocess.run(["ip", "netns", "exec", f"{PREFIX}-console", sys.executable, "-c", query],
+        got = subprocess.run(test_network.in_host(PREFIX, "console", [sys.executable, "-c", query]),
                              capture_output=True, text=True)
         try:
             state = json.loads(got.stdout)
@@ -135,13 +100,12 @@ def main():
         except (OSError, KeyError, IndexError, ValueError) as e:
             failures.append(f"no monitor report with the turbine: {e}")
     finally:
-        teardown()
+        test_network.teardown(PREFIX)
     return finish(failures, work)
 
 
 def finish(failures, work):
-    left = [n for n in subprocess.run(["ip", "netns", "list"], capture_output=True, text=True).stdout.split()
-            if n.startswith(PREFIX + "-")]
+    left = test_network.left_behind(PREFIX)
     if left:
         failures.append(f"namespaces left behind: {left}")
     return verdict(failures, f"logs in {work}")
