@@ -11,4 +11,4 @@ add_dependencies(windpitch_bus windpitch_generate)
 target_include_directories(windpitch_bus PUBLIC include PRIVATE src)
 target_link_libraries(windpitch_bus
   PUBLIC windpitch_msg windpitch_core Threads::Threads
-  PRIVATE windpitch_warnings windpitch_types_fastdds windpitch_types_cyclonedds fastrtps CycloneDDS::ddsc)
+  PRIVATE windpitch_warnings windpitch_types_fastdds windpitch_types_cyclonedds fastrtps CycloneDDS::ddsc tinyxml2)

@@ -1,12 +1,19 @@
 #include "dds_config.hpp"
 
+#include <tinyxml2.h>
+
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <regex>
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include "windpitch/bus/participant.hpp"
+#include "windpitch/config/config_error.hpp"
 #include "windpitch/config_path.hpp"
 
 namespace windpitch::bus::detail {
@@ -16,7 +23,92 @@ namespace fs = std::filesystem;
 
 const char* default_file(Vendor vendor) { return vendor == Vendor::fastdds ? "fastdds.xml" : "cyclonedds.xml"; }
 
+std::string trimmed(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return "";
+  return s.substr(first, s.find_last_not_of(" \t\r\n") - first + 1);
+}
+
+std::string variable_value(Vendor vendor) {
+  const char* value = std::getenv(config_variable(vendor));
+  return value == nullptr ? "" : value;
+}
+
+std::string from(Vendor vendor) { return std::string(" (from ") + config_variable(vendor) + ")"; }
+
+// The line of the first element named `name` under `e`, 0 if none.
+int line_of(const tinyxml2::XMLElement* e, const std::string& name) {
+  for (; e != nullptr; e = e->NextSiblingElement()) {
+    if (name == e->Name()) return e->GetLineNum();
+    if (const int line = line_of(e->FirstChildElement(), name)) return line;
+  }
+  return 0;
+}
+
+int line_of_element(const std::string& file, const std::string& name) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) return 0;
+  return line_of(doc.FirstChildElement(), name);
+}
+
 }  // namespace
+
+std::vector<std::string> config_files(Vendor vendor, const std::string& value) {
+  std::vector<std::string> files;
+  if (vendor == Vendor::fastdds) {
+    if (!trimmed(value).empty()) files.push_back(trimmed(value));
+    return files;
+  }
+  std::size_t start = 0;
+  while (start <= value.size()) {
+    const std::size_t comma = std::min(value.find(',', start), value.size());
+    std::string item = trimmed(value.substr(start, comma - start));
+    if (item.rfind("file://", 0) == 0) item = item.substr(7);
+    if (!item.empty() && item.front() != '<') files.push_back(item);
+    start = comma + 1;
+  }
+  return files;
+}
+
+void check_config_files(Vendor vendor) {
+  for (const std::string& file : config_files(vendor, variable_value(vendor))) {
+    if (!std::ifstream(file)) {
+      throw config::ConfigError(file + ": cannot open: " + std::strerror(errno) + from(vendor));
+    }
+    tinyxml2::XMLDocument doc;
+    if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) {
+      throw config::ConfigError(file + ":" + std::to_string(doc.ErrorLineNum()) + ": not well-formed XML: " +
+                                doc.ErrorName() + from(vendor));
+    }
+  }
+}
+
+void refuse_config(Vendor vendor, const std::vector<std::string>& complaints) {
+  const std::vector<std::string> files = config_files(vendor, variable_value(vendor));
+  const std::string file = files.empty() ? variable_value(vendor) : files.front();
+  const std::string who = vendor == Vendor::fastdds ? "Fast DDS" : "Cyclone DDS";
+  // Cyclone: "config: //CycloneDDS/Domain/General: Bogus: unknown element (file:///x.xml line 15)"
+  static const std::regex cyclone(R"(config: (.*) \((?:file://)?(.*) line (\d+)\))");
+  // Fast DDS: "Not expected tag: 'bogus'", "<useBuiltinTransports> getXMLBool XML_ERROR!",
+  // "Invalid element found into 'rtpsParticipantAttributesType'. Name: bogus"
+  static const std::regex fastdds_tag(R"(Not expected tag: '([^']+)'|^<([^>]+)> getXML|Invalid element .*Name: (\S+))");
+  for (const std::string& c : complaints) {
+    std::smatch m;
+    if (std::regex_search(c, m, cyclone)) {
+      throw config::ConfigError(m[2].str() + ":" + m[3].str() + ": " + trimmed(m[1].str()) + " (" + who + ", from " +
+                                config_variable(vendor) + ")");
+    }
+    if (std::regex_search(c, m, fastdds_tag)) {
+      const std::string tag = m[1].matched ? m[1].str() : m[2].matched ? m[2].str() : m[3].str();
+      const int line = line_of_element(file, tag);
+      throw config::ConfigError(file + ":" + (line > 0 ? std::to_string(line) : "?") + ": " + tag + ": " +
+                                trimmed(c) + " (" + who + ", from " + config_variable(vendor) + ")");
+    }
+  }
+  throw config::ConfigError(file + ": " + who + " refused it" +
+                            (complaints.empty() ? std::string(" without saying why") : ": " + trimmed(complaints.front())) +
+                            from(vendor));
+}
 
 const char* config_variable(Vendor vendor) {
   return vendor == Vendor::fastdds ? "FASTRTPS_DEFAULT_PROFILES_FILE" : "CYCLONEDDS_URI";

@@ -9,6 +9,7 @@
 // interface.
 
 #include <string>
+#include <vector>
 
 #include "windpitch/bus/vendor.hpp"
 
@@ -21,5 +22,21 @@ const char* config_variable(Vendor vendor);
 // force ("FASTRTPS_DEFAULT_PROFILES_FILE=/path (windpitch default)"). Throws
 // BusError when no configuration can be found.
 std::string select_config(Vendor vendor);
+
+// The files the vendor's variable names: Fast DDS one path; CYCLONEDDS_URI a
+// comma-separated list, each a path or file://path (inline XML names none).
+std::vector<std::string> config_files(Vendor vendor, const std::string& value);
+
+// Before a vendor reads them: each file of the variable exists and is
+// well-formed XML. Throws config::ConfigError (exit status 2) naming the file
+// and the line ("/etc/x.xml:12: not well-formed XML: ... (from CYCLONEDDS_URI)").
+void check_config_files(Vendor vendor);
+
+// A vendor's own complaints about its configuration (its log, captured while
+// it read the file again) as one config::ConfigError naming the file, the
+// line and the key: Cyclone's say "(file://F line N)"; Fast DDS's name only
+// the element, whose first line in the file is looked up. Empty `complaints`:
+// a message saying the vendor refused the file without saying why.
+[[noreturn]] void refuse_config(Vendor vendor, const std::vector<std::string>& complaints);
 
 }  // namespace windpitch::bus::detail

@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
-"""Every YAML configuration file kind (turbine, scenario, law, monitor), kept
-outside config/ as a user would keep it: a copy of the shipped file works
-(its references to shipped files are found in config/), and a missing file,
-bad YAML, an unknown key, a wrong type and a value out of range each end the
-command with status 2 and a message naming the file, the line and the key.
-A usage error on the command line is status 2 too.
+"""Every configuration file kind, kept outside config/ as a user would keep
+it: the YAML ones (turbine, scenario, law, monitor) and the DDS XML of both
+vendors (named by FASTRTPS_DEFAULT_PROFILES_FILE and CYCLONEDDS_URI). A copy
+of the shipped file works (a YAML file's references to shipped files are
+found in config/), and a missing file, bad YAML or XML, an unknown key or
+element, a wrong type and a value out of range each end the command with
+status 2 and a message naming the file, the line and the key. A usage error
+on the command line is status 2 too.
 
 usage: bad_config_test.py WINDPITCH WORK_DIR CONFIG_DIR
 """
@@ -34,12 +36,85 @@ KINDS = {
 }
 
 
-def run(windpitch, work, argv, path):
+# vendor: (shipped file, its variable and how it names a file, the command,
+# the status of a run that works, then each mistake as (line as shipped, that
+# line with the mistake, the element named)). The command listens for one
+# Measurement that never comes: status 4 once it has run.
+XML_KINDS = {
+    "cyclonedds": ("dds/cyclonedds.xml", "CYCLONEDDS_URI", "file://{}", 4, {
+        "unknown_key": ("      <AllowMulticast>false</AllowMulticast>",
+                        "      <Bogus>1</Bogus><AllowMulticast>false</AllowMulticast>", "Bogus"),
+        "wrong_type": ("      <AllowMulticast>false</AllowMulticast>",
+                       "      <AllowMulticast>maybe</AllowMulticast>", "AllowMulticast"),
+        "out_of_range": ("      <MaxAutoParticipantIndex>31</MaxAutoParticipantIndex>",
+                         "      <MaxAutoParticipantIndex>-5</MaxAutoParticipantIndex>", "MaxAutoParticipantIndex"),
+    }),
+    "fastdds": ("dds/fastdds.xml", "FASTRTPS_DEFAULT_PROFILES_FILE", "{}", 4, {
+        "unknown_key": ("        <useBuiltinTransports>false</useBuiltinTransports>",
+                        "        <useBuiltinTransports>false</useBuiltinTransports><bogus>1</bogus>", "bogus"),
+        "wrong_type": ("        <useBuiltinTransports>false</useBuiltinTransports>",
+                       "        <useBuiltinTransports>maybe</useBuiltinTransports>", "useBuiltinTransports"),
+        "out_of_range": ("        <useBuiltinTransports>false</useBuiltinTransports>",
+                         "        <useBuiltinTransports>false</useBuiltinTransports>"
+                         "<port><domainIDGain>70000</domainIDGain></port>", "domainIDGain"),
+    }),
+}
+XML_COMMAND = ["echo", "Measurement", "--count", "1", "--timeout", "0.3"]
+
+
+def run(windpitch, work, argv, path, env_extra=None):
     out = os.path.join(work, "out")
     os.makedirs(out, exist_ok=True)
     args = [a.replace("{}", path).replace("OUT", out) for a in argv]
-    env = dict(os.environ, WINDPITCH_DOMAIN="43")
+    env = dict(os.environ, WINDPITCH_DOMAIN="43", **(env_extra or {}))
     return subprocess.run([windpitch] + args, capture_output=True, text=True, timeout=120, env=env)
+
+
+def judge(what, path, r, named_key, at_line, needs_line, failures):
+    """Status 2, and a message naming the file (and the line, and the key)."""
+    said = r.stderr.strip()
+    if r.returncode != 2:
+        failures.append(f"{what}: status {r.returncode}, not 2: {said[-300:]}")
+    if path not in said:
+        failures.append(f"{what}: the message does not name the file: {said[-300:]}")
+    if needs_line and not re.search(re.escape(path) + r":\d+:", said):
+        failures.append(f"{what}: the message does not give the line: {said[-300:]}")
+    if named_key and f"{path}:{at_line}: " not in said:
+        failures.append(f"{what}: the message does not give line {at_line}: {said[-300:]}")
+    if named_key and named_key not in said.split(f"{path}:{at_line}: ", 1)[-1]:
+        failures.append(f"{what}: the message does not name the key {named_key}: {said[-300:]}")
+    print(f"{what}: {r.returncode}: {said.splitlines()[-1] if said else ''}")
+
+
+def check_xml_kinds(windpitch, work, config, failures):
+    for vendor, (shipped, variable, naming, works, mistakes) in XML_KINDS.items():
+        original = open(os.path.join(config, shipped)).read()
+        outside = os.path.join(work, vendor)
+        os.makedirs(outside, exist_ok=True)
+
+        def case(name, text):
+            path = os.path.join(outside, f"{name}.xml")
+            if text is not None:
+                open(path, "w").write(text)
+            return path, run(windpitch, outside, XML_COMMAND + ["--dds", vendor], path,
+                             {variable: naming.format(path)})
+
+        path, r = case("copy", original)
+        if r.returncode != works:
+            failures.append(f"{vendor}: the shipped XML copied to {outside} did not work: {r.returncode} "
+                            f"{r.stderr.strip()[-300:]}")
+        path, r = case("missing", None)
+        judge(f"{vendor} missing", path, r, None, None, False, failures)
+        cut = original.index("<Discovery>" if vendor == "cyclonedds" else "<builtin>") + 4
+        path, r = case("bad_xml", original[:cut] + original[cut + 2:])
+        judge(f"{vendor} bad_xml", path, r, None, None, True, failures)
+        for name, (line, mistaken, element) in mistakes.items():
+            if original.count(line + "\n") != 1:
+                failures.append(f"{vendor}: the line {line!r} is not once in {shipped} (update this test)")
+                continue
+            at_line = original[:original.index(line)].count("\n") + 1
+            path, r = case(name, original.replace(line, mistaken))
+            judge(f"{vendor} {name}", path, r, element, at_line, True, failures)
 
 
 def main():
@@ -74,19 +149,8 @@ def main():
         }
         for name, (text, named_key, at_line) in mistakes.items():
             path, r = case(name, text)
-            said = r.stderr.strip()
-            what = f"{kind} {name}"
-            if r.returncode != 2:
-                failures.append(f"{what}: status {r.returncode}, not 2: {said[-300:]}")
-            if path not in said:
-                failures.append(f"{what}: the message does not name the file: {said[-300:]}")
-            if name == "bad_yaml" and not re.search(re.escape(path) + r":\d+:", said):
-                failures.append(f"{what}: the message does not give the line: {said[-300:]}")
-            if named_key and f"{path}:{at_line}: " not in said:
-                failures.append(f"{what}: the message does not give line {at_line}: {said[-300:]}")
-            if named_key and named_key + ":" not in said:
-                failures.append(f"{what}: the message does not name the key {named_key}: {said[-300:]}")
-            print(f"{what}: {r.returncode}: {said.splitlines()[-1] if said else ''}")
+            judge(f"{kind} {name}", path, r, named_key and named_key + ":", at_line, name == "bad_yaml", failures)
+    check_xml_kinds(windpitch, work, config, failures)
 
     for argv in (["sim", "--no-such-option"], ["sim", "--law", "nope"], ["no-such-command"], ["plant", "--speed", "x"]):
         r = subprocess.run([windpitch] + argv, capture_output=True, text=True, timeout=30)

@@ -4,11 +4,14 @@
 
 #include <dds/dds.h>
 
+#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "../backends.hpp"
+#include "../dds_config.hpp"
 #include "type_hooks.hpp"
 
 namespace windpitch::bus::detail {
@@ -44,13 +47,27 @@ void apply(const TopicQos& t, dds_qos_t* q) {
 
 // The participant and its topics, shared with its endpoints so that they may
 // be destroyed in any order.
+void keep_complaint(void* complaints, const dds_log_data_t* d) {
+  static_cast<std::vector<std::string>*>(complaints)->emplace_back(d->message, d->size);
+}
+
 class Session {
  public:
   explicit Session(const ParticipantConfig& config) {
     Qos qos;
     const std::string name = config.name.empty() ? "windpitch" : config.name;
     dds_qset_entity_name(qos.get(), name.c_str());
+    check_config_files(Vendor::cyclonedds);
     participant_ = dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), qos.get(), nullptr);
+    if (participant_ < 0 && std::getenv(config_variable(Vendor::cyclonedds)) != nullptr) {
+      // Once more with Cyclone's log captured: a configuration it refuses is
+      // the user's to mend (exit status 2), with the file, line and key.
+      std::vector<std::string> complaints;
+      dds_set_log_sink(&keep_complaint, &complaints);
+      participant_ = dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), qos.get(), nullptr);
+      dds_set_log_sink(nullptr, nullptr);
+      if (participant_ < 0 && !complaints.empty()) refuse_config(Vendor::cyclonedds, complaints);
+    }
     if (participant_ < 0) {
       throw BusError("Cyclone DDS could not create a participant on domain " + std::to_string(config.domain_id) +
                      ": " + error_text(participant_) + " (check the configuration in CYCLONEDDS_URI)");

@@ -2,6 +2,7 @@
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
@@ -15,6 +16,7 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "../backends.hpp"
 #include "../dds_config.hpp"
@@ -53,16 +55,42 @@ void apply(const TopicQos& t, EndpointQos& q) {
   q.ownership().kind = t.ownership == Ownership::exclusive ? dds::EXCLUSIVE_OWNERSHIP_QOS : dds::SHARED_OWNERSHIP_QOS;
 }
 
+// Fast DDS's log messages, kept (its log thread calls Consume).
+class ComplaintLog : public dds::LogConsumer {
+ public:
+  void Consume(const dds::Log::Entry& entry) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    messages_.push_back(entry.message);
+  }
+  std::vector<std::string> taken() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return messages_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::string> messages_;
+};
+
 // Fast DDS falls back to its defaults (every interface, multicast) when the
 // profiles file does not parse. Parse it again to find out, and refuse.
 void require_profiles(dds::DomainParticipantFactory* factory) {
+  check_config_files(Vendor::fastdds);
   factory->load_profiles();
   const char* file = std::getenv(config_variable(Vendor::fastdds));
-  if (file != nullptr && *file != '\0' &&
-      factory->load_XML_profiles_file(file) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-    throw BusError(std::string("Fast DDS could not load the profiles in ") + config_variable(Vendor::fastdds) + "=" +
-                   file + " (its errors are printed above); not starting on Fast DDS's defaults");
+  if (file == nullptr || *file == '\0' ||
+      factory->load_XML_profiles_file(file) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    return;
   }
+  // Read it once more with Fast DDS's log captured, to say what is wrong where.
+  auto capture = std::make_unique<ComplaintLog>();
+  ComplaintLog* complaints = capture.get();
+  dds::Log::RegisterConsumer(std::move(capture));
+  factory->load_XML_profiles_file(file);
+  dds::Log::Flush();
+  const std::vector<std::string> said = complaints->taken();
+  dds::Log::Reset();  // the default consumer again, ours gone
+  refuse_config(Vendor::fastdds, said);
 }
 
 // The DDS entities of one participant, shared with its endpoints so that

@@ -6,6 +6,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "windpitch/config/config_error.hpp"
+
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -15,11 +17,6 @@
 #include <vector>
 
 namespace windpitch::config {
-
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct Range {
   double min = -std::numeric_limits<double>::infinity();
