@@ -8,8 +8,6 @@ set(IDL_FILE ${CMAKE_CURRENT_SOURCE_DIR}/windpitch.idl)
 set(GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(IDLGEN ${PROJECT_SOURCE_DIR}/tools/idlgen/windpitch_idlgen.py)
 
-find_program(FASTDDSGEN fastddsgen REQUIRED)
-find_program(CYCLONE_IDLC idlc HINTS /usr/bin REQUIRED)
 
 # Neutral types and glue.
 set(NEUTRAL_HEADER ${GEN_DIR}/neutral/include/windpitch/msg/windpitch.hpp)
@@ -21,6 +19,22 @@ add_custom_command(
   DEPENDS ${IDL_FILE} ${IDLGEN}
   COMMENT "windpitch_idlgen: vendor-neutral types from windpitch.idl"
   VERBATIM)
+
+add_custom_target(windpitch_generate DEPENDS ${NEUTRAL_HEADER} ${NEUTRAL_SOURCES})
+
+# The neutral types: headers only. The topic descriptors (topics.cpp) are
+# compiled into the bus, which links them to the two vendors' glue.
+add_library(windpitch_msg INTERFACE)
+target_include_directories(windpitch_msg INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include ${GEN_DIR}/neutral/include)
+add_dependencies(windpitch_msg windpitch_generate)
+set(WINDPITCH_TOPICS_SOURCE ${GEN_DIR}/neutral/src/topics.cpp PARENT_SCOPE)
+
+if(WINDPITCH_LIBRARIES_ONLY)
+  return()
+endif()
+
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+find_program(CYCLONE_IDLC idlc HINTS /usr/bin REQUIRED)
 
 # Fast DDS.
 set(FASTDDS_SOURCES ${GEN_DIR}/fastdds/windpitch.cxx ${GEN_DIR}/fastdds/windpitchPubSubTypes.cxx)
@@ -41,15 +55,6 @@ add_custom_command(
   DEPENDS ${IDL_FILE}
   COMMENT "idlc: Cyclone DDS types from windpitch.idl"
   VERBATIM)
-
-add_custom_target(windpitch_generate DEPENDS ${NEUTRAL_HEADER} ${NEUTRAL_SOURCES})
-
-# The neutral types: headers only. The topic descriptors (topics.cpp) are
-# compiled into the bus, which links them to the two vendors' glue.
-add_library(windpitch_msg INTERFACE)
-target_include_directories(windpitch_msg INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include ${GEN_DIR}/neutral/include)
-add_dependencies(windpitch_msg windpitch_generate)
-set(WINDPITCH_TOPICS_SOURCE ${GEN_DIR}/neutral/src/topics.cpp PARENT_SCOPE)
 
 # Generated vendor code is compiled without windpitch's warning flags.
 add_library(windpitch_types_fastdds STATIC ${FASTDDS_SOURCES} ${GEN_DIR}/neutral/src/fastdds_hooks.cpp)

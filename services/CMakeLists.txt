@@ -15,7 +15,9 @@ target_link_libraries(windpitch_services_common PUBLIC windpitch_bus CLI11::CLI1
 
 add_executable(windpitch
   main.cpp
+  console/console_requests.cpp
   console/console_service.cpp
+  console/console_state.cpp
   controller/controller_messages.cpp
   controller/controller_service.cpp
   echo/echo.cpp

@@ -21,6 +21,7 @@ add_subdirectory(control)
 add_subdirectory(monitor)
 add_subdirectory(console)
 add_subdirectory(reliability)
+add_subdirectory(services)
 
 # A script of tests/ run by python3 on the windpitch binary and a work
 # directory of its own (build/tests/NAME), then ARGS:
@@ -70,6 +71,19 @@ add_executable(net_delay integration/net_delay.cpp)
 target_link_libraries(net_delay PRIVATE PkgConfig::NETFILTER_QUEUE)
 windpitch_script_test(bad_networks integration/netem_test.py ARGS ${PROJECT_SOURCE_DIR}/config $<TARGET_FILE:net_delay>
                       PROPERTIES LABELS "multiprocess" TIMEOUT 400 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+
+# The pure libraries, the services' parts without DDS and their unit tests
+# built with clang under AddressSanitizer + UndefinedBehaviorSanitizer (with
+# the fuzz targets of tests/fuzz, each run for 30 s on its corpus) and under
+# ThreadSanitizer (the journal's, the console's and the study's threads):
+# each a build tree of its own, so they run alone.
+foreach(kind address,undefined thread)
+  string(REPLACE "," "_" tree ${kind})
+  add_test(NAME sanitizers_${tree}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run.sh ${kind} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/sanitize_${tree})
+  set_tests_properties(sanitizers_${tree} PROPERTIES LABELS "unit" TIMEOUT 1200 RUN_SERIAL TRUE)
+endforeach()
 
 # docker-compose on a real engine: builds the image, so it runs alone and long.
 # Skipped (77, with the reason) only where no engine can run at all.

@@ -10,7 +10,6 @@
 namespace {
 
 using namespace windpitch::control;
-constexpr double kPi = 3.14159265358979323846;
 
 TEST(Nussbaum, ItsIntegralSwingsToPlusAndMinusInfinity) {
   // Definition 3: limsup of the integral is +inf and liminf is -inf.

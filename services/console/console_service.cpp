@@ -21,12 +21,12 @@
 #include <thread>
 
 #include "../common/bus_options.hpp"
-#include "../common/fault_messages.hpp"
-#include "../common/sample_json.hpp"
 #include "../common/service_status.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
 #include "../common/wall_clock.hpp"
+#include "console_requests.hpp"
+#include "console_state.hpp"
 
 namespace windpitch::services {
 namespace {
@@ -46,66 +46,6 @@ std::string web_dir() {
   const char* dir = std::getenv("WINDPITCH_CONSOLE_WEB");
   return dir != nullptr ? dir : WINDPITCH_CONSOLE_WEB;
 }
-
-struct TurbineView {
-  msg::PlantTruth truth{};
-  msg::ControllerState controller{};
-  msg::MonitorReport report{};
-  bool has_truth = false, has_controller = false, has_report = false;
-};
-
-struct ServiceView {
-  msg::ServiceStatus status{};
-  Clock::time_point seen;
-};
-
-// What the DDS side knows; the web side reads it under the mutex.
-class ConsoleState {
- public:
-  template <class F>
-  void update(F&& f) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    f(*this);
-  }
-
-  // Every turbine's state, or only that of `only` (0: all), with its alarms.
-  json snapshot(std::uint32_t only = 0) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    const Clock::time_point now = Clock::now();
-    json turbines = json::array();
-    json known = json::array();
-    for (const auto& [id, t] : turbines_) {
-      known.push_back(id);
-      if (only != 0 && id != only) continue;
-      json v = {{"turbine_id", id}};
-      if (t.has_truth) v["truth"] = to_json(t.truth);
-      if (t.has_controller) v["controller"] = to_json(t.controller);
-      if (t.has_report) v["report"] = to_json(t.report);
-      turbines.push_back(v);
-    }
-    json alarms = json::array();
-    for (const auto& [key, a] : alarms_) {
-      if (only == 0 || a.turbine_id == only) alarms.push_back(to_json(a));
-    }
-    json services = json::array();
-    for (const auto& [name, s] : services_) {
-      json v = to_json(s.status);
-      v["seconds_since_seen"] = std::chrono::duration<double>(now - s.seen).count();
-      v["alive"] = now - s.seen < std::chrono::seconds(3);
-      services.push_back(v);
-    }
-    return {{"turbines", turbines}, {"alarms", alarms},         {"services", services},
-            {"known_turbines", known}, {"updates", updates_}};
-  }
-
-  std::map<std::uint32_t, TurbineView> turbines_;
-  std::map<std::pair<std::uint32_t, int>, msg::Alarm> alarms_;
-  std::map<std::string, ServiceView> services_;
-  std::uint64_t updates_ = 0;
-
- private:
-  std::mutex mutex_;
-};
 
 class ConsoleService {
  public:
@@ -183,16 +123,9 @@ class ConsoleService {
   static bool turbine_filter(const httplib::Request& req, httplib::Response& res, std::uint32_t& only) {
     only = 0;
     if (!req.has_param("turbine")) return true;
-    const std::string text = req.get_param_value("turbine");
-    const bool digits = !text.empty() && text.size() <= 10 &&
-                        text.find_first_not_of("0123456789") == std::string::npos;
-    const unsigned long long id = digits ? std::stoull(text) : 0;
-    if (id == 0 || id > UINT32_MAX) {
-      reply_error(res, 400, "turbine must be a turbine id (1 to 4294967295), got '" + text + "'");
-      return false;
-    }
-    only = static_cast<std::uint32_t>(id);
-    return true;
+    const std::string refused = parse_turbine_id(req.get_param_value("turbine"), only);
+    if (!refused.empty()) reply_error(res, 400, refused);
+    return refused.empty();
   }
 
   void routes() {
@@ -227,49 +160,20 @@ class ConsoleService {
   }
 
   void ack(const httplib::Request& req, httplib::Response& res) {
-    try {
-      const json body = json::parse(req.body);
-      msg::AlarmAck a{};
-      a.turbine_id = body.at("turbine_id").get<std::uint32_t>();
-      const auto kind = msg::enum_from_name<msg::AlarmKind>(body.at("kind").get<std::string>());
-      if (!kind) return reply_error(res, 400, "unknown alarm kind");
-      a.kind = *kind;
-      a.alarm_id = body.at("alarm_id").get<std::uint64_t>();
-      a.acknowledged_by.assign(body.value("by", std::string("console")));
-      a.wall_time_ns = wall_time_ns();
-      if (!acks_.write(a)) return reply_error(res, 503, "the acknowledgement could not be sent");
-      res.set_content(json{{"sent", true}}.dump(), "application/json");
-    } catch (const json::exception& e) {
-      reply_error(res, 400, std::string("expected {turbine_id, kind, alarm_id}: ") + e.what());
-    }
+    msg::AlarmAck a{};
+    if (const std::string refused = parse_ack(req.body, a); !refused.empty()) return reply_error(res, 400, refused);
+    a.wall_time_ns = wall_time_ns();
+    if (!acks_.write(a)) return reply_error(res, 503, "the acknowledgement could not be sent");
+    res.set_content(json{{"sent", true}}.dump(), "application/json");
   }
 
   void inject(const httplib::Request& req, httplib::Response& res) {
-    try {
-      const json body = json::parse(req.body);
-      const auto kind = msg::enum_from_name<msg::FaultKind>(body.at("kind").get<std::string>());
-      if (!kind) return reply_error(res, 400, "unknown fault kind");
-      msg::FaultCommand c = fault_command(body.at("turbine_id").get<std::uint32_t>(), *kind, body.value("clear", false));
-      c.command_id = ++commands_;
-      c.duration_s = body.value("duration_s", 0.0);
-      c.blade_mask = body.value("blade_mask", 0u);
-      c.pitch_bias_rad = body.value("pitch_bias_rad", c.pitch_bias_rad);
-      c.pitch_effectiveness = body.value("pitch_effectiveness", c.pitch_effectiveness);
-      c.alpha_f1 = body.value("alpha_f1", c.alpha_f1);
-      c.alpha_f2 = body.value("alpha_f2", c.alpha_f2);
-      c.aero_torque_scale = body.value("aero_torque_scale", c.aero_torque_scale);
-      c.drivetrain_efficiency = body.value("drivetrain_efficiency", c.drivetrain_efficiency);
-      if (!(c.duration_s >= 0)) return reply_error(res, 400, "duration_s must not be negative");
-      if (!c.clear) plant::check_fault(to_fault(c));  // the plant's own rule, checked before sending
-      c.issued_by.assign(body.value("by", std::string("console")));
-      if (faults_.status().matched_readers == 0) return reply_error(res, 503, "no plant is listening");
-      if (!faults_.write(c)) return reply_error(res, 503, "the order could not be sent");
-      res.set_content(json{{"sent", true}, {"command_id", c.command_id}}.dump(), "application/json");
-    } catch (const json::exception& e) {
-      reply_error(res, 400, std::string("expected {turbine_id, kind, ...}: ") + e.what());
-    } catch (const std::invalid_argument& e) {
-      reply_error(res, 400, e.what());
-    }
+    msg::FaultCommand c{};
+    if (const std::string refused = parse_inject(req.body, c); !refused.empty()) return reply_error(res, 400, refused);
+    c.command_id = ++commands_;
+    if (faults_.status().matched_readers == 0) return reply_error(res, 503, "no plant is listening");
+    if (!faults_.write(c)) return reply_error(res, 503, "the order could not be sent");
+    res.set_content(json{{"sent", true}, {"command_id", c.command_id}}.dump(), "application/json");
   }
 
   ConsoleOptions options_;

@@ -16,7 +16,7 @@
 
 namespace windpitch::services {
 
-AlarmJournal::AlarmJournal(const std::string& path, bus::Writer<msg::Alarm>& writer) : writer_(writer), path_(path) {
+AlarmJournal::AlarmJournal(const std::string& path, Publish publish) : publish_(std::move(publish)), path_(path) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot open the alarm journal " + path + ": " + std::strerror(errno));
   thread_ = std::thread([this] { run(); });
@@ -70,7 +70,7 @@ void AlarmJournal::write_one(const msg::Alarm& alarm) {
     std::fprintf(stderr, "windpitch monitor: ALARM JOURNAL NOT WRITTEN: %s: %s\n", path_.c_str(), std::strerror(error));
     ++write_failures_;
   }
-  writer_.write(alarm);  // an operator must see the alarm even if the disk does not keep it
+  publish_(alarm);  // an operator must see the alarm even if the disk does not keep it
   ++written_;
 }
 

@@ -10,20 +10,24 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "windpitch/bus/participant.hpp"
+#include "windpitch/msg/windpitch.hpp"
 
 namespace windpitch::services {
 
 class AlarmJournal {
  public:
+  // Every transition goes to `publish` (the Alarm writer) once it is on disk,
+  // from the journal's thread.
+  using Publish = std::function<void(const msg::Alarm&)>;
   // Opens `path` for appending (created if missing); throws std::runtime_error
   // with the reason if it cannot.
-  AlarmJournal(const std::string& path, bus::Writer<msg::Alarm>& writer);
+  AlarmJournal(const std::string& path, Publish publish);
   ~AlarmJournal();  // writes and publishes what is queued, then stops
   AlarmJournal(const AlarmJournal&) = delete;
   AlarmJournal& operator=(const AlarmJournal&) = delete;
@@ -47,7 +51,7 @@ class AlarmJournal {
   std::atomic<std::size_t> head_{0}, tail_{0};  // single producer (push), single consumer (run)
   std::atomic<bool> stopping_{false};
   std::atomic<std::uint64_t> dropped_{0}, written_{0}, write_failures_{0};
-  bus::Writer<msg::Alarm>& writer_;
+  Publish publish_;
   std::string path_;
   int fd_ = -1;
   std::thread thread_;

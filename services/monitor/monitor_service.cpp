@@ -102,7 +102,7 @@ class MonitorService {
         acks_(participant_->create_reader<msg::AlarmAck>()),
         alarms_(participant_->create_writer<msg::Alarm>()),
         reports_(participant_->create_writer<msg::MonitorReport>()),
-        journal_(o.journal, alarms_),
+        journal_(o.journal, [this](const msg::Alarm& a) { alarms_.write(a); }),
         status_(*participant_, o.name, msg::ServiceRole::ROLE_MONITOR, msg::ControlLaw::LAW_NONE),
         stream_deadline_(bus::topic_qos(msg::TopicTraits<msg::Measurement>::descriptor()).deadline) {
     turbines_.reserve(o.max_turbines);

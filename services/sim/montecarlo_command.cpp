@@ -4,13 +4,10 @@
 // Markdown beside the paper's numbers.
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -22,6 +19,7 @@
 #include "run_files.hpp"
 #include "windpitch/config_path.hpp"
 #include "windpitch/control/law_config.hpp"
+#include "windpitch/study/parallel_runs.hpp"
 
 namespace windpitch::services {
 namespace {
@@ -109,38 +107,21 @@ int run(const MonteCarloOptions& o) {
   std::filesystem::create_directories(o.out_dir);
   if (o.keep_series) std::filesystem::create_directories(o.out_dir + "/series");
   std::vector<study::RunSummary> results(plan.size());
-  std::atomic<std::size_t> next{0}, done{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  const unsigned jobs = std::max(1u, std::min<unsigned>(o.jobs ? o.jobs : std::thread::hardware_concurrency(),
-                                                        static_cast<unsigned>(plan.size())));
   const auto started = std::chrono::steady_clock::now();
-  std::vector<std::thread> workers;
-  for (unsigned j = 0; j < jobs; ++j) {
-    workers.emplace_back([&] {
-      for (std::size_t i = next++; i < plan.size() && !failed && !stop_requested(); i = next++) {
-        try {
-          results[i] = run_one(o, base, wind, law_files.at(plan[i].noise_set), samples, plan[i]);
-        } catch (...) {
-          const std::lock_guard<std::mutex> lock(error_mutex);
-          if (!error) error = std::current_exception();
-          failed = true;
-        }
-        ++done;
-      }
-    });
-  }
   // Runs never started (Ctrl-C) are written as not completed, with 0 samples.
   Progress progress("montecarlo " + o.law, plan.size(), "runs");
-  while (done < plan.size() && !failed && !stop_requested()) {
-    progress.update(done);
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  }
-  for (std::thread& w : workers) w.join();
-  if (error) std::rethrow_exception(error);
+  const unsigned jobs = std::max(1u, std::min<unsigned>(o.jobs ? o.jobs : std::thread::hardware_concurrency(),
+                                                        static_cast<unsigned>(plan.size())));
+  study::ParallelRuns runs;
+  runs.count = plan.size();
+  runs.jobs = jobs;
+  runs.run = [&](std::size_t i) {
+    results[i] = run_one(o, base, wind, law_files.at(plan[i].noise_set), samples, plan[i]);
+  };
+  runs.stop = [] { return stop_requested(); };
+  runs.progress = [&](std::size_t done) { progress.update(done); };
+  const std::size_t done = study::run_in_parallel(runs);
   const bool interrupted = stop_requested();
-  progress.update(done);
   progress.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
@@ -172,7 +153,7 @@ int run(const MonteCarloOptions& o) {
   write_file(o.out_dir + "/table.md", markdown);
   std::fputs(markdown.c_str(), stdout);
   std::printf("\n%zu runs in %.0f s on %u threads; %s/{runs.csv,table.csv,table.json,table.md}%s\n",
-              static_cast<std::size_t>(done), wall, jobs, o.out_dir.c_str(),
+              done, wall, jobs, o.out_dir.c_str(),
               interrupted ? " (INTERRUPTED: the runs not completed are marked so)" : "");
   if (interrupted) return 130;
   const bool all_completed = std::all_of(results.begin(), results.end(), [&](const study::RunSummary& s) {
