@@ -120,5 +120,5 @@ windpitch_script_test(controller_restart_mid_run_after_feathering reliability/re
 
 # The monitor and the console killed mid-run and started again: every alarm
 # is listed again with its id and state, and acknowledgements go on.
-windpitch_script_test(monitor_and_console_restart_keep_every_alarm reliability/console_restart_test.py ARGS 110 18410
+windpitch_script_test(monitor_and_console_restart_keep_every_alarm reliability/console_restart_test.py ARGS 140 18440
                       PROPERTIES LABELS "multiprocess" TIMEOUT 90)

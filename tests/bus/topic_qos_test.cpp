@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
+#include "windpitch/config/config_error.hpp"
+
 #include "windpitch/bus/participant.hpp"
 
 namespace {
@@ -50,9 +54,15 @@ TEST(Participant, RefusesToStartWithoutAConfiguration) {
   ::unsetenv("FASTRTPS_DEFAULT_PROFILES_FILE");
   ::setenv("WINDPITCH_CONFIG_DIR", "/nonexistent", 1);
   // The source tree's config/ is still found (compiled in), so point the
-  // vendor variable at a file that does not parse instead.
+  // vendor variable at a file that is not there instead: the user's
+  // configuration to mend (exit status 2), named.
   ::setenv("FASTRTPS_DEFAULT_PROFILES_FILE", "/nonexistent/fastdds.xml", 1);
-  EXPECT_THROW(bus::Participant::create({bus::Vendor::fastdds, 40, "t"}), bus::BusError);
+  try {
+    bus::Participant::create({bus::Vendor::fastdds, 40, "t"});
+    ADD_FAILURE() << "a participant started without its configuration";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/fastdds.xml: cannot open"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -30,6 +30,15 @@ def left_behind(prefix):
     return [n for n in names if n.startswith(prefix + "-")]
 
 
+def verdict_after(prefix, failures, work):
+    """The test's verdict (script_test.verdict), failing too on any namespace left behind."""
+    from script_test import verdict
+    left = left_behind(prefix)
+    if left:
+        failures.append(f"namespaces left behind: {left}")
+    return verdict(failures, f"logs in {work}")
+
+
 def build(prefix, addresses):
     """addresses: {host: "10.77.0.N"}. Each host gets wp0 on the bridge and its
     loopback, and nothing else: no default route, no way out."""

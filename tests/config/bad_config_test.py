@@ -70,6 +70,16 @@ def run(windpitch, work, argv, path, env_extra=None):
     return subprocess.run([windpitch] + args, capture_output=True, text=True, timeout=120, env=env)
 
 
+def case_runner(windpitch, outside, extension, command, env_of=lambda path: None):
+    """case(name, text): writes text (None: no file) to outside/name.EXT and runs command on it."""
+    def case(name, text):
+        path = os.path.join(outside, f"{name}.{extension}")
+        if text is not None:
+            open(path, "w").write(text)
+        return path, run(windpitch, outside, command, path, env_of(path))
+    return case
+
+
 def judge(what, path, r, named_key, at_line, needs_line, failures):
     """Status 2, and a message naming the file (and the line, and the key)."""
     said = r.stderr.strip()
@@ -92,12 +102,8 @@ def check_xml_kinds(windpitch, work, config, failures):
         outside = os.path.join(work, vendor)
         os.makedirs(outside, exist_ok=True)
 
-        def case(name, text):
-            path = os.path.join(outside, f"{name}.xml")
-            if text is not None:
-                open(path, "w").write(text)
-            return path, run(windpitch, outside, XML_COMMAND + ["--dds", vendor], path,
-                             {variable: naming.format(path)})
+        case = case_runner(windpitch, outside, "xml", XML_COMMAND + ["--dds", vendor],
+                           lambda path, variable=variable, naming=naming: {variable: naming.format(path)})
 
         path, r = case("copy", original)
         if r.returncode != works:
@@ -130,11 +136,7 @@ def main():
         outside = os.path.join(work, kind)
         os.makedirs(outside, exist_ok=True)
 
-        def case(name, text):
-            path = os.path.join(outside, f"{name}.yaml")
-            if text is not None:
-                open(path, "w").write(text)
-            return path, run(windpitch, outside, argv, path)
+        case = case_runner(windpitch, outside, "yaml", argv)
 
         path, r = case("copy", original)
         if r.returncode != 0:

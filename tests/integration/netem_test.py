@@ -39,7 +39,7 @@ import threading
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
-from script_test import fresh_directory, skip, verdict  # noqa: E402
+from script_test import fresh_directory, skip  # noqa: E402
 import test_network  # noqa: E402
 
 PREFIX = "wpn"
@@ -219,10 +219,7 @@ def main():
                   f"alarms {','.join(a.replace('ALARM_', '').lower() for a in row['alarms_raised']) or '-'}"
                   f"  ({time.monotonic() - began:.0f} s)", flush=True)
     json.dump(rows, open(os.path.join(work, "results.json"), "w"), indent=2)
-    left = test_network.left_behind(PREFIX)
-    if left:
-        failures.append(f"namespaces left behind: {left}")
-    return verdict(failures, f"logs in {work}")
+    return test_network.verdict_after(PREFIX, failures, work)
 
 
 if __name__ == "__main__":

@@ -16,7 +16,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
-from script_test import fresh_directory, skip, verdict  # noqa: E402
+from script_test import fresh_directory, skip  # noqa: E402
 import test_network  # noqa: E402
 
 PREFIX = "wpt"  # every namespace this test makes starts with it
@@ -105,10 +105,7 @@ def main():
 
 
 def finish(failures, work):
-    left = test_network.left_behind(PREFIX)
-    if left:
-        failures.append(f"namespaces left behind: {left}")
-    return verdict(failures, f"logs in {work}")
+    return test_network.verdict_after(PREFIX, failures, work)
 
 
 if __name__ == "__main__":
