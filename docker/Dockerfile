@@ -8,7 +8,7 @@ RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       build-essential cmake pkg-config python3 \
       libfastrtps-dev libfastcdr-dev fastddsgen cyclonedds-dev cyclonedds-tools \
-      libcli11-dev nlohmann-json3-dev libeigen3-dev libyaml-cpp-dev libcpp-httplib-dev \
+      libcli11-dev nlohmann-json3-dev libeigen3-dev libyaml-cpp-dev libcpp-httplib-dev libtinyxml2-dev \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY . .
@@ -19,7 +19,7 @@ RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DWINDPITCH_BUILD_TESTS=OFF 
 FROM debian:bookworm
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-      libfastrtps2.9 libfastcdr1 libddsc0debian libyaml-cpp0.7 libcpp-httplib0.11 curl \
+      libfastrtps2.9 libfastcdr1 libddsc0debian libyaml-cpp0.7 libcpp-httplib0.11 libtinyxml2-9 curl \
  && rm -rf /var/lib/apt/lists/*
 COPY --from=build /build/services/windpitch /usr/local/bin/windpitch
 COPY config /usr/share/windpitch/config

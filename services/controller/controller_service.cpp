@@ -140,6 +140,9 @@ class ControllerService {
     Instance* in = instance_for(m.turbine_id);
     if (in == nullptr) return;
     const auto now = Clock::now();
+    // The whole sample, wind included, with the field named for the alarm;
+    // GuardedLaw checks the law's inputs again, as it must for any caller
+    // (the in-process loop has no Measurement): a dozen comparisons.
     SampleCheck check = check_sample(m, ranges_);
     if (!in->plant.follows(info.writer, now)) {
       // Another writer of this turbine's Measurements: never answered, never

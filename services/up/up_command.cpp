@@ -181,8 +181,10 @@ int run(const UpOptions& o) {
     return args;
   };
   const std::map<std::string, std::vector<std::string>> commands{
+      // A new run of the whole system: the journal keeps the last run's
+      // alarms, but they are not this run's to take up.
       {"monitor", common("monitor", {"--journal", o.run_dir + "/monitor-alarms.jsonl", "--report",
-                                     o.run_dir + "/monitor-report.json"})},
+                                     o.run_dir + "/monitor-report.json", "--no-recover"})},
       {"console", common("console", {"--port", std::to_string(o.port)})},
       {"controller", common("controller", {"--law", o.law})},
       {"standby", common("standby", {"--law", o.law, "--name", "standby", "--strength", "50"})},
