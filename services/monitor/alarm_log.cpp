@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <utility>
@@ -89,6 +90,10 @@ void AlarmJournal::run() {
 
 JournalRecovery read_alarm_journal(const std::string& path) {
   JournalRecovery out;
+  // Only a file keeps a journal: /dev/full, a pipe or a terminal has nothing
+  // to take up (and /dev/full reads as endless zeros).
+  std::error_code error;
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error)) return out;
   std::ifstream in(path);
   if (!in) {
     if (errno == ENOENT) return out;

@@ -60,8 +60,9 @@ class AlarmJournal {
 // What a monitor's journal says is still to be dealt with: the last
 // transition of each (turbine, kind) alarm that is not cleared, for a
 // monitor restarted mid-run to take up. Lines that are not whole (a crash in
-// the middle of a write) are skipped and counted. A missing file is an empty
-// journal; one that cannot be read throws std::runtime_error.
+// the middle of a write) are skipped and counted. A missing file, or a path
+// that is no regular file (/dev/full), is an empty journal; a file that
+// cannot be read throws std::runtime_error.
 struct JournalRecovery {
   std::vector<msg::Alarm> unresolved;
   std::uint64_t next_alarm_id = 1;  // above every id in the journal

@@ -125,13 +125,15 @@ def main():
     print(f"peak rotor speed from 1 s before the fault: {peak:.5f} rad/s")
 
     alarms = [json.loads(line) for line in open(f"{work}/alarms.jsonl")]
+    # Each transition to active (a first raise, or one returned unacknowledged
+    # and breached again, the same occurrence) at the time it took that state.
     changed = [a for a in alarms if a["kind"] == "ALARM_CONTROLLER_CHANGED" and a["state"] == "ALARM_ACTIVE_UNACKED"]
-    if not any(a["raised_sim_time_s"] >= faulted_at - 0.5 for a in changed):
+    if not any(a["changed_sim_time_s"] >= faulted_at - 0.5 for a in changed):
         failures.append("no controller_changed alarm at the takeover")
     breaches = [a for a in alarms if a["kind"] in CONSTRAINT_ALARMS and a["state"] == "ALARM_ACTIVE_UNACKED"
-                and faulted_at - 1 <= a["raised_sim_time_s"] <= faulted_at + 3]
+                and faulted_at - 1 <= a["changed_sim_time_s"] <= faulted_at + 3]
     for a in breaches:
-        failures.append(f"{a['kind']} raised at {a['raised_sim_time_s']:.2f} s during the change: {a['message']}")
+        failures.append(f"{a['kind']} raised at {a['changed_sim_time_s']:.2f} s during the change: {a['message']}")
     return verdict(failures, work)
 
 

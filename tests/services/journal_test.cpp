@@ -119,6 +119,7 @@ TEST(AlarmJournal, IsReadBackAsWhatIsStillUnresolved) {
   EXPECT_GT(r.judged_until_wall_ns.at(1), 0);
 
   EXPECT_TRUE(services::read_alarm_journal(fresh_file("no_such_journal.jsonl")).unresolved.empty());
+  EXPECT_EQ(services::read_alarm_journal("/dev/full").lines, 0u);  // endless zeros: not a journal
 }
 
 }  // namespace
