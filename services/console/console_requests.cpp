@@ -25,6 +25,28 @@ T whole_number(const json& j, const char* key, T least = 0) {
   return v.get<T>();
 }
 
+// The request's "kind", by its IDL name.
+template <class E>
+E enum_field(const json& j, const char* unknown) {
+  const auto e = msg::enum_from_name<E>(j.at("kind").get<std::string>());
+  if (!e) throw std::invalid_argument(unknown);
+  return *e;
+}
+
+// "" once `parse` has filled its request whole, else why not: a body that is
+// no JSON or lacks a field ("expected SHAPE: ..."), or a value refused.
+template <class Parse>
+std::string refusal(const char* shape, Parse&& parse) {
+  try {
+    parse();
+    return "";
+  } catch (const json::exception& e) {
+    return std::string("expected ") + shape + ": " + e.what();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+}
+
 }  // namespace
 
 std::string parse_turbine_id(const std::string& text, std::uint32_t& out) {
@@ -36,30 +58,22 @@ std::string parse_turbine_id(const std::string& text, std::uint32_t& out) {
 }
 
 std::string parse_ack(const std::string& body, msg::AlarmAck& out) {
-  try {
+  return refusal("{turbine_id, kind, alarm_id}", [&] {
     const json j = json::parse(body);
     msg::AlarmAck a{};
     a.turbine_id = whole_number<std::uint32_t>(j, "turbine_id", 1);
-    const auto kind = msg::enum_from_name<msg::AlarmKind>(j.at("kind").get<std::string>());
-    if (!kind) return "unknown alarm kind";
-    a.kind = *kind;
+    a.kind = enum_field<msg::AlarmKind>(j, "unknown alarm kind");
     a.alarm_id = whole_number<std::uint64_t>(j, "alarm_id");
     a.acknowledged_by.assign(j.value("by", std::string("console")));
     out = a;
-    return "";
-  } catch (const json::exception& e) {
-    return std::string("expected {turbine_id, kind, alarm_id}: ") + e.what();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
+  });
 }
 
 std::string parse_inject(const std::string& body, msg::FaultCommand& out) {
-  try {
+  return refusal("{turbine_id, kind, ...}", [&] {
     const json j = json::parse(body);
-    const auto kind = msg::enum_from_name<msg::FaultKind>(j.at("kind").get<std::string>());
-    if (!kind) return "unknown fault kind";
-    msg::FaultCommand c = fault_command(whole_number<std::uint32_t>(j, "turbine_id", 1), *kind, j.value("clear", false));
+    const auto kind = enum_field<msg::FaultKind>(j, "unknown fault kind");
+    msg::FaultCommand c = fault_command(whole_number<std::uint32_t>(j, "turbine_id", 1), kind, j.value("clear", false));
     c.duration_s = j.value("duration_s", 0.0);
     c.blade_mask = j.contains("blade_mask") ? whole_number<std::uint32_t>(j, "blade_mask") : 0u;
     c.pitch_bias_rad = j.value("pitch_bias_rad", c.pitch_bias_rad);
@@ -68,16 +82,11 @@ std::string parse_inject(const std::string& body, msg::FaultCommand& out) {
     c.alpha_f2 = j.value("alpha_f2", c.alpha_f2);
     c.aero_torque_scale = j.value("aero_torque_scale", c.aero_torque_scale);
     c.drivetrain_efficiency = j.value("drivetrain_efficiency", c.drivetrain_efficiency);
-    if (!(c.duration_s >= 0)) return "duration_s must not be negative";
+    if (!(c.duration_s >= 0)) throw std::invalid_argument("duration_s must not be negative");
     if (!c.clear) plant::check_fault(to_fault(c));  // the plant's own rule, checked before sending
     c.issued_by.assign(j.value("by", std::string("console")));
     out = c;
-    return "";
-  } catch (const json::exception& e) {
-    return std::string("expected {turbine_id, kind, ...}: ") + e.what();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
+  });
 }
 
 }  // namespace windpitch::services

@@ -90,15 +90,12 @@ void AlarmJournal::run() {
 
 JournalRecovery read_alarm_journal(const std::string& path) {
   JournalRecovery out;
-  // Only a file keeps a journal: /dev/full, a pipe or a terminal has nothing
-  // to take up (and /dev/full reads as endless zeros).
+  // Only a file keeps a journal: none yet, /dev/full (endless zeros), a pipe
+  // or a terminal has nothing to take up.
   std::error_code error;
-  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error)) return out;
+  if (!std::filesystem::is_regular_file(path, error)) return out;
   std::ifstream in(path);
-  if (!in) {
-    if (errno == ENOENT) return out;
-    throw std::runtime_error("cannot read the alarm journal " + path + ": " + std::strerror(errno));
-  }
+  if (!in) throw std::runtime_error("cannot read the alarm journal " + path + ": " + std::strerror(errno));
   std::map<std::pair<std::uint32_t, int>, msg::Alarm> last;
   std::string line;
   while (std::getline(in, line)) {

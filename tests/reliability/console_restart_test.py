@@ -43,14 +43,19 @@ def alarms(port):
         return {}
 
 
-def wait_until(what, timeout_s=15):
+def listed_once(port, ready, timeout_s=15):
+    """The console's alarms (as alarms()) once ready(them) holds; None if not within timeout_s."""
     until = time.monotonic() + timeout_s
     while time.monotonic() < until:
-        result = what()
-        if result:
-            return result
+        listed = alarms(port)
+        if ready(listed):
+            return listed
         time.sleep(0.2)
     return None
+
+
+def state_of(listed, kind):
+    return listed.get(kind, (0, ""))[1]
 
 
 def main():
@@ -73,12 +78,11 @@ def main():
     failures = []
     try:
         safe, missing = "ALARM_PLANT_SAFE_MODE", "ALARM_CONTROLLER_STATE_MISSING"
-        before = wait_until(lambda: (lambda a: a if safe in a and missing in a else None)(alarms(port)))
+        before = listed_once(port, lambda a: safe in a and missing in a)
         if before is None:
             return verdict(["the console never listed plant_safe_mode and controller_state_missing"], work)
         post(port, "/api/ack", {"turbine_id": 1, "kind": safe, "alarm_id": before[safe][0]})
-        before = wait_until(lambda: (lambda a: a if a.get(safe, (0, ""))[1] == "ALARM_ACTIVE_ACKED" else None)(
-            alarms(port)))
+        before = listed_once(port, lambda a: state_of(a, safe) == "ALARM_ACTIVE_ACKED")
         if before is None:
             return verdict(["acknowledging plant_safe_mode through the console did not take"], work)
         time.sleep(0.5)
@@ -90,7 +94,7 @@ def main():
             p.wait(timeout=5)
         time.sleep(1.0)
         services = [monitor(), console()]
-        after = wait_until(lambda: (lambda a: a if all(k in a for k in before) else None)(alarms(port)), 20)
+        after = listed_once(port, lambda a: all(k in a for k in before), 20)
         print("after the restart:", after)
         if after is None:
             return verdict([f"the restarted console did not list every alarm it listed before: {alarms(port)}"], work)
@@ -104,8 +108,7 @@ def main():
                 failures.append(f"{kind}: {after[kind][1]} after the restart, {state} before")
 
         post(port, "/api/ack", {"turbine_id": 1, "kind": missing, "alarm_id": before[missing][0]})
-        acked = wait_until(lambda: alarms(port).get(missing, (0, ""))[1] == "ALARM_ACTIVE_ACKED", 10)
-        if not acked:
+        if listed_once(port, lambda a: state_of(a, missing) == "ALARM_ACTIVE_ACKED", 10) is None:
             failures.append(f"acknowledging {missing} (id {before[missing][0]}) after the restart did not take")
     finally:
         for p in services + [plant]:
