@@ -59,9 +59,8 @@ struct MonitorOptions {
 };
 
 // How long a restarted monitor gives the streams of the turbines it takes up
-// to come back before it calls them stale: discovery across vendors after a
-// restart has taken 2.4 s here (a turbine first heard of is judged only from
-// its first sample on).
+// to come back before it calls them stale: discovery, several seconds across
+// vendors (a turbine first heard of is judged only from its first sample on).
 constexpr std::chrono::seconds kRediscovery{10};
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
