@@ -12,6 +12,7 @@ void fill_measurement(const plant::PlantRuntime& p, const plant::MeasuredSignals
 
 struct CommandCounters {
   std::uint64_t late = 0;         // commands that answered an older sample
+  std::uint64_t late_applied = 0; // of those, the owner's answer to the sample before, applied for want of one
   std::uint64_t invalid = 0;      // refused before the guard: out of range, bad enum (sample_validation.hpp)
   double last_latency_s = 0;      // measurement written to its command taken
   msg::FixedString<15> controller_in_command;  // whose command was applied last

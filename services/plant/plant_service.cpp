@@ -60,7 +60,15 @@ struct Served {
   plant::CommandArbiter arbiter;
   CommandCounters counters;
   Clock::time_point measured_at;
+  Clock::time_point measured_before;     // when the sample before was written
   plant::MeasuredSignals last_measured;  // what was published for the present sample
+  // The owner's answer to the sample before, taken during this one (a round
+  // trip longer than the period): applied when no answer to this sample
+  // comes, since it is the freshest reference the controller has given.
+  // Holding the last applied one instead leaves the loop open for as long as
+  // every answer is late (docs/reliability.md, bad networks).
+  bool has_late_answer = false;
+  plant::CommandOffer late_answer;
   // The owner's answer came (lockstep waits for it); while no controller is
   // in command yet, the answers of all `controllers` (so that the strongest
   // is in command from the first sample on).
@@ -87,7 +95,7 @@ class PlantService {
         static_cast<int>(std::llround(o.failback_after_s / scenario_.turbine.turbine.sample_time_s));
     for (std::uint32_t i = 0; i < o.turbines; ++i) {
       served_.push_back({o.first_turbine_id + i, std::make_unique<plant::PlantRuntime>(scenario_, wind, seed + i),
-                         plant::CommandArbiter(failback_samples), {}, {}, {}});
+                         plant::CommandArbiter(failback_samples), {}, {}, {}, {}, false, {}});
     }
   }
 
@@ -158,6 +166,8 @@ class PlantService {
       fill_measurement(*s.runtime, s.last_measured, s.id, measurement_);
       fill_truth(*s.runtime, s.id, s.counters, truth_);
       s.arbiter.begin_sample();
+      s.has_late_answer = false;
+      s.measured_before = s.measured_at;
       s.measured_at = Clock::now();
       measurements_.write(measurement_);
       truths_.write(truth_);
@@ -176,14 +186,15 @@ class PlantService {
           continue;
         }
         if (command_.measurement_sequence != s.runtime->sample()) {
-          ++s.counters.late;  // answers an older sample: not applied
+          ++s.counters.late;  // answers an older sample: applied only for want of an answer to this one
+          if (command_.measurement_sequence + 1 == s.runtime->sample() && s.arbiter.owner() != 0 &&
+              info_.writer == s.arbiter.owner()) {
+            s.late_answer = offer_of(command_, s.measured_before);
+            s.has_late_answer = true;
+          }
           continue;
         }
-        plant::CommandOffer offer{info_.writer, command_.ownership_strength, command_.pitch_reference_rad,
-                                  std::chrono::duration<double>(Clock::now() - s.measured_at).count(), {}};
-        const std::string_view name = command_.controller_name.view();
-        name.copy(offer.name.data(), std::min(name.size(), offer.name.size() - 1));
-        s.arbiter.offer(offer);
+        s.arbiter.offer(offer_of(command_, s.measured_at));
       }
     }
     const int controllers = commands_.status().matched_writers;
@@ -193,11 +204,24 @@ class PlantService {
     return true;
   }
 
-  // Applies, for each turbine, the answer of the controller in command.
+  plant::CommandOffer offer_of(const msg::PitchCommand& c, Clock::time_point measured_at) const {
+    plant::CommandOffer offer{info_.writer, c.ownership_strength, c.pitch_reference_rad,
+                              std::chrono::duration<double>(Clock::now() - measured_at).count(), {}};
+    const std::string_view name = c.controller_name.view();
+    name.copy(offer.name.data(), std::min(name.size(), offer.name.size() - 1));
+    return offer;
+  }
+
+  // Applies, for each turbine, the answer of the controller in command (or
+  // its late answer to the sample before, when no answer to this one came).
   void apply_answers() {
     for (Served& s : served_) {
       const std::uint64_t owner = s.arbiter.owner();
       const plant::CommandOffer* chosen = s.arbiter.choose();
+      if (chosen == nullptr && s.has_late_answer && s.late_answer.writer == s.arbiter.owner()) {
+        chosen = &s.late_answer;
+        ++s.counters.late_applied;
+      }
       if (chosen == nullptr) continue;  // the runtime counts the sample as missed
       if (s.runtime->command(chosen->pitch_reference_rad) == plant::CommandVerdict::rejected) continue;
       s.counters.last_latency_s = chosen->latency_s;
@@ -282,12 +306,13 @@ class PlantService {
       const auto& g = s.runtime->guard();
       std::fprintf(stderr,
                    "windpitch plant: turbine %u: %llu samples to t = %.2f s, mode %s; commands applied %llu, "
-                   "clamped %llu, rejected %llu, late %llu; samples without an answer %llu\n",
+                   "clamped %llu, rejected %llu, late %llu, late applied %llu; samples without an answer %llu\n",
                    s.id, static_cast<unsigned long long>(samples), s.runtime->time_s(),
                    plant::to_string(s.runtime->mode()), static_cast<unsigned long long>(g.applied()),
                    static_cast<unsigned long long>(g.clamped()),
                    static_cast<unsigned long long>(g.rejected() + s.counters.invalid),
                    static_cast<unsigned long long>(s.counters.late),
+                   static_cast<unsigned long long>(s.counters.late_applied),
                    static_cast<unsigned long long>(s.runtime->missed_samples()));
     }
     if (!options_.lockstep) {

@@ -16,18 +16,23 @@ impairments are what netem would do, built from netfilter: iptables'
 statistic match drops packets at random, and an NFQUEUE stage
 (tests/integration/net_delay.cpp) holds each packet for the delay.
 
-What each does is printed as one table row (PM, rotor speed margin, late and
+What each does is printed as one table row (PM, rotor speed margin, late
+answers and how many of them were applied for want of a timely one,
 unanswered samples, alarms) and written to WORK_DIR/results.json. Asserted:
 in every case the rotor stays below its limit delta_omega_r after the
 start-up transient (the loop keeps its constraints; the plant holds, then
 feathers, when commands stop coming, so this holds through the partition
 too); without the partition no constraint alarm (e1, e2, rotor speed) is
-raised after it and the plant never feathers; during the partition the
+raised after it, the plant never feathers and the worst power deviation
+(PM max) stays within PM_MAX_RATIO of the reference run's (a late answer is
+still applied: holding the last one instead tripled it on the 5 ms delay,
+which makes every answer late); during the partition the
 monitor raises measurement_stale, and after it commands are applied again
 within RESUME_WITHIN_S and the rotor is back within 2 % of nominal by the
 end.
 
-usage: netem_test.py WINDPITCH WORK_DIR CONFIG_DIR NET_DELAY
+usage: netem_test.py WINDPITCH WORK_DIR CONFIG_DIR NET_DELAY [CASE ...]
+(the reference run is always made: the other cases are judged against it)
 """
 
 import json
@@ -49,6 +54,7 @@ RUN_S = 25.0
 IMPAIR_AT_S = 3.0          # after the start-up transient of x(0)
 PARTITION_AT_S, PARTITION_S = 10.0, 2.0
 RESUME_WITHIN_S = 1.0
+PM_MAX_RATIO = 2.0         # a 10 ms longer round trip costs a few degrees of phase at the loop's ~1 Hz crossover
 ROTOR_SPEED_LIMIT = 1.736  # delta_omega_r [rad/s]
 NOMINAL = 162.0 / 95.0     # omega_r,d [rad/s]
 CONSTRAINT_ALARMS = {"ALARM_E1_CONSTRAINT", "ALARM_E2_CONSTRAINT", "ALARM_ROTOR_SPEED_LIMIT"}
@@ -105,11 +111,12 @@ def plant_counts(log_text):
 
     def number(name):
         return int(next(f for f in fields if name in f).split()[-1])
-    return {"late": number("late"), "unanswered": number("samples without an answer")}
+    return {"late": number("late"), "late_applied": number("late applied"),
+            "unanswered": number("samples without an answer")}
 
 
-def run_case(name, case, windpitch, work, net_delay, env):
-    """One run; returns (row, failures)."""
+def run_case(name, case, windpitch, work, net_delay, env, reference):
+    """One run; returns (row, failures). reference: the reference run's row (None for itself)."""
     here = fresh_directory(os.path.join(work, name))
     log = open(os.path.join(here, "services.log"), "w")
     journal, report = os.path.join(here, "alarms.jsonl"), os.path.join(here, "report.json")
@@ -175,6 +182,9 @@ def run_case(name, case, windpitch, work, net_delay, env):
             failures.append(f"{name}: constraint alarms raised: {sorted(CONSTRAINT_ALARMS & set(raised))}")
         if row["safe_mode_samples"]:
             failures.append(f"{name}: the plant feathered for {row['safe_mode_samples']} samples")
+        if reference and row["pm_max_percent"] > PM_MAX_RATIO * reference["pm_max_percent"]:
+            failures.append(f"{name}: PM max {row['pm_max_percent']:.3f} % is more than {PM_MAX_RATIO} times the "
+                            f"reference run's {reference['pm_max_percent']:.3f} %")
         return row, failures
     if not healed:
         return row, failures + ["the partition never ended"]
@@ -199,22 +209,29 @@ def run_case(name, case, windpitch, work, net_delay, env):
 
 def main():
     windpitch, work, config, net_delay = sys.argv[1:5]
+    chosen = ["reference"] + [c for c in sys.argv[5:] if c != "reference"] if sys.argv[5:] else list(CASES)
+    if set(chosen) - set(CASES):
+        print(f"unknown case(s) {sorted(set(chosen) - set(CASES))}; the cases: {', '.join(CASES)}", file=sys.stderr)
+        return 2
     if os.geteuid() != 0:
         return skip("network namespaces and iptables need root (CI runs scripts/test as root)")
     fresh_directory(work)
     env = test_network.dds_environment(config)
     rows, failures = [], []
-    for name, case in CASES.items():
+    reference = None
+    for name in chosen:
         began = time.monotonic()
         try:
-            row, found = run_case(name, case, windpitch, work, net_delay, env)
+            row, found = run_case(name, CASES[name], windpitch, work, net_delay, env, reference)
         except (RuntimeError, OSError, ValueError, KeyError, IndexError) as e:
             row, found = None, [f"{name}: {e}"]
         failures += found
         if row:
             rows.append(row)
+            if name == "reference":
+                reference = row
             print(f"{name:13s} PM max {row['pm_max_percent']:6.3f} % mean {row['pm_mean_percent']:6.3f} %  "
-                  f"rotor margin {row['rotor_margin_rad_s']:+.4f} rad/s  late {row['late']:4d}  "
+                  f"rotor margin {row['rotor_margin_rad_s']:+.4f} rad/s  late {row['late']:4d} (applied {row['late_applied']:4d})  "
                   f"unanswered {row['unanswered']:4d}  safe mode {row['safe_mode_samples']:4d}  "
                   f"alarms {','.join(a.replace('ALARM_', '').lower() for a in row['alarms_raised']) or '-'}"
                   f"  ({time.monotonic() - began:.0f} s)", flush=True)

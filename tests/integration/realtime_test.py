@@ -50,7 +50,7 @@ def main():
     if up.returncode != 0:
         failures.append(f"windpitch up ended with {up.returncode}")
     plant = re.search(r"\[plant\] .*?(\d+) samples to t = ([\d.]+) s.*?commands applied (\d+), clamped (\d+), "
-                      r"rejected (\d+), late (\d+); samples without an answer (\d+)", out)
+                      r"rejected (\d+), late (\d+), late applied \d+; samples without an answer (\d+)", out)
     overruns = re.search(r"\[plant\] windpitch plant: (\d+) deadline overrun", out)
     if not plant or not overruns:
         failures.append("the plant did not report its commands and overruns")
