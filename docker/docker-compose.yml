@@ -43,14 +43,26 @@ services:
       test: [CMD, windpitch, echo, PlantTruth, --count, "1", --timeout, "4", --dds, cyclonedds]
       interval: 10s
 
+  # Off loopback (the compose network reaches it), so the operator's password
+  # is required: its hash from `windpitch console --hash-password`, in the
+  # file WINDPITCH_CONSOLE_PASSWORD_HASH names (docs/security.md). The host
+  # names are those the browser uses through the published port.
   console:
     <<: *windpitch
-    command: [console, --address, 0.0.0.0, --port, "8080", --dds, fastdds]
+    command: [console, --address, 0.0.0.0, --port, "8080", --dds, fastdds,
+              --password-file, /run/secrets/console_password_hash,
+              --allow-host, "127.0.0.1:${WINDPITCH_CONSOLE_PORT:-8080}",
+              --allow-host, "localhost:${WINDPITCH_CONSOLE_PORT:-8080}"]
     ports: ["127.0.0.1:${WINDPITCH_CONSOLE_PORT:-8080}:8080"]
-    healthcheck:
-      test: [CMD, curl, -fsS, -o, /dev/null, "http://127.0.0.1:8080/api/state"]
+    secrets: [console_password_hash]
+    healthcheck:  # up: it answers, and asks for the password
+      test: [CMD-SHELL, "curl -s -o /dev/null -w '%{http_code}' http://127.0.0.1:8080/ | grep -qx 401"]
       interval: 5s
       retries: 6
+
+secrets:
+  console_password_hash:
+    file: "${WINDPITCH_CONSOLE_PASSWORD_HASH:-./console-password.hash}"
 
 networks:
   windpitch:

@@ -15,6 +15,7 @@ target_link_libraries(windpitch_services_common PUBLIC windpitch_bus CLI11::CLI1
 
 add_executable(windpitch
   main.cpp
+  console/console_access.cpp
   console/console_requests.cpp
   console/console_service.cpp
   console/console_state.cpp
@@ -48,7 +49,8 @@ endif()
 # The console's page, served from the source tree (WINDPITCH_CONSOLE_WEB overrides).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(windpitch PRIVATE PkgConfig::CPP_HTTPLIB)
+find_package(OpenSSL REQUIRED)  # the console's token and password hash (libssl-dev)
+target_link_libraries(windpitch PRIVATE PkgConfig::CPP_HTTPLIB OpenSSL::Crypto)
 target_compile_definitions(windpitch PRIVATE WINDPITCH_CONSOLE_WEB="${CMAKE_CURRENT_SOURCE_DIR}/console/web")
 target_compile_definitions(windpitch PRIVATE WINDPITCH_PLOT_TOOL="${PROJECT_SOURCE_DIR}/tools/plot/windpitch_plot.py"
                                              WINDPITCH_PLOT_PYTHON="${WINDPITCH_PLOT_PYTHON}")

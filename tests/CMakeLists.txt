@@ -6,6 +6,10 @@ add_library(windpitch_test_common STATIC common/child_process.cpp)
 target_include_directories(windpitch_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(windpitch_test_common PUBLIC windpitch_msg PRIVATE windpitch_warnings)
 
+# A stranger on the bus: writes any topic's sample given as JSON.
+add_executable(json_publisher common/json_publisher.cpp)
+target_link_libraries(json_publisher PRIVATE windpitch_services_common windpitch_warnings)
+
 add_subdirectory(bus)
 
 add_test(NAME docs_topics_table

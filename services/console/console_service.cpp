@@ -3,7 +3,7 @@
 // a web server on 127.0.0.1 serves the page (services/console/web, nothing
 // from the internet), pushes the state to it twenty times a second (server-
 // sent events), and takes acknowledgements and fault orders. The same data
-// is under /api for scripts.
+// is under /api for scripts. Who may use it: console_access.hpp.
 
 #include <httplib.h>
 
@@ -14,6 +14,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iostream>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -25,6 +27,7 @@
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
 #include "../common/wall_clock.hpp"
+#include "console_access.hpp"
 #include "console_requests.hpp"
 #include "console_state.hpp"
 
@@ -40,7 +43,24 @@ struct ConsoleOptions {
   int port = 8080;
   std::string name = "console";
   double duration_s = 0;
+  std::vector<std::string> allowed_hosts;  // names it answers to besides loopback and its address
+  std::string password_file;               // the operator's password hash (required off loopback)
+  bool hash_password = false;              // print the hash of the password on stdin, and exit
 };
+
+// The operator's password hash from its file (its first line); exits 2
+// (CLI::ValidationError) when the file is missing or not a hash.
+std::string read_password_hash(const std::string& file) {
+  std::ifstream in(file);
+  std::string line;
+  if (!in || !std::getline(in, line)) throw CLI::ValidationError("--password-file", file + ": cannot read");
+  try {
+    password_matches("", line);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--password-file", file + ": " + e.what() + " (make one: windpitch console --hash-password)");
+  }
+  return line;
+}
 
 std::string web_dir() {
   const char* dir = std::getenv("WINDPITCH_CONSOLE_WEB");
@@ -59,7 +79,10 @@ class ConsoleService {
         statuses_(participant_->create_reader<msg::ServiceStatus>()),
         faults_(participant_->create_writer<msg::FaultCommand>()),
         acks_(participant_->create_writer<msg::AlarmAck>()),
-        status_(*participant_, o.name, msg::ServiceRole::ROLE_CONSOLE, msg::ControlLaw::LAW_NONE) {
+        status_(*participant_, o.name, msg::ServiceRole::ROLE_CONSOLE, msg::ControlLaw::LAW_NONE),
+        hosts_(services::allowed_hosts(o.address, o.port, o.allowed_hosts)),
+        token_(make_session_token()) {
+    if (!o.password_file.empty()) password_hash_ = read_password_hash(o.password_file);
     if (!std::filesystem::exists(web_dir() + "/index.html")) {
       throw std::runtime_error("the console's page is not in " + web_dir() + " (set WINDPITCH_CONSOLE_WEB)");
     }
@@ -128,7 +151,49 @@ class ConsoleService {
     return refused.empty();
   }
 
+  // Every response: no inline script, nothing from another origin, never
+  // framed; then the checks of console_access.hpp before any route.
+  void guard_requests() {
+    server_.set_default_headers({
+        {"Content-Security-Policy",
+         "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self'; connect-src 'self'; "
+         "base-uri 'none'; form-action 'none'; frame-ancestors 'none'"},
+        {"X-Content-Type-Options", "nosniff"},
+        {"X-Frame-Options", "DENY"},
+        {"Referrer-Policy", "no-referrer"},
+        {"Cache-Control", "no-store"}});
+    server_.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+      if (!password_hash_.empty() && !authorized(req.get_header_value("Authorization"))) {
+        res.set_header("WWW-Authenticate", "Basic realm=\"windpitch console\", charset=\"UTF-8\"");
+        reply_error(res, 401, "the operator's password is required");
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      const PostHeaders headers{req.get_header_value("Host"), req.get_header_value("Origin"),
+                                req.get_header_value("Content-Type"), req.get_header_value("X-Windpitch-Token")};
+      const std::string refused = refuse_request(hosts_, token_, headers, req.method != "GET" && req.method != "HEAD");
+      if (refused.empty()) return httplib::Server::HandlerResponse::Unhandled;
+      reply_error(res, 403, refused);
+      return httplib::Server::HandlerResponse::Handled;
+    });
+  }
+
+  // PBKDF2 is slow by design: a header that matched once is remembered for the run.
+  bool authorized(const std::string& authorization) {
+    std::lock_guard<std::mutex> lock(authorized_mutex_);
+    if (!authorization.empty() && authorization == authorized_header_) return true;
+    const auto password = basic_auth_password(authorization);
+    if (!password || !password_matches(*password, password_hash_)) return false;
+    authorized_header_ = authorization;
+    return true;
+  }
+
   void routes() {
+    guard_requests();
+    // The token state-changing requests carry: readable by this console's
+    // own page only (no CORS header: another origin's script cannot read it).
+    server_.Get("/api/session", [this](const httplib::Request&, httplib::Response& res) {
+      res.set_content(json{{"token", token_}}.dump(), "application/json");
+    });
     server_.set_mount_point("/", web_dir());
     server_.Get("/api/state", [this](const httplib::Request& req, httplib::Response& res) {
       std::uint32_t only = 0;
@@ -187,6 +252,11 @@ class ConsoleService {
   bus::Writer<msg::AlarmAck> acks_;
   StatusAnnouncer status_;
   ConsoleState state_;
+  std::vector<std::string> hosts_;
+  std::string token_;
+  std::string password_hash_;
+  std::mutex authorized_mutex_;
+  std::string authorized_header_;
   httplib::Server server_;
   std::atomic<bool> stopping_{false};
   std::uint64_t commands_ = 0;
@@ -204,11 +274,32 @@ void add_console_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<ConsoleOptions>();
   CLI::App* cmd = app.add_subcommand("console", "The live monitoring console: a web page on 127.0.0.1");
   cmd->add_option("--port", o->port, "TCP port")->check(CLI::Range(1, 65535))->capture_default_str();
-  cmd->add_option("--address", o->address, "Address to listen on (keep it on loopback)")->capture_default_str();
+  cmd->add_option("--address", o->address, "Address to listen on (off loopback: --password-file is required)")
+      ->capture_default_str();
+  cmd->add_option("--allow-host", o->allowed_hosts,
+                  "Another name the console answers to (NAME or NAME:PORT, e.g. a reverse proxy's); repeatable");
+  cmd->add_option("--password-file", o->password_file,
+                  "The operator's password hash (from --hash-password): every request must give the password");
+  cmd->add_flag("--hash-password", o->hash_password, "Read a password on stdin, print its hash for --password-file");
   cmd->add_option("--duration", o->duration_s, "Wall-clock seconds to run (0: until Ctrl-C)");
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
   o->bus.add_to(*cmd);
-  cmd->callback([o, &exit_code] { exit_code = ConsoleService(*o).run(); });
+  cmd->callback([o, &exit_code] {
+    if (o->hash_password) {
+      std::string password;
+      if (!std::getline(std::cin, password) || password.size() < 8) {
+        throw CLI::ValidationError("--hash-password", "give a password of at least 8 characters on stdin");
+      }
+      std::cout << hash_password(password) << std::endl;
+      exit_code = 0;
+      return;
+    }
+    if (!is_loopback_address(o->address) && o->password_file.empty()) {
+      throw CLI::ValidationError("--address", o->address + " is not loopback: the console then needs --password-file "
+                                 "(docs/security.md: the console off this machine)");
+    }
+    exit_code = ConsoleService(*o).run();
+  });
 }
 
 }  // namespace windpitch::services

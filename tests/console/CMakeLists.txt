@@ -20,3 +20,11 @@ add_test(NAME console_in_chromium
                  ${CMAKE_CURRENT_BINARY_DIR}/artifacts 86 18486)
 set_tests_properties(console_in_chromium PROPERTIES LABELS "multiprocess" TIMEOUT 120
                      ENVIRONMENT "NODE_PATH=${node_dir}/node_modules")
+
+# What the console trusts: markup from the bus shown as text, orders from
+# another site or without the run's token refused.
+add_test(NAME console_trusts_nothing
+         COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/console_trust_test.js $<TARGET_FILE:windpitch>
+                 $<TARGET_FILE:json_publisher> ${CMAKE_CURRENT_BINARY_DIR}/trust 141 18441 18442)
+set_tests_properties(console_trusts_nothing PROPERTIES LABELS "multiprocess" TIMEOUT 120
+                     ENVIRONMENT "NODE_PATH=${node_dir}/node_modules")

@@ -18,51 +18,16 @@
 // usage: node console_test.js WINDPITCH WORK_DIR DOMAIN PORT
 
 "use strict";
-const {chromium} = require("playwright-core");
-const {spawn} = require("child_process");
-const fs = require("fs");
 const path = require("path");
+const fs = require("fs");
+const {harness} = require("./harness");
 
 const [windpitch, work, domain, port] = process.argv.slice(2);
-const children = [];
-const failures = [];
-
-function start(name, args) {
-  const log = fs.openSync(path.join(work, name + ".log"), "w");
-  const child = spawn(windpitch, [...args, "--domain", domain], {stdio: ["ignore", log, log]});
-  children.push(child);
-  return child;
-}
-
-function check(ok, message) {
-  if (!ok) failures.push(message);
-  console.log((ok ? "ok   " : "FAIL ") + message);
-}
-
-const sleep = ms => new Promise(r => setTimeout(r, ms));
-
-// A wait that names itself when it times out.
-async function step(name, promise) {
-  try { return await promise; } catch (e) { throw new Error(`${name}: ${e.message.split("\n")[0]}`); }
-}
-
-// Waits until `ready()` is true (polled every 100 ms), or fails naming `what`.
-async function until(what, ready, timeoutMs) {
-  const deadline = Date.now() + timeoutMs;
-  for (;;) {
-    try { if (await ready()) return; } catch (e) { /* not yet */ }
-    if (Date.now() > deadline) throw new Error(`${what}: not within ${timeoutMs / 1000} s`);
-    await sleep(100);
-  }
-}
-
-const logOf = name => fs.readFileSync(path.join(work, name + ".log"), "utf8");
+const {start, check, failures, sleep, step, until, inPage, logOf, launch, run} = harness(windpitch, work, domain);
 const journal = () => fs.readFileSync(path.join(work, "alarms.jsonl"), "utf8").trim().split("\n")
                         .filter(l => l).map(l => JSON.parse(l));
 
 async function main() {
-  fs.rmSync(work, {recursive: true, force: true});
-  fs.mkdirSync(work, {recursive: true});
   start("monitor", ["monitor", "--dds", "cyclonedds", "--journal", path.join(work, "alarms.jsonl"),
                     "--report", path.join(work, "report.json")]);
   await until("the monitor's first line", () => /windpitch monitor: .*journal/.test(logOf("monitor")), 15000);
@@ -78,19 +43,15 @@ async function main() {
   const api = async p => (await fetch(`http://127.0.0.1:${port}${p}`)).json();
   await until("the console's API", async () => (await api("/api/state")).turbines.length === 2, 15000);
 
-  const browser = await chromium.launch({
-    executablePath: "/usr/bin/chromium",
-    args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-           "--disable-component-update", "--disable-sync"],
-  });
+  const browser = await launch();
   const page = await browser.newPage({viewport: {width: 1400, height: 1800}});
   page.on("pageerror", e => failures.push("page error: " + e.message));
   await page.goto(`http://127.0.0.1:${port}/`);
 
   // Live, changing values: new samples, counted on the page itself over 2 s.
   const speed = page.locator("#turbine-1 .rotor-speed");
-  await step("waiting for the turbine's values", page.waitForFunction(
-      () => /\d/.test(document.querySelector("#turbine-1 .sim-time")?.textContent || ""), null, {timeout: 10000}));
+  await inPage(page, "waiting for the turbine's values",
+               () => /\d/.test(document.querySelector("#turbine-1 .sim-time")?.textContent || ""), 10000);
   const seen = new Set([await speed.textContent()]);
   for (let i = 0; i < 10; i++) { await sleep(200); seen.add(await speed.textContent()); }
   check(seen.size >= 5, `rotor speed changes on the page (${[...seen].join(", ")})`);
@@ -117,8 +78,8 @@ async function main() {
   await page.fill("#fault-value", "0.05");
   await page.fill("#fault-duration", "0");
   await page.click("#inject");
-  await step("waiting for the order to be sent", page.waitForFunction(
-      () => /injected/.test(document.querySelector("#fault-result").textContent), null, {timeout: 5000}));
+  await inPage(page, "waiting for the order to be sent",
+               () => /injected/.test(document.querySelector("#fault-result").textContent), 5000);
   const overspeed = async () => (await api("/api/alarms")).find(
       a => a.kind === "ALARM_ROTOR_SPEED_LIMIT" && a.turbine_id === 1 && a.state === "ALARM_ACTIVE_UNACKED" &&
            a.changed_sim_time_s > injectedAt);
@@ -153,8 +114,8 @@ async function main() {
   const farm = await browser.newPage({viewport: {width: 1400, height: 1000}});
   farm.on("pageerror", e => failures.push("page error: " + e.message));
   await farm.goto(`http://127.0.0.1:${port}/?turbine=2`);
-  await step("waiting for turbine 2 alone", farm.waitForFunction(
-      () => /\d/.test(document.querySelector("#turbine-2 .rotor-speed")?.textContent || ""), null, {timeout: 10000}));
+  await inPage(farm, "waiting for turbine 2 alone",
+               () => /\d/.test(document.querySelector("#turbine-2 .rotor-speed")?.textContent || ""), 10000);
   await sleep(500);
   check(await farm.locator("#turbine-1").count() === 0, "?turbine=2 shows no other turbine");
   const alarmTurbines = await farm.locator("#alarms tbody tr[data-turbine]").evaluateAll(
@@ -166,22 +127,22 @@ async function main() {
         `the selector knows both turbines and shows 2 (${options})`);
   check(await farm.inputValue("#fault-turbine") === "2", "the fault panel aims at the turbine shown");
   await farm.selectOption("#turbine-filter", "");
-  await step("waiting for every turbine again", farm.waitForFunction(
-      () => document.querySelector("#turbine-1") && document.querySelector("#turbine-2"), null, {timeout: 10000}));
+  await inPage(farm, "waiting for every turbine again",
+               () => document.querySelector("#turbine-1") && document.querySelector("#turbine-2"), 10000);
   check(!farm.url().includes("turbine="), "choosing every turbine leaves the filter");
   const refused = await farm.request.get(`http://127.0.0.1:${port}/api/state?turbine=abc`);
   check(refused.status() === 400 && /turbine must be/.test((await refused.json()).error),
         `a bad turbine id is refused with its reason (${refused.status()})`);
   await farm.goto(`http://127.0.0.1:${port}/?turbine=abc`);
-  await step("waiting for the page to say why", farm.waitForFunction(
-      () => /turbine must be/.test(document.querySelector("#link").textContent), null, {timeout: 10000}));
+  await inPage(farm, "waiting for the page to say why",
+               () => /turbine must be/.test(document.querySelector("#link").textContent), 10000);
   check(true, "the page says why a bad turbine id shows nothing");
   await farm.close();
 
   // The controller goes: the page goes on, and shows it gone.
   controller.kill("SIGTERM");
-  await step("waiting for the controller to show gone", page.waitForFunction(
-      () => /gone/.test(document.querySelector("#services tbody").textContent), null, {timeout: 10000}));
+  await inPage(page, "waiting for the controller to show gone",
+               () => /gone/.test(document.querySelector("#services tbody").textContent), 10000);
   const speedBefore = await speed.textContent();
   await sleep(1000);
   check((await page.locator("#link").textContent()) === "live", "the page stays live without a controller");
@@ -190,11 +151,4 @@ async function main() {
   await browser.close();
 }
 
-main()
-  .catch(e => failures.push(String(e && e.stack || e)))
-  .finally(() => {
-    for (const c of children) c.kill("SIGTERM");
-    for (const f of failures) console.log("FAIL:", f);
-    console.log(`${failures.length} failures; screenshots in ${work}`);
-    process.exit(failures.length ? 1 : 0);
-  });
+run(main);

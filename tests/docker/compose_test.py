@@ -16,6 +16,8 @@ failure, with the end of its log.
 usage: compose_test.py REPO WORK_DIR PORT
 """
 
+import base64
+import hashlib
 import json
 import os
 import shutil
@@ -83,8 +85,14 @@ def start_engine(work):
     raise RuntimeError(f"dockerd did not come up ({how}); the end of {log_path}:\n{tail}")
 
 
+PASSWORD = "compose test password"
+
+
 def api(port, path="/api/state"):
-    with urllib.request.urlopen(f"http://127.0.0.1:{port}{path}", timeout=2) as r:
+    """Through the published port, with the operator's password (the console is off loopback in its container)."""
+    auth = base64.b64encode(f"operator:{PASSWORD}".encode()).decode()
+    request = urllib.request.Request(f"http://127.0.0.1:{port}{path}", headers={"Authorization": "Basic " + auth})
+    with urllib.request.urlopen(request, timeout=2) as r:
         return json.load(r)
 
 
@@ -116,7 +124,12 @@ def main():
         return verdict([str(e)])
     failures = []
     compose_file = os.path.join(repo, "docker", "docker-compose.yml")
-    env = dict(os.environ, WINDPITCH_CONSOLE_PORT=port)
+    hash_file = os.path.join(work, "console-password.hash")
+    salt = os.urandom(16)  # the format of `windpitch console --hash-password`, made independently
+    digest = hashlib.pbkdf2_hmac("sha256", PASSWORD.encode(), salt, 100000)
+    with open(hash_file, "w") as f:
+        f.write(f"pbkdf2-sha256:100000:{salt.hex()}:{digest.hex()}\n")
+    env = dict(os.environ, WINDPITCH_CONSOLE_PORT=port, WINDPITCH_CONSOLE_PASSWORD_HASH=hash_file)
     compose = ["docker-compose", "-p", PROJECT, "-f", compose_file] if shutil.which("docker-compose") else \
               [DOCKER, "compose", "-p", PROJECT, "-f", compose_file]
 

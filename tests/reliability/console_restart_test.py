@@ -29,8 +29,11 @@ def get(port, path):
 
 
 def post(port, path, body):
+    """As the console's page does: with the run's token from /api/session."""
+    token = get(port, "/api/session")["token"]
     request = urllib.request.Request(f"http://127.0.0.1:{port}{path}", data=json.dumps(body).encode(),
-                                     headers={"Content-Type": "application/json"}, method="POST")
+                                     headers={"Content-Type": "application/json", "X-Windpitch-Token": token},
+                                     method="POST")
     with urllib.request.urlopen(request, timeout=2) as r:
         return r.status
 

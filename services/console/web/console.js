@@ -1,6 +1,8 @@
 // windpitch console: draws what /events pushes (the console's whole state,
 // twenty times a second), and sends acknowledgements and fault orders to
-// /api. No library, nothing from the internet.
+// /api. No library, nothing from the internet. Everything that came from the
+// bus is put into the page as text (el() below), never parsed as markup: a
+// participant may name itself "<img onerror=...>".
 "use strict";
 
 const DEG = 180 / Math.PI;
@@ -17,6 +19,25 @@ function push(turbine, name, value) {
   const h = history.get(turbine);
   (h[name] = h[name] || []).push(value);
   if (h[name].length > HISTORY) h[name].shift();
+}
+
+// An element whose children are elements or text (strings become text nodes).
+function el(tag, props = {}, ...children) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(props)) {
+    if (k === "class") e.className = v;
+    else if (k === "data") Object.assign(e.dataset, v);
+    else e.setAttribute(k, v);
+  }
+  e.append(...children.map(c => (c instanceof Node ? c : String(c))));
+  return e;
+}
+
+// Replaces a table body's rows only when what they show changed (`key`).
+function replaceRows(body, key, makeRows) {
+  if (body.dataset.key === key) return;
+  body.replaceChildren(...makeRows());
+  body.dataset.key = key;
 }
 
 function fmt(x, digits) {
@@ -67,23 +88,22 @@ function turbineCard(id) {
   let card = document.getElementById("turbine-" + id);
   if (card) return card;
   document.querySelector("#turbines .empty")?.remove();
-  card = document.createElement("div");
-  card.className = "turbine";
-  card.id = "turbine-" + id;
-  card.innerHTML = `<h3>Turbine ${id}</h3><div class="numbers">
-      <span>t <b class="sim-time">-</b> s</span>
-      <span>mode <b class="mode">-</b></span>
-      <span>rotor speed <b class="rotor-speed">-</b> rad/s</span>
-      <span>power <b class="power">-</b> MW</span>
-      <span>pitch ref <b class="pitch-ref">-</b> deg</span>
-      <span>pitch <b class="pitch">-</b> deg</span>
-      <span>wind <b class="wind">-</b> m/s</span>
-      <span>PM <b class="pm">-</b> % (mean <b class="pm-mean">-</b>, max <b class="pm-max">-</b>)</span>
-      <span>law <b class="law">-</b></span>
-      <span>loop latency p50 <b class="latency-p50">-</b> ms, p99 <b class="latency-p99">-</b> ms</span>
-      <span>faults <b class="faults">-</b></span>
-    </div><div class="charts">${CHARTS.map(([title, key]) =>
-      `<div class="chart"><div class="title">${title}</div><canvas data-chart="${key}"></canvas></div>`).join("")}</div>`;
+  const value = cls => el("b", {class: cls}, "-");
+  const numbers = el("div", {class: "numbers"},
+    el("span", {}, "t ", value("sim-time"), " s"),
+    el("span", {}, "mode ", value("mode")),
+    el("span", {}, "rotor speed ", value("rotor-speed"), " rad/s"),
+    el("span", {}, "power ", value("power"), " MW"),
+    el("span", {}, "pitch ref ", value("pitch-ref"), " deg"),
+    el("span", {}, "pitch ", value("pitch"), " deg"),
+    el("span", {}, "wind ", value("wind"), " m/s"),
+    el("span", {}, "PM ", value("pm"), " % (mean ", value("pm-mean"), ", max ", value("pm-max"), ")"),
+    el("span", {}, "law ", value("law")),
+    el("span", {}, "loop latency p50 ", value("latency-p50"), " ms, p99 ", value("latency-p99"), " ms"),
+    el("span", {}, "faults ", value("faults")));
+  const charts = el("div", {class: "charts"}, ...CHARTS.map(([title, key]) =>
+    el("div", {class: "chart"}, el("div", {class: "title"}, title), el("canvas", {data: {chart: key}}))));
+  card = el("div", {class: "turbine", id: "turbine-" + id}, el("h3", {}, "Turbine " + id), numbers, charts);
   document.getElementById("turbines").appendChild(card);
   return card;
 }
@@ -138,38 +158,46 @@ function showTurbine(t) {
   card.querySelectorAll("canvas").forEach(cv => { const [l, m] = charts[cv.dataset.chart]; draw(cv, l, m); });
 }
 
+// The per-run token state-changing requests must carry (the console refuses
+// them without it: a page on another site cannot read it).
+const session = fetch("/api/session").then(r => r.json()).then(j => j.token);
+
 async function post(path, body) {
-  const res = await fetch(path, {method: "POST", headers: {"Content-Type": "application/json"}, body: JSON.stringify(body)});
+  const res = await fetch(path, {method: "POST", body: JSON.stringify(body),
+                                 headers: {"Content-Type": "application/json", "X-Windpitch-Token": await session}});
   const reply = await res.json().catch(() => ({}));
   if (!res.ok) throw new Error(reply.error || res.statusText);
   return reply;
 }
 
+const lowerName = (text, prefix) => String(text).replace(prefix, "").toLowerCase();
+
 function showAlarms(alarms) {
-  const body = document.querySelector("#alarms tbody");
-  const rows = alarms.filter(a => a.state !== "ALARM_CLEARED")
-                     .sort((a, b) => b.alarm_id - a.alarm_id)
-                     .map(a => {
-    const unacked = a.state === "ALARM_ACTIVE_UNACKED" || a.state === "ALARM_RETURNED_UNACKED";
-    return `<tr class="${a.severity} ${a.state}" data-alarm-id="${a.alarm_id}" data-kind="${a.kind}" data-turbine="${a.turbine_id}">
-      <td>${a.turbine_id}</td><td>${a.kind.replace("ALARM_", "").toLowerCase()}</td><td>${a.alarm_id}</td>
-      <td class="severity">${a.severity.replace("SEVERITY_", "").toLowerCase()}</td>
-      <td class="state">${a.state.replace("ALARM_", "").toLowerCase()}</td>
-      <td>${fmt(a.value, 4)}</td><td>${fmt(a.limit, 4)}</td><td>${a.message}</td>
-      <td>${unacked ? `<button class="ack" data-turbine="${a.turbine_id}" data-kind="${a.kind}" data-id="${a.alarm_id}">Ack</button>` : ""}</td></tr>`;
+  const shown = alarms.filter(a => a.state !== "ALARM_CLEARED").sort((a, b) => b.alarm_id - a.alarm_id);
+  replaceRows(document.querySelector("#alarms tbody"), JSON.stringify(shown), () => {
+    if (shown.length === 0) return [el("tr", {}, el("td", {colspan: "9", class: "empty"}, "No alarm."))];
+    return shown.map(a => {
+      const unacked = a.state === "ALARM_ACTIVE_UNACKED" || a.state === "ALARM_RETURNED_UNACKED";
+      const ids = {turbine: a.turbine_id, kind: a.kind};
+      const ack = unacked ? el("button", {class: "ack", data: {...ids, id: a.alarm_id}}, "Ack") : "";
+      return el("tr", {class: `${a.severity} ${a.state}`, data: {alarmId: a.alarm_id, ...ids}},
+        el("td", {}, a.turbine_id), el("td", {}, lowerName(a.kind, "ALARM_")), el("td", {}, a.alarm_id),
+        el("td", {class: "severity"}, lowerName(a.severity, "SEVERITY_")),
+        el("td", {class: "state"}, lowerName(a.state, "ALARM_")),
+        el("td", {}, fmt(a.value, 4)), el("td", {}, fmt(a.limit, 4)), el("td", {class: "message"}, a.message),
+        el("td", {}, ack));
+    });
   });
-  const html = rows.join("") || `<tr><td colspan="9" class="empty">No alarm.</td></tr>`;
-  if (body.dataset.html !== html) { body.innerHTML = html; body.dataset.html = html; }
 }
 
 function showServices(services) {
-  const body = document.querySelector("#services tbody");
-  const html = services.map(s => `<tr class="${s.alive ? "" : "gone"}"><td>${s.service_name}</td>
-      <td>${s.role.replace("ROLE_", "").toLowerCase()}</td><td>${s.vendor.replace("VENDOR_", "").toLowerCase()}</td>
-      <td>${s.law.replace("LAW_", "").toLowerCase()}</td><td>${s.turbine_count}</td><td>${s.process_id}</td>
-      <td>${s.host_name}</td><td>${fmt(s.uptime_s, 0)}</td><td>${s.deadline_overruns}</td>
-      <td>${s.alive ? "alive" : "gone " + fmt(s.seconds_since_seen, 0) + " s"}</td></tr>`).join("");
-  if (body.dataset.html !== html) { body.innerHTML = html; body.dataset.html = html; }
+  replaceRows(document.querySelector("#services tbody"), JSON.stringify(services), () => services.map(s =>
+    el("tr", {class: s.alive ? "" : "gone"},
+      el("td", {}, s.service_name), el("td", {}, lowerName(s.role, "ROLE_")),
+      el("td", {}, lowerName(s.vendor, "VENDOR_")), el("td", {}, lowerName(s.law, "LAW_")),
+      el("td", {}, s.turbine_count), el("td", {}, s.process_id), el("td", {}, s.host_name),
+      el("td", {}, fmt(s.uptime_s, 0)), el("td", {}, s.deadline_overruns),
+      el("td", {}, s.alive ? "alive" : "gone " + fmt(s.seconds_since_seen, 0) + " s"))));
 }
 
 document.querySelector("#alarms").addEventListener("click", async ev => {
