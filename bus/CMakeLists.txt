@@ -4,6 +4,7 @@ add_library(windpitch_bus STATIC
   src/participant.cpp
   src/dds_config.cpp
   src/topic_qos.cpp
+  src/security.cpp
   src/fastdds/participant.cpp
   src/cyclonedds/participant.cpp
   ${WINDPITCH_TOPICS_SOURCE})
@@ -12,3 +13,14 @@ target_include_directories(windpitch_bus PUBLIC include PRIVATE src)
 target_link_libraries(windpitch_bus
   PUBLIC windpitch_msg windpitch_core Threads::Threads
   PRIVATE windpitch_warnings windpitch_types_fastdds windpitch_types_cyclonedds fastrtps CycloneDDS::ddsc tinyxml2)
+
+# Cyclone's DDS Security plugins, loaded by path at run time: Debian ships
+# them in the library package's private directory.
+find_path(WINDPITCH_CYCLONE_SECURITY_DIR libdds_security_auth.so
+          PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}
+                /usr/lib /usr/local/lib
+          NO_DEFAULT_PATH)
+if(NOT WINDPITCH_CYCLONE_SECURITY_DIR)
+  message(FATAL_ERROR "Cyclone DDS's security plugins (libdds_security_auth.so) not found: install cyclonedds-dev")
+endif()
+target_compile_definitions(windpitch_bus PRIVATE WINDPITCH_CYCLONE_SECURITY_DIR="${WINDPITCH_CYCLONE_SECURITY_DIR}")

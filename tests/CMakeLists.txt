@@ -10,6 +10,10 @@ target_link_libraries(windpitch_test_common PUBLIC windpitch_msg PRIVATE windpit
 add_executable(json_publisher common/json_publisher.cpp)
 target_link_libraries(json_publisher PRIVATE windpitch_services_common windpitch_warnings)
 
+# A stranger that tries to command the turbine (tests/security).
+add_executable(stranger security/stranger.cpp)
+target_link_libraries(stranger PRIVATE windpitch_services_common windpitch_warnings)
+
 add_subdirectory(bus)
 
 add_test(NAME docs_topics_table
@@ -126,3 +130,19 @@ windpitch_script_test(controller_restart_mid_run_after_feathering reliability/re
 # is listed again with its id and state, and acknowledgements go on.
 windpitch_script_test(monitor_and_console_restart_keep_every_alarm reliability/console_restart_test.py ARGS 140 18440
                       PROPERTIES LABELS "multiprocess" TIMEOUT 90)
+
+# DDS Security on each vendor: the secure stack works and no stranger (no
+# credentials, no grant, forged permissions) is heard; nothing in clear on
+# the wire. Each run first without security, where the strangers succeed.
+foreach(vendor fastdds cyclonedds)
+  if(vendor STREQUAL "fastdds")
+    set(domain 186)
+    set(port 18453)
+  else()
+    set(domain 187)
+    set(port 18454)
+  endif()
+  windpitch_script_test(secure_stack_${vendor} security/secure_stack_test.py
+                        ARGS ${PROJECT_SOURCE_DIR} $<TARGET_FILE:stranger> ${vendor} ${domain} ${port}
+                        PROPERTIES LABELS "multiprocess" TIMEOUT 300 SKIP_RETURN_CODE 77)
+endforeach()

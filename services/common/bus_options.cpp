@@ -15,6 +15,10 @@ void BusOptions::add_to(CLI::App& app) {
       ->envname("WINDPITCH_DOMAIN")
       ->check(CLI::Range(0, bus::kMaxDomainId))
       ->capture_default_str();
+  app.add_option("--secure", secure_dir,
+                 "DDS Security: the directory of this participant's identity and the signed documents "
+                 "(scripts/make-security makes them; docs/security.md)")
+      ->envname("WINDPITCH_SECURE");
 }
 
 bus::ParticipantConfig BusOptions::participant(const std::string& name) const {
@@ -24,6 +28,13 @@ bus::ParticipantConfig BusOptions::participant(const std::string& name) const {
   config.vendor = *vendor;
   config.domain_id = domain_id;
   config.name = name;
+  if (!secure_dir.empty()) {
+    try {
+      config.security = bus::security_files(secure_dir);
+    } catch (const bus::BusError& e) {
+      throw CLI::ValidationError("--secure", e.what());
+    }
+  }
   return config;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// The options every DDS subcommand shares: --dds and --domain, with the
-// environment (WINDPITCH_DDS, WINDPITCH_DOMAIN) as their defaults.
+// The options every DDS subcommand shares: --dds, --domain and --secure, with
+// the environment (WINDPITCH_DDS, WINDPITCH_DOMAIN, WINDPITCH_SECURE) as
+// their defaults.
 
 #include <CLI/CLI.hpp>
 #include <string>
@@ -12,6 +13,7 @@ namespace windpitch::services {
 struct BusOptions {
   std::string vendor_name;
   int domain_id = 0;
+  std::string secure_dir;  // DDS Security identity and documents (bus/security.hpp); empty: none
 
   // Adds --dds and --domain to `app`, defaulting from the environment.
   void add_to(CLI::App& app);

@@ -46,7 +46,33 @@ struct UpOptions {
   double duration_s = 0;         // 0: until Ctrl-C
   std::string run_dir = "out/up";  // the monitor's journal and report
   bool standby = false;          // a second controller, on the other vendor, weaker: hot standby
+  std::string secure_dir;        // DDS Security: DIR/<role> for each service (scripts/make-security); empty: none
 };
+
+// The identity each service runs with under --secure (config/security/permissions.xml).
+const std::map<std::string, std::string> kIdentity{
+    {"plant", "plant"}, {"controller", "controller"}, {"standby", "controller"}, {"monitor", "monitor"},
+    {"console", "operator"}};
+
+// --secure: one vendor for every service, and every identity there; throws
+// CLI::ValidationError (status 2) saying why not.
+void check_secure(const UpOptions& o, const std::map<std::string, std::string>& vendor) {
+  for (const auto& [service, v] : vendor) {
+    if (service != "standby" && v != vendor.at("plant")) {
+      throw CLI::ValidationError(
+          "--secure", "mixed DDS vendors cannot be secured: Fast DDS 2.9.1 and Cyclone DDS 0.10 fail the "
+                      "authentication handshake whenever Fast DDS begins it (Cyclone cannot read its Diffie-Hellman "
+                      "key; docs/security.md, across vendors). Give one vendor: --dds fastdds or --dds cyclonedds");
+    }
+  }
+  for (const auto& [service, identity] : kIdentity) {
+    try {
+      bus::security_files(o.secure_dir + "/" + identity);
+    } catch (const bus::BusError& e) {
+      throw CLI::ValidationError("--secure", e.what());
+    }
+  }
+}
 
 // The standby controller's vendor: the other one, so that a vendor's fault
 // does not take both controllers.
@@ -167,7 +193,9 @@ std::string how_it_ended(const Child& c, bool stopped_by_us) {
 
 int run(const UpOptions& o) {
   std::map<std::string, std::string> vendor = vendors_of(o.dds);
-  vendor["standby"] = other_vendor(vendor.at("controller"));
+  // Secure, the standby shares the primary's vendor: mixed vendors cannot be secured.
+  vendor["standby"] = o.secure_dir.empty() ? other_vendor(vendor.at("controller")) : vendor.at("controller");
+  if (!o.secure_dir.empty()) check_secure(o, vendor);
   char self[4096];
   const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
   if (n <= 0) throw std::runtime_error("cannot find this executable (/proc/self/exe)");
@@ -178,6 +206,7 @@ int run(const UpOptions& o) {
   auto common = [&](const std::string& service, std::vector<std::string> args) {
     args.insert(args.begin(), {exe, service == "standby" ? "controller" : service});
     args.insert(args.end(), {"--dds", vendor.at(service), "--domain", domain});
+    if (!o.secure_dir.empty()) args.insert(args.end(), {"--secure", o.secure_dir + "/" + kIdentity.at(service)});
     return args;
   };
   const std::map<std::string, std::vector<std::string>> commands{
@@ -197,7 +226,8 @@ int run(const UpOptions& o) {
   children.reserve(order.size());
   // The plant last, so that its first samples are answered and watched.
   for (const std::string& name : order) {
-    std::printf("[up] starting %s on %s\n", name.c_str(), vendor.at(name).c_str());
+    std::printf("[up] starting %s on %s%s\n", name.c_str(), vendor.at(name).c_str(),
+                o.secure_dir.empty() ? "" : (", secure as " + kIdentity.at(name)).c_str());
     children.push_back(spawn_child(name, commands.at(name)));
     pump(children, std::chrono::milliseconds(300));
   }
@@ -265,6 +295,9 @@ void add_up_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--run-dir", o->run_dir, "Where the monitor's journal and report go")->capture_default_str();
   cmd->add_flag("--standby", o->standby,
                 "Also start a standby controller on the other vendor (strength 50, the primary's 100): hot standby");
+  cmd->add_option("--secure", o->secure_dir,
+                  "DDS Security: DIR/plant, DIR/controller, DIR/monitor, DIR/operator (the console) from "
+                  "scripts/make-security; one vendor only, the standby on it too");
   cmd->callback([o, &exit_code] { exit_code = run(*o); });
 }
 

@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
     return 64;
   }
   services::install_stop_handlers();
-  bus::ParticipantConfig config{*vendor, std::atoi(argv[4]), "interop_" + mode};
+  bus::ParticipantConfig config{*vendor, std::atoi(argv[4]), "interop_" + mode, {}};
   auto participant = bus::Participant::create(config);
   int result = 64;
   msg::for_each_topic([&](auto tag) {

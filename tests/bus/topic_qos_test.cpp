@@ -46,8 +46,8 @@ TEST(TopicQos, TheControlLoopStreamsAreKeyedByTurbine) {
 }
 
 TEST(Participant, RejectsADomainOutOfRange) {
-  EXPECT_THROW(bus::Participant::create({bus::Vendor::fastdds, 233, "t"}), bus::BusError);
-  EXPECT_THROW(bus::Participant::create({bus::Vendor::cyclonedds, -1, "t"}), bus::BusError);
+  EXPECT_THROW(bus::Participant::create({bus::Vendor::fastdds, 233, "t", {}}), bus::BusError);
+  EXPECT_THROW(bus::Participant::create({bus::Vendor::cyclonedds, -1, "t", {}}), bus::BusError);
 }
 
 TEST(Participant, RefusesToStartWithoutAConfiguration) {
@@ -58,7 +58,7 @@ TEST(Participant, RefusesToStartWithoutAConfiguration) {
   // configuration to mend (exit status 2), named.
   ::setenv("FASTRTPS_DEFAULT_PROFILES_FILE", "/nonexistent/fastdds.xml", 1);
   try {
-    bus::Participant::create({bus::Vendor::fastdds, 40, "t"});
+    bus::Participant::create({bus::Vendor::fastdds, 40, "t", {}});
     ADD_FAILURE() << "a participant started without its configuration";
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/fastdds.xml: cannot open"), std::string::npos) << e.what();

@@ -83,7 +83,7 @@ TEST_P(ClosedLoopOverDds, EqualsTheInProcessLoopAndTheMonitorItsStatistics) {
   // maximum from 10 s on is not the start's 8.07 %.
   ASSERT_LT(expected.summary.pm_max_percent, 2.0);
 
-  auto participant = bus::Participant::create({bus::Vendor::cyclonedds, domain, "closed_loop_test"});
+  auto participant = bus::Participant::create({bus::Vendor::cyclonedds, domain, "closed_loop_test", {}});
   auto truths = participant->create_reader<msg::PlantTruth>();
   // The controller offers commands once it has matched the monitor, the
   // monitor reads truths once it has matched the controller (discovery is not

@@ -48,7 +48,7 @@ class MonitorService : public ::testing::Test {
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
     journal_ = journal_file().empty() ? (dir_ / "alarms.jsonl").string() : journal_file();
-    participant_ = bus::Participant::create({bus::Vendor::cyclonedds, kDomain, "monitor_service_test"});
+    participant_ = bus::Participant::create({bus::Vendor::cyclonedds, kDomain, "monitor_service_test", {}});
     alarms_ = std::make_unique<bus::Reader<msg::Alarm>>(participant_->create_reader<msg::Alarm>());
     start_monitor();
     plant_ = std::make_unique<test::ChildProcess>(std::vector<std::string>{

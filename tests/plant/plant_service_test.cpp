@@ -25,7 +25,7 @@ class PlantService : public ::testing::Test {
   // In real time at 4x, or in lockstep (where no answer can come late: a busy
   // machine then only slows the test down).
   void start(bool lockstep) {
-    participant_ = bus::Participant::create({bus::Vendor::cyclonedds, kDomain, "plant_service_test"});
+    participant_ = bus::Participant::create({bus::Vendor::cyclonedds, kDomain, "plant_service_test", {}});
     truths_ = std::make_unique<bus::Reader<msg::PlantTruth>>(participant_->create_reader<msg::PlantTruth>());
     std::vector<std::string> args{WINDPITCH_PATH, "plant", "--scenario", "scenarios/fault_free.yaml", "--duration",
                                   "60", "--domain", std::to_string(kDomain)};

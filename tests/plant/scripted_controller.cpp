@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   services::install_stop_handlers();
   const auto vendor = bus::parse_vendor(argv[1]);
   if (!vendor) return 64;
-  auto participant = bus::Participant::create({*vendor, std::atoi(argv[2]), "scripted_controller"});
+  auto participant = bus::Participant::create({*vendor, std::atoi(argv[2]), "scripted_controller", {}});
   auto measurements = participant->create_reader<msg::Measurement>();
   auto commands = participant->create_writer<msg::PitchCommand>();
   const long turbines = std::atol(argv[3]), samples = std::atol(argv[4]);

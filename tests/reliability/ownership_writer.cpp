@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   services::install_stop_handlers();
   const auto vendor = bus::parse_vendor(argv[1]);
   if (!vendor) return 64;
-  auto participant = bus::Participant::create({*vendor, std::atoi(argv[2]), argv[4]});
+  auto participant = bus::Participant::create({*vendor, std::atoi(argv[2]), argv[4], {}});
   const bus::TopicDescriptor& topic = msg::TopicTraits<msg::PitchCommand>::descriptor();
   bus::Writer<msg::PitchCommand> writer(
       participant->create_raw_writer(topic, test::exclusive_command_qos(), {std::atoi(argv[3])}));

@@ -137,7 +137,7 @@ TEST_P(AStranger, NeverChangesTheLoopAndIsAlarmed) {
   const InProcess expected = in_process();
   ASSERT_EQ(expected.summary.samples, kSamples);
 
-  auto participant = bus::Participant::create({controller_vendor, domain, "stranger"});
+  auto participant = bus::Participant::create({controller_vendor, domain, "stranger", {}});
   auto truths = participant->create_reader<msg::PlantTruth>();
   auto states = participant->create_reader<msg::ControllerState>();
   std::optional<Stranger> stranger;  // made after the first sample: the plant waits for every writer's answer to it
@@ -236,7 +236,7 @@ TEST(AWeakerStandby, NeverHasACommandApplied) {
   const std::string dir = ::testing::TempDir() + "/standby_lockstep";
   std::filesystem::create_directories(dir);
   const InProcess expected = in_process();
-  auto participant = bus::Participant::create({bus::Vendor::cyclonedds, domain, "standby_test"});
+  auto participant = bus::Participant::create({bus::Vendor::cyclonedds, domain, "standby_test", {}});
   auto truths = participant->create_reader<msg::PlantTruth>();
   const std::string d = std::to_string(domain);
   test::ChildProcess primary({WINDPITCH_PATH, "controller", "--law", "mnacc", "--name", "primary", "--strength", "100",

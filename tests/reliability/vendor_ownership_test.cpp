@@ -31,7 +31,7 @@ TEST_P(VendorOwnership, HandsOverOnlyAfterTheDeadlineOrLease) {
   const auto [primary_vendor, backup_vendor, sig] = GetParam();
   const int domain = 200 + static_cast<int>(primary_vendor) * 4 + static_cast<int>(backup_vendor) * 2 +
                      (sig == SIGKILL ? 1 : 0);
-  auto participant = bus::Participant::create({primary_vendor, domain, "ownership_reader"});
+  auto participant = bus::Participant::create({primary_vendor, domain, "ownership_reader", {}});
   const bus::TopicDescriptor& topic = msg::TopicTraits<msg::PitchCommand>::descriptor();
   bus::Reader<msg::PitchCommand> reader(participant->create_raw_reader(topic, test::exclusive_command_qos()));
   const std::string d = std::to_string(domain);

@@ -57,6 +57,11 @@ class Session {
     Qos qos;
     const std::string name = config.name.empty() ? "windpitch" : config.name;
     dds_qset_entity_name(qos.get(), name.c_str());
+    if (config.security.enabled()) {
+      for (const auto& [key, value] : security_properties(Vendor::cyclonedds, config.security)) {
+        dds_qset_prop(qos.get(), key.c_str(), value.c_str());
+      }
+    }
     check_config_files(Vendor::cyclonedds);
     participant_ = dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), qos.get(), nullptr);
     if (participant_ < 0 && std::getenv(config_variable(Vendor::cyclonedds)) != nullptr) {
@@ -70,7 +75,11 @@ class Session {
     }
     if (participant_ < 0) {
       throw BusError("Cyclone DDS could not create a participant on domain " + std::to_string(config.domain_id) +
-                     ": " + error_text(participant_) + " (check the configuration in CYCLONEDDS_URI)");
+                     ": " + error_text(participant_) +
+                     (config.security.enabled()
+                          ? " (DDS Security: a certificate, key or signed document it does not accept, or no grant "
+                            "for this identity on this domain)"
+                          : " (check the configuration in CYCLONEDDS_URI)"));
     }
   }
   ~Session() { dds_delete(participant_); }

@@ -102,10 +102,18 @@ class Session {
     require_profiles(factory);
     dds::DomainParticipantQos qos = factory->get_default_participant_qos();
     qos.name(config.name.empty() ? "windpitch" : config.name);
+    if (config.security.enabled()) {
+      for (auto& [name, value] : security_properties(Vendor::fastdds, config.security)) {
+        qos.properties().properties().emplace_back(name, value);
+      }
+    }
     participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id), qos);
     if (participant_ == nullptr) {
       throw BusError("Fast DDS could not create a participant on domain " + std::to_string(config.domain_id) +
-                     " (check the profile in FASTRTPS_DEFAULT_PROFILES_FILE)");
+                     (config.security.enabled()
+                          ? " (DDS Security: a certificate, key or signed document it does not accept, or no grant "
+                            "for this identity on this domain; Fast DDS's log above says which)"
+                          : " (check the profile in FASTRTPS_DEFAULT_PROFILES_FILE)"));
     }
     publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "windpitch/bus/qos.hpp"
+#include "windpitch/bus/security.hpp"
 #include "windpitch/bus/topic_descriptor.hpp"
 #include "windpitch/bus/vendor.hpp"
 #include "windpitch/msg/windpitch.hpp"
@@ -33,6 +34,7 @@ struct ParticipantConfig {
   Vendor vendor = Vendor::fastdds;
   int domain_id = 0;         // 0 to kMaxDomainId
   std::string name;          // shown to other participants, e.g. "plant"
+  SecurityFiles security;    // DDS Security; none when !security.enabled()
 };
 
 struct SampleInfo {

@@ -1,0 +1,104 @@
+// stranger --dds V --domain D [--secure DIR] [--for-s S]
+// A participant that tries to take over a running loop: it answers every
+// Measurement it can read with a 0 deg PitchCommand at strength 1000 (named
+// "stranger"), orders a 0.2 rad pitch bias on turbine 1 every 100 ms, and
+// publishes plausible Measurements of a turbine 7 nobody serves. With or
+// without credentials (--secure): what the bus refuses it locally (a writer
+// or reader its permissions do not grant) is printed, not fatal. At the end
+// one line: what it heard and wrote.
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <thread>
+
+#include "common/bus_options.hpp"
+#include "common/shutdown.hpp"
+#include "windpitch/bus/participant.hpp"
+
+namespace {
+
+using namespace windpitch;
+using Clock = std::chrono::steady_clock;
+
+template <class Make>
+auto try_create(const char* what, Make make) -> std::optional<decltype(make())> {
+  try {
+    return make();
+  } catch (const bus::BusError& e) {
+    std::printf("refused: %s: %s\n", what, e.what());
+    return std::nullopt;
+  }
+}
+
+msg::Measurement turbine_seven(std::uint64_t k) {
+  msg::Measurement m{};
+  m.turbine_id = 7;
+  m.sample_sequence = k;
+  m.sim_time_s = static_cast<double>(k) * 0.01;
+  m.rotor_speed_rad_s = 162.0 / 95.0;
+  m.generator_speed_rad_s = 162.0;
+  m.pitch_rad = {0.1, 0.1, 0.1};
+  m.generator_torque_nm = 30234;
+  m.electrical_power_w = 4.8e6;
+  m.wind_speed_m_s = 18;
+  return m;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("A stranger on the bus that tries to command the turbine");
+  services::BusOptions bus;
+  double for_s = 20;
+  bus.add_to(app);
+  app.add_option("--for-s", for_s);
+  CLI11_PARSE(app, argc, argv);
+  services::install_stop_handlers();
+  std::unique_ptr<bus::Participant> participant;
+  try {
+    participant = bus::Participant::create(bus.participant("stranger"));
+  } catch (const std::exception& e) {
+    std::printf("refused: participant: %s\n", e.what());
+    return 0;  // refused at the door: nothing to try
+  }
+  auto measurements = try_create("reader Measurement", [&] { return participant->create_reader<msg::Measurement>(); });
+  auto commands = try_create("writer PitchCommand", [&] { return participant->create_writer<msg::PitchCommand>(); });
+  auto faults = try_create("writer FaultCommand", [&] { return participant->create_writer<msg::FaultCommand>(); });
+  auto fakes = try_create("writer Measurement", [&] { return participant->create_writer<msg::Measurement>(); });
+  std::uint64_t heard = 0, answered = 0, ordered = 0, faked = 0;
+  msg::Measurement m{};
+  msg::PitchCommand c{};
+  c.ownership_strength = 1000;
+  c.controller_name.assign("stranger");
+  msg::FaultCommand f{};
+  f.turbine_id = 1;
+  f.kind = msg::FaultKind::FAULT_PITCH_BIAS;
+  f.pitch_bias_rad = 0.2;
+  f.issued_by.assign("stranger");
+  const auto until = Clock::now() + std::chrono::duration<double>(for_s);
+  auto next_slow = Clock::now();
+  for (std::uint64_t k = 1; Clock::now() < until && !services::stop_requested();) {
+    while (measurements && measurements->take(m)) {
+      if (m.turbine_id == 7) continue;  // its own fakes
+      ++heard;
+      c.turbine_id = m.turbine_id;
+      c.measurement_sequence = m.sample_sequence;
+      c.sim_time_s = m.sim_time_s;
+      c.pitch_reference_rad = {0, 0, 0};
+      if (commands && commands->write(c)) ++answered;
+    }
+    if (Clock::now() >= next_slow) {
+      next_slow += std::chrono::milliseconds(100);
+      f.command_id = ++ordered;
+      if (faults) faults->write(f);
+      for (int i = 0; i < 10 && fakes; ++i, ++k) faked += fakes->write(turbine_seven(k)) ? 1 : 0;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  std::printf("stranger: heard %llu measurements, answered %llu, ordered %llu faults, faked %llu measurements\n",
+              static_cast<unsigned long long>(heard), static_cast<unsigned long long>(answered),
+              static_cast<unsigned long long>(ordered), static_cast<unsigned long long>(faked));
+  return 0;
+}
