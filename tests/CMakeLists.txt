@@ -146,3 +146,8 @@ foreach(vendor fastdds cyclonedds)
                         ARGS ${PROJECT_SOURCE_DIR} $<TARGET_FILE:stranger> ${vendor} ${domain} ${port}
                         PROPERTIES LABELS "multiprocess" TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
+
+# DDS Security across vendors, measured (docs/security.md has the table).
+windpitch_script_test(security_across_vendors security/across_vendors_test.py
+                      ARGS ${PROJECT_SOURCE_DIR} $<TARGET_FILE:json_publisher> 188
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 300)

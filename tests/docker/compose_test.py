@@ -4,8 +4,11 @@ controller, monitor and console on one compose network with mixed vendors,
 wait until the console's JSON API reports live data from every service, check
 that no constraint alarm is raised in steady state, inject a fault from a
 container and see its alarm, stop the controller's container and see the
-plant's safe mode and the monitor's alarm, take it all down, and leave
-nothing running.
+plant's safe mode and the monitor's alarm, take it all down; then the same
+with docker-compose.secure.yml on top (DDS Security, every service on
+Cyclone DDS, each with its own identity): every service live, and a fault
+ordered from inside the compose network without credentials never active;
+and leave nothing running.
 
 Starts dockerd itself where none runs (as root, with Debian's docker.io) and
 makes the base image with docker/make-base-image where no registry can be
@@ -112,6 +115,34 @@ def active_alarms(port, kind):
     return [a for a in api(port)["alarms"] if a["kind"] == kind and a["state"].startswith("ALARM_ACTIVE")]
 
 
+def secure_phase(c, repo, work, port, failures):
+    """docker-compose.secure.yml on top: every service secure on Cyclone DDS;
+    an order from a participant without credentials inside the compose
+    network changes nothing."""
+    run(os.path.join(repo, "scripts", "make-security"), os.path.join(work, "security"), timeout=120)
+    secure_file = os.path.join(repo, "docker", "docker-compose.secure.yml")
+
+    def cs(*args, **kw):
+        return c("-f", secure_file, *args, **kw)
+    cs("up", "-d")
+
+    def every_service_secure():
+        s = api(port)
+        alive = {x["service_name"]: x["vendor"] for x in s["services"] if x["alive"]}
+        live = any("truth" in t and "controller" in t and "report" in t for t in s["turbines"])
+        return live and all(alive.get(n) == "VENDOR_CYCLONEDDS" for n in ("plant", "controller", "monitor", "console"))
+    if not wait_for("every service, secure", every_service_secure, 90):
+        failures.append("secure: the console never reported every service live on Cyclone DDS: " +
+                        json.dumps(api(port).get("services", []))[:1500])
+        return
+    cs("exec", "-T", "-e", "WINDPITCH_SECURE=", "monitor", "windpitch", "inject", "pitch_effectiveness",
+       "--effectiveness", "0.05", "--duration", "15", "--dds", "cyclonedds", check=False, timeout=60)
+    time.sleep(5)
+    truth = api(port)["turbines"][0]["truth"]
+    if truth["active_faults"] != 0:
+        failures.append(f"secure: a fault ordered without credentials is active ({truth['active_faults']})")
+
+
 def main():
     repo, work, port = sys.argv[1], sys.argv[2], sys.argv[3]
     fresh_directory(work)
@@ -129,7 +160,8 @@ def main():
     digest = hashlib.pbkdf2_hmac("sha256", PASSWORD.encode(), salt, 100000)
     with open(hash_file, "w") as f:
         f.write(f"pbkdf2-sha256:100000:{salt.hex()}:{digest.hex()}\n")
-    env = dict(os.environ, WINDPITCH_CONSOLE_PORT=port, WINDPITCH_CONSOLE_PASSWORD_HASH=hash_file)
+    env = dict(os.environ, WINDPITCH_CONSOLE_PORT=port, WINDPITCH_CONSOLE_PASSWORD_HASH=hash_file,
+               WINDPITCH_SECURITY_DIR=os.path.join(work, "security"))
     compose = ["docker-compose", "-p", PROJECT, "-f", compose_file] if shutil.which("docker-compose") else \
               [DOCKER, "compose", "-p", PROJECT, "-f", compose_file]
 
@@ -176,6 +208,8 @@ def main():
                 failures.append("no safe-mode and controller-lost alarms after the controller's container stopped")
             if api(port)["turbines"][0]["truth"]["mode"] != "PLANT_SAFE_FEATHERING":
                 failures.append("the plant is not feathering without its controller")
+        c("down", "--remove-orphans", timeout=120)
+        secure_phase(c, repo, work, port, failures)
     except (RuntimeError, subprocess.TimeoutExpired) as e:
         failures.append(str(e))
     finally:

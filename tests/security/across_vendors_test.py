@@ -1,0 +1,101 @@
+#!/usr/bin/env python3
+"""DDS Security across vendors, measured: Fast DDS 2.9.1 and Cyclone DDS
+0.10.2 with the builtin plugins, each certificate key type scripts/make-
+security makes (EC prime256v1, RSA 2048), two pairs of identities (a guest
+writing ServiceStatus read by the operator, and the reverse; the plant writing
+Measurement read by a controller) and both ways round (writer on Fast DDS and reader on
+Cyclone, and the reverse). A probe is one tests/common/json_publisher and
+one `windpitch echo --count 1`: it works when the reader gets the sample
+within PROBE_S.
+
+Printed as a table and written to WORK_DIR/results.json (docs/security.md
+has it). Asserted, as docs/security.md says: every pair of identities works
+in exactly one of its two vendor assignments, the same for both key types;
+every failure is Cyclone's "Begin handshake reply failed" (it cannot read
+the Diffie-Hellman public key Fast DDS sends when Fast DDS begins the
+handshake); and which way works is decided by the two identities, not by
+which one writes: guest and operator work with the guest on Cyclone whether
+the guest writes or reads (consistent with the handshake being begun by the
+participant whose GUID orders first, a GUID DDS Security derives from the
+certificate). Should a vendor fix that, this test fails and the docs and
+`windpitch up --secure`'s refusal of mixed vendors are to be revisited.
+
+usage: across_vendors_test.py WINDPITCH WORK_DIR REPO JSON_PUBLISHER FIRST_DOMAIN
+"""
+
+import json
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
+from script_test import fresh_directory, verdict  # noqa: E402
+
+PROBE_S = 8
+PAIRS = {  # (writer identity, reader identity, topic, sample)
+    "guest to operator": ("guest", "operator", "ServiceStatus", {"service_name": "probe"}),
+    "plant to controller": ("plant", "controller", "Measurement", {"turbine_id": 9, "sample_sequence": 1}),
+    "operator to guest": ("operator", "guest", "ServiceStatus", {"service_name": "probe"}),
+}
+HANDSHAKE_FAILED = "Begin handshake reply failed"
+
+
+def probe(windpitch, publisher, keys, pair, writer_vendor, reader_vendor, domain, log_dir):
+    writer, reader, topic, sample = PAIRS[pair]
+    name = f"{pair.replace(' ', '_')}.{writer_vendor}_to_{reader_vendor}"
+    out_path = os.path.join(log_dir, name + ".writer.log")
+    with open(out_path, "w") as out:
+        w = subprocess.Popen([publisher, topic, json.dumps(sample), "--dds", writer_vendor, "--domain", str(domain),
+                              "--secure", os.path.join(keys, writer), "--for-s", str(PROBE_S + 5)],
+                             stdout=out, stderr=subprocess.STDOUT)
+        try:
+            r = subprocess.run([windpitch, "echo", topic, "--count", "1", "--timeout", str(PROBE_S), "--dds",
+                                reader_vendor, "--domain", str(domain), "--secure", os.path.join(keys, reader)],
+                               capture_output=True, text=True, timeout=PROBE_S + 20)
+        finally:
+            w.terminate()
+            w.wait(timeout=10)
+    open(os.path.join(log_dir, name + ".reader.log"), "w").write(r.stdout + r.stderr)
+    logs = open(out_path).read() + r.stdout + r.stderr
+    return {"works": r.returncode == 0 and '"' in r.stdout, "handshake_failed": HANDSHAKE_FAILED in logs}
+
+
+def main():
+    windpitch, work, repo, publisher, first_domain = sys.argv[1:6]
+    fresh_directory(work)
+    failures, results = [], []
+    domain = int(first_domain)
+    for key in ("ec", "rsa"):
+        keys = os.path.join(work, key)
+        subprocess.run([os.path.join(repo, "scripts", "make-security"), "--key", key, keys], check=True,
+                       stdout=subprocess.DEVNULL)
+        for pair in PAIRS:
+            ways = {}
+            for writer_vendor, reader_vendor in (("fastdds", "cyclonedds"), ("cyclonedds", "fastdds")):
+                got = probe(windpitch, publisher, keys, pair, writer_vendor, reader_vendor, domain, work)
+                domain += 1
+                ways[writer_vendor] = got
+                results.append({"key": key, "pair": pair, "writer": writer_vendor, "reader": reader_vendor, **got})
+                print(f"{key:3s} {pair:20s} writer {writer_vendor:10s} reader {reader_vendor:10s} "
+                      f"{'works' if got['works'] else 'fails'}"
+                      f"{' (Cyclone: ' + HANDSHAKE_FAILED + ')' if got['handshake_failed'] else ''}", flush=True)
+                if not got["works"] and not got["handshake_failed"]:
+                    failures.append(f"{key} {pair} {writer_vendor} to {reader_vendor}: fails, but not at the "
+                                    "handshake as documented")
+            if sum(w["works"] for w in ways.values()) != 1:
+                failures.append(f"{key} {pair}: works in {sum(w['works'] for w in ways.values())} of its two "
+                                "vendor assignments, not in exactly one (docs/security.md)")
+    for pair in PAIRS:
+        working = {r["key"]: r["writer"] for r in results if r["pair"] == pair and r["works"]}
+        if len(set(working.values())) > 1:
+            failures.append(f"{pair}: the working way depends on the key type ({working})")
+    on_cyclone = {r["pair"]: PAIRS[r["pair"]][0 if r["writer"] == "cyclonedds" else 1]
+                  for r in results if r["works"] and r["key"] == "ec"}
+    if on_cyclone.get("guest to operator") != on_cyclone.get("operator to guest"):
+        failures.append(f"guest and operator work with different identities on Cyclone: {on_cyclone}")
+    json.dump(results, open(os.path.join(work, "results.json"), "w"), indent=2)
+    return verdict(failures, work)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
