@@ -2,6 +2,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -81,6 +82,20 @@ void check_config_files(Vendor vendor) {
                                 doc.ErrorName() + from(vendor));
     }
   }
+}
+
+void refuse_security(Vendor vendor, const std::string& identity_certificate,
+                     const std::vector<std::string>& complaints) {
+  const std::string who = vendor == Vendor::fastdds ? "Fast DDS" : "Cyclone DDS";
+  const std::string dir = std::filesystem::path(identity_certificate).parent_path().string();
+  // Fast DDS 2.9.1 logs some refusals (a certificate that is no PEM) with an empty message.
+  const auto said = std::find_if(complaints.begin(), complaints.end(), [](const std::string& c) {
+    return !trimmed(c).empty();
+  });
+  throw config::ConfigError("DDS Security: " + dir + ": " + who + " refused it" +
+                            (said == complaints.end() ? std::string(" without saying why") : ": " + trimmed(*said)) +
+                            " (a certificate, key or signed document it does not accept, or no grant for this "
+                            "identity on this domain; docs/security.md)");
 }
 
 void refuse_config(Vendor vendor, const std::vector<std::string>& complaints) {

@@ -38,5 +38,10 @@ void check_config_files(Vendor vendor);
 // the element, whose first line in the file is looked up. Empty `complaints`:
 // a message saying the vendor refused the file without saying why.
 [[noreturn]] void refuse_config(Vendor vendor, const std::vector<std::string>& complaints);
+// The same for DDS Security's files: a vendor that refused the participant's
+// identity or documents, its first complaint, as one config::ConfigError
+// naming the directory ("DDS Security: /x/plant: Fast DDS refused it: ...").
+[[noreturn]] void refuse_security(Vendor vendor, const std::string& identity_certificate,
+                                  const std::vector<std::string>& complaints);
 
 }  // namespace windpitch::bus::detail

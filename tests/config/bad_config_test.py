@@ -6,7 +6,10 @@ of the shipped file works (a YAML file's references to shipped files are
 found in config/), and a missing file, bad YAML or XML, an unknown key or
 element, a wrong type and a value out of range each end the command with
 status 2 and a message naming the file, the line and the key. A usage error
-on the command line is status 2 too.
+on the command line is status 2 too. And DDS Security's directory
+(--secure): one that lacks its files, and one whose certificate is no
+certificate, each status 2 naming the directory (and the missing files), on
+both vendors.
 
 usage: bad_config_test.py WINDPITCH WORK_DIR CONFIG_DIR
 """
@@ -123,6 +126,28 @@ def check_xml_kinds(windpitch, work, config, failures):
             judge(f"{vendor} {name}", path, r, element, at_line, True, failures)
 
 
+def check_security_dirs(windpitch, work, config, failures):
+    keys = os.path.join(work, "security")
+    subprocess.run([os.path.join(os.path.dirname(config), "scripts", "make-security"), keys], check=True,
+                   stdout=subprocess.DEVNULL)
+    broken = os.path.join(work, "broken-identity")
+    shutil.copytree(os.path.join(keys, "plant"), broken)
+    open(os.path.join(broken, "cert.pem"), "w").write("not a certificate\n")
+    for vendor in ("fastdds", "cyclonedds"):
+        for what, directory, must_say in (("missing", os.path.join(work, "no-such-dir"), "cert.pem"),
+                                          ("no certificate", broken, "refused it")):
+            r = run(windpitch, work, ["plant", "--duration", "0.1", "--dds", vendor, "--secure", directory], "")
+            said = r.stderr.strip()
+            if r.returncode != 2 or directory not in said or must_say not in said:
+                failures.append(f"--secure {what} on {vendor}: status {r.returncode}, {said[-300:]}")
+            print(f"--secure {what} on {vendor}: {r.returncode}: {said.splitlines()[-1] if said else ''}"[:200])
+        r = run(windpitch, work, ["plant", "--duration", "0.1", "--dds", vendor, "--secure",
+                                  os.path.join(keys, "plant")], "")
+        if r.returncode != 0:
+            failures.append(f"--secure with the plant's identity on {vendor}: status {r.returncode}, "
+                            f"{r.stderr.strip()[-300:]}")
+
+
 def main():
     windpitch, work, config = sys.argv[1], sys.argv[2], sys.argv[3]
     fresh_directory(work)
@@ -153,6 +178,7 @@ def main():
             path, r = case(name, text)
             judge(f"{kind} {name}", path, r, named_key and named_key + ":", at_line, name == "bad_yaml", failures)
     check_xml_kinds(windpitch, work, config, failures)
+    check_security_dirs(windpitch, work, config, failures)
 
     for argv in (["sim", "--no-such-option"], ["sim", "--law", "nope"], ["no-such-command"], ["plant", "--speed", "x"]):
         r = subprocess.run([windpitch] + argv, capture_output=True, text=True, timeout=30)

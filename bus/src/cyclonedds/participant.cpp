@@ -71,15 +71,15 @@ class Session {
       dds_set_log_sink(&keep_complaint, &complaints);
       participant_ = dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), qos.get(), nullptr);
       dds_set_log_sink(nullptr, nullptr);
+      if (participant_ < 0 && config.security.enabled()) {
+        refuse_security(Vendor::cyclonedds, config.security.identity_certificate, complaints);
+      }
       if (participant_ < 0 && !complaints.empty()) refuse_config(Vendor::cyclonedds, complaints);
     }
     if (participant_ < 0) {
       throw BusError("Cyclone DDS could not create a participant on domain " + std::to_string(config.domain_id) +
                      ": " + error_text(participant_) +
-                     (config.security.enabled()
-                          ? " (DDS Security: a certificate, key or signed document it does not accept, or no grant "
-                            "for this identity on this domain)"
-                          : " (check the configuration in CYCLONEDDS_URI)"));
+                     " (check the configuration in CYCLONEDDS_URI)");
     }
   }
   ~Session() { dds_delete(participant_); }

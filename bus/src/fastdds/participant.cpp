@@ -102,18 +102,18 @@ class Session {
     require_profiles(factory);
     dds::DomainParticipantQos qos = factory->get_default_participant_qos();
     qos.name(config.name.empty() ? "windpitch" : config.name);
-    if (config.security.enabled()) {
+    secure_ = config.security.enabled();
+    if (secure_) {
       for (auto& [name, value] : security_properties(Vendor::fastdds, config.security)) {
         qos.properties().properties().emplace_back(name, value);
       }
+      create_secure(factory, config, qos);
+    } else {
+      participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id), qos);
     }
-    participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id), qos);
     if (participant_ == nullptr) {
       throw BusError("Fast DDS could not create a participant on domain " + std::to_string(config.domain_id) +
-                     (config.security.enabled()
-                          ? " (DDS Security: a certificate, key or signed document it does not accept, or no grant "
-                            "for this identity on this domain; Fast DDS's log above says which)"
-                          : " (check the profile in FASTRTPS_DEFAULT_PROFILES_FILE)"));
+                     " (check the profile in FASTRTPS_DEFAULT_PROFILES_FILE)");
     }
     publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
@@ -123,6 +123,22 @@ class Session {
     }
   }
   ~Session() { destroy(); }
+  // Why an endpoint could not be made, where security may be the reason.
+  std::string refusal_hint() const { return secure_ ? " (DDS Security: this identity's grant may not allow it)" : ""; }
+
+  // With Fast DDS's log captured: a file its security plugins refuse is the
+  // user's to mend (exit status 2), with the plugin's reason.
+  void create_secure(dds::DomainParticipantFactory* factory, const ParticipantConfig& config,
+                     const dds::DomainParticipantQos& qos) {
+    auto capture = std::make_unique<ComplaintLog>();
+    ComplaintLog* complaints = capture.get();
+    dds::Log::RegisterConsumer(std::move(capture));
+    participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id), qos);
+    dds::Log::Flush();
+    const std::vector<std::string> said = complaints->taken();
+    dds::Log::Reset();
+    if (participant_ == nullptr) refuse_security(Vendor::fastdds, config.security.identity_certificate, said);
+  }
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
 
@@ -155,6 +171,7 @@ class Session {
   }
 
   dds::DomainParticipant* participant_ = nullptr;
+  bool secure_ = false;
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;
   std::mutex mutex_;
@@ -190,7 +207,9 @@ class FastddsWriter final : public RawWriter {
     // heartbeat adaptively, within 100 ms.
     q.reliable_writer_qos().times.heartbeatPeriod = duration(std::chrono::milliseconds(100));
     writer_ = session_->publisher()->create_datawriter(session_->topic(d), q);
-    if (writer_ == nullptr) throw BusError(std::string("Fast DDS could not create a writer of ") + d.topic_name);
+    if (writer_ == nullptr) {
+      throw BusError(std::string("Fast DDS could not create a writer of ") + d.topic_name + session_->refusal_hint());
+    }
   }
   ~FastddsWriter() override { session_->publisher()->delete_datawriter(writer_); }
 
@@ -230,7 +249,9 @@ class FastddsReader final : public RawReader {
     dds::DataReaderQos q = session_->subscriber()->get_default_datareader_qos();
     apply(t, q);
     reader_ = session_->subscriber()->create_datareader(session_->topic(d), q);
-    if (reader_ == nullptr) throw BusError(std::string("Fast DDS could not create a reader of ") + d.topic_name);
+    if (reader_ == nullptr) {
+      throw BusError(std::string("Fast DDS could not create a reader of ") + d.topic_name + session_->refusal_hint());
+    }
   }
   ~FastddsReader() override { session_->subscriber()->delete_datareader(reader_); }
 
