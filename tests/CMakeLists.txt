@@ -12,7 +12,7 @@ target_link_libraries(json_publisher PRIVATE windpitch_services_common windpitch
 
 # A stranger that tries to command the turbine (tests/security).
 add_executable(stranger security/stranger.cpp)
-target_link_libraries(stranger PRIVATE windpitch_services_common windpitch_warnings)
+target_link_libraries(stranger PRIVATE windpitch_services_common windpitch_test_common windpitch_warnings)
 
 add_subdirectory(bus)
 

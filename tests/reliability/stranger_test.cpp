@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "../common/child_process.hpp"
+#include "../common/plausible_measurement.hpp"
 #include "windpitch/bus/participant.hpp"
 #include "windpitch/control/law_config.hpp"
 #include "windpitch/study/closed_loop.hpp"
@@ -59,21 +60,6 @@ InProcess in_process() {
   return out;
 }
 
-// A plausible measurement of the rotor at rated speed.
-msg::Measurement plausible_measurement(std::uint64_t sequence) {
-  msg::Measurement m{};
-  m.turbine_id = 1;
-  m.sample_sequence = sequence;
-  m.sim_time_s = static_cast<double>(sequence) * 0.01;
-  m.rotor_speed_rad_s = 162.0 / 95.0;
-  m.generator_speed_rad_s = 162.0;
-  m.pitch_rad = {0.1, 0.1, 0.1};
-  m.generator_torque_nm = 30234;
-  m.electrical_power_w = 4.8e6;
-  m.wind_speed_m_s = 18;
-  return m;
-}
-
 // What the stranger sends, in turn, on every tenth sample of the plant.
 class Stranger {
  public:
@@ -85,7 +71,7 @@ class Stranger {
 
   // One bad sample about the plant's present sample `k`.
   void send(std::uint64_t k) {
-    msg::Measurement m = plausible_measurement(k);
+    msg::Measurement m = test::plausible_measurement(1, k);
     msg::PlantTruth t{};
     t.turbine_id = 1;
     t.sample_sequence = k;

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "common/bus_options.hpp"
+#include "../common/plausible_measurement.hpp"
 #include "common/shutdown.hpp"
 #include "windpitch/bus/participant.hpp"
 
@@ -30,20 +31,6 @@ auto try_create(const char* what, Make make) -> std::optional<decltype(make())> 
     std::printf("refused: %s: %s\n", what, e.what());
     return std::nullopt;
   }
-}
-
-msg::Measurement turbine_seven(std::uint64_t k) {
-  msg::Measurement m{};
-  m.turbine_id = 7;
-  m.sample_sequence = k;
-  m.sim_time_s = static_cast<double>(k) * 0.01;
-  m.rotor_speed_rad_s = 162.0 / 95.0;
-  m.generator_speed_rad_s = 162.0;
-  m.pitch_rad = {0.1, 0.1, 0.1};
-  m.generator_torque_nm = 30234;
-  m.electrical_power_w = 4.8e6;
-  m.wind_speed_m_s = 18;
-  return m;
 }
 
 }  // namespace
@@ -93,7 +80,7 @@ int main(int argc, char** argv) {
       next_slow += std::chrono::milliseconds(100);
       f.command_id = ++ordered;
       if (faults) faults->write(f);
-      for (int i = 0; i < 10 && fakes; ++i, ++k) faked += fakes->write(turbine_seven(k)) ? 1 : 0;
+      for (int i = 0; i < 10 && fakes; ++i, ++k) faked += fakes->write(test::plausible_measurement(7, k)) ? 1 : 0;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
