@@ -6,6 +6,8 @@
 // is under /api for scripts. Who may use it: console_access.hpp.
 
 #include <httplib.h>
+#include <termios.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -60,6 +62,25 @@ std::string read_password_hash(const std::string& file) {
     throw CLI::ValidationError("--password-file", file + ": " + e.what() + " (make one: windpitch console --hash-password)");
   }
   return line;
+}
+
+// One line of stdin; on a terminal, asked for and not echoed.
+std::string read_password_from_stdin() {
+  termios before{};
+  const bool terminal = ::isatty(STDIN_FILENO) == 1 && ::tcgetattr(STDIN_FILENO, &before) == 0;
+  if (terminal) {
+    termios quiet = before;
+    quiet.c_lflag &= ~static_cast<tcflag_t>(ECHO);
+    ::tcsetattr(STDIN_FILENO, TCSANOW, &quiet);
+    std::fprintf(stderr, "operator's password: ");
+  }
+  std::string password;
+  std::getline(std::cin, password);
+  if (terminal) {
+    ::tcsetattr(STDIN_FILENO, TCSANOW, &before);
+    std::fprintf(stderr, "\n");
+  }
+  return password;
 }
 
 std::string web_dir() {
@@ -286,8 +307,8 @@ void add_console_command(CLI::App& app, int& exit_code) {
   o->bus.add_to(*cmd);
   cmd->callback([o, &exit_code] {
     if (o->hash_password) {
-      std::string password;
-      if (!std::getline(std::cin, password) || password.size() < 8) {
+      const std::string password = read_password_from_stdin();
+      if (password.size() < 8) {
         throw CLI::ValidationError("--hash-password", "give a password of at least 8 characters on stdin");
       }
       std::cout << hash_password(password) << std::endl;

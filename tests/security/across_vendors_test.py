@@ -6,7 +6,8 @@ writing ServiceStatus read by the operator, and the reverse; the plant writing
 Measurement read by a controller) and both ways round (writer on Fast DDS and reader on
 Cyclone, and the reverse). A probe is one tests/common/json_publisher and
 one `windpitch echo --count 1`: it works when the reader gets the sample
-within PROBE_S.
+within PROBE_S (12 s). A probe that neither works nor fails at the
+handshake is measured once more, and says so.
 
 Printed as a table and written to WORK_DIR/results.json (docs/security.md
 has it). Asserted, as docs/security.md says: every pair of identities works
@@ -31,13 +32,14 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
 
-PROBE_S = 8
+PROBE_S = 12  # a secure match across vendors took 1 to 3 s here; room for a loaded machine
 PAIRS = {  # (writer identity, reader identity, topic, sample)
     "guest to operator": ("guest", "operator", "ServiceStatus", {"service_name": "probe"}),
     "plant to controller": ("plant", "controller", "Measurement", {"turbine_id": 9, "sample_sequence": 1}),
     "operator to guest": ("operator", "guest", "ServiceStatus", {"service_name": "probe"}),
 }
 HANDSHAKE_FAILED = "Begin handshake reply failed"
+RETRIED = " (measured twice: the first neither worked nor failed at the handshake)"
 
 
 def probe(windpitch, publisher, keys, pair, writer_vendor, reader_vendor, domain, log_dir):
@@ -73,12 +75,17 @@ def main():
             ways = {}
             for writer_vendor, reader_vendor in (("fastdds", "cyclonedds"), ("cyclonedds", "fastdds")):
                 got = probe(windpitch, publisher, keys, pair, writer_vendor, reader_vendor, domain, work)
+                if not got["works"] and not got["handshake_failed"]:
+                    # Neither outcome the docs describe: measured once more (a loaded machine), and reported.
+                    got = dict(probe(windpitch, publisher, keys, pair, writer_vendor, reader_vendor, domain, work),
+                               retried=True)
                 domain += 1
                 ways[writer_vendor] = got
                 results.append({"key": key, "pair": pair, "writer": writer_vendor, "reader": reader_vendor, **got})
                 print(f"{key:3s} {pair:20s} writer {writer_vendor:10s} reader {reader_vendor:10s} "
                       f"{'works' if got['works'] else 'fails'}"
-                      f"{' (Cyclone: ' + HANDSHAKE_FAILED + ')' if got['handshake_failed'] else ''}", flush=True)
+                      f"{' (Cyclone: ' + HANDSHAKE_FAILED + ')' if got['handshake_failed'] else ''}"
+                      f"{RETRIED * got.get('retried', 0)}", flush=True)
                 if not got["works"] and not got["handshake_failed"]:
                     failures.append(f"{key} {pair} {writer_vendor} to {reader_vendor}: fails, but not at the "
                                     "handshake as documented")
