@@ -12,6 +12,12 @@ void CommandArbiter::offer(const CommandOffer& o) {
   if (offer_count_ < kMaxControllers) offers_[offer_count_++] = o;
 }
 
+void CommandArbiter::offer_late(const CommandOffer& o) {
+  if (owner_ == 0 || o.writer != owner_) return;
+  late_ = o;
+  has_late_ = true;
+}
+
 bool CommandArbiter::owner_answered() const {
   for (int i = 0; i < offer_count_; ++i) {
     if (offers_[i].writer == owner_) return true;
@@ -51,6 +57,10 @@ const CommandOffer* CommandArbiter::choose() {
     }
   }
   const CommandOffer* chosen = returning != nullptr ? returning : owner != nullptr ? owner : strongest;
+  if (chosen == nullptr && has_late_) {
+    ++late_applied_;
+    return &late_;  // the owner's, so command does not change
+  }
   if (chosen != nullptr && chosen->writer != owner_) {
     if (owner_ != 0) ++changes_;
     owner_ = chosen->writer;

@@ -67,4 +67,30 @@ TEST(CommandArbiter, NobodyAnsweringAppliesNothing) {
   EXPECT_EQ(a.changes(), 0u);
 }
 
+TEST(CommandArbiter, TheOwnersLateAnswerIsAppliedOnlyForWantOfATimelyOne) {
+  CommandArbiter a;
+  sample(a, true, false);  // the primary in command
+  a.begin_sample();
+  a.offer_late(from(kPrimary, 100));
+  const CommandOffer* c = a.choose();
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->writer, kPrimary);
+  EXPECT_EQ(a.late_applied(), 1u);
+  // A timely answer, even the backup's, goes first (and takes command).
+  a.begin_sample();
+  a.offer_late(from(kPrimary, 100));
+  a.offer(from(kBackup, 50));
+  EXPECT_EQ(a.choose()->writer, kBackup);
+  // Now only the backup's late answer counts; and a new sample forgets it.
+  a.begin_sample();
+  a.offer_late(from(kPrimary, 100));
+  EXPECT_EQ(a.choose(), nullptr);
+  a.begin_sample();
+  a.offer_late(from(kBackup, 50));
+  a.begin_sample();
+  EXPECT_EQ(a.choose(), nullptr);
+  EXPECT_EQ(a.owner(), kBackup);
+  EXPECT_EQ(a.late_applied(), 1u);
+}
+
 }  // namespace

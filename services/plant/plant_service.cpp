@@ -60,15 +60,8 @@ struct Served {
   plant::CommandArbiter arbiter;
   CommandCounters counters;
   Clock::time_point measured_at;
-  Clock::time_point measured_before;     // when the sample before was written
+  Clock::time_point measured_before;     // when the sample before was written (a late answer's latency)
   plant::MeasuredSignals last_measured;  // what was published for the present sample
-  // The owner's answer to the sample before, taken during this one (a round
-  // trip longer than the period): applied when no answer to this sample
-  // comes, since it is the freshest reference the controller has given.
-  // Holding the last applied one instead leaves the loop open for as long as
-  // every answer is late (docs/reliability.md, bad networks).
-  bool has_late_answer = false;
-  plant::CommandOffer late_answer;
   // The owner's answer came (lockstep waits for it); while no controller is
   // in command yet, the answers of all `controllers` (so that the strongest
   // is in command from the first sample on).
@@ -95,7 +88,7 @@ class PlantService {
         static_cast<int>(std::llround(o.failback_after_s / scenario_.turbine.turbine.sample_time_s));
     for (std::uint32_t i = 0; i < o.turbines; ++i) {
       served_.push_back({o.first_turbine_id + i, std::make_unique<plant::PlantRuntime>(scenario_, wind, seed + i),
-                         plant::CommandArbiter(failback_samples), {}, {}, {}, {}, false, {}});
+                         plant::CommandArbiter(failback_samples), {}, {}, {}, {}});
     }
   }
 
@@ -166,7 +159,6 @@ class PlantService {
       fill_measurement(*s.runtime, s.last_measured, s.id, measurement_);
       fill_truth(*s.runtime, s.id, s.counters, truth_);
       s.arbiter.begin_sample();
-      s.has_late_answer = false;
       s.measured_before = s.measured_at;
       s.measured_at = Clock::now();
       measurements_.write(measurement_);
@@ -187,10 +179,8 @@ class PlantService {
         }
         if (command_.measurement_sequence != s.runtime->sample()) {
           ++s.counters.late;  // answers an older sample: applied only for want of an answer to this one
-          if (command_.measurement_sequence + 1 == s.runtime->sample() && s.arbiter.owner() != 0 &&
-              info_.writer == s.arbiter.owner()) {
-            s.late_answer = offer_of(command_, s.measured_before);
-            s.has_late_answer = true;
+          if (command_.measurement_sequence + 1 == s.runtime->sample()) {
+            s.arbiter.offer_late(offer_of(command_, s.measured_before));
           }
           continue;
         }
@@ -218,10 +208,7 @@ class PlantService {
     for (Served& s : served_) {
       const std::uint64_t owner = s.arbiter.owner();
       const plant::CommandOffer* chosen = s.arbiter.choose();
-      if (chosen == nullptr && s.has_late_answer && s.late_answer.writer == s.arbiter.owner()) {
-        chosen = &s.late_answer;
-        ++s.counters.late_applied;
-      }
+      s.counters.late_applied = s.arbiter.late_applied();
       if (chosen == nullptr) continue;  // the runtime counts the sample as missed
       if (s.runtime->command(chosen->pitch_reference_rad) == plant::CommandVerdict::rejected) continue;
       s.counters.last_latency_s = chosen->latency_s;

@@ -72,6 +72,19 @@ class ComplaintLog : public dds::LogConsumer {
   std::vector<std::string> messages_;
 };
 
+// Runs `f` with Fast DDS's log captured; returns what it said meanwhile.
+template <class F>
+std::vector<std::string> with_log_captured(F f) {
+  auto capture = std::make_unique<ComplaintLog>();
+  ComplaintLog* complaints = capture.get();
+  dds::Log::RegisterConsumer(std::move(capture));
+  f();
+  dds::Log::Flush();
+  std::vector<std::string> said = complaints->taken();
+  dds::Log::Reset();  // the default consumer again, ours gone
+  return said;
+}
+
 // Fast DDS falls back to its defaults (every interface, multicast) when the
 // profiles file does not parse. Parse it again to find out, and refuse.
 void require_profiles(dds::DomainParticipantFactory* factory) {
@@ -83,14 +96,7 @@ void require_profiles(dds::DomainParticipantFactory* factory) {
     return;
   }
   // Read it once more with Fast DDS's log captured, to say what is wrong where.
-  auto capture = std::make_unique<ComplaintLog>();
-  ComplaintLog* complaints = capture.get();
-  dds::Log::RegisterConsumer(std::move(capture));
-  factory->load_XML_profiles_file(file);
-  dds::Log::Flush();
-  const std::vector<std::string> said = complaints->taken();
-  dds::Log::Reset();  // the default consumer again, ours gone
-  refuse_config(Vendor::fastdds, said);
+  refuse_config(Vendor::fastdds, with_log_captured([&] { factory->load_XML_profiles_file(file); }));
 }
 
 // The DDS entities of one participant, shared with its endpoints so that
@@ -130,13 +136,9 @@ class Session {
   // user's to mend (exit status 2), with the plugin's reason.
   void create_secure(dds::DomainParticipantFactory* factory, const ParticipantConfig& config,
                      const dds::DomainParticipantQos& qos) {
-    auto capture = std::make_unique<ComplaintLog>();
-    ComplaintLog* complaints = capture.get();
-    dds::Log::RegisterConsumer(std::move(capture));
-    participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id), qos);
-    dds::Log::Flush();
-    const std::vector<std::string> said = complaints->taken();
-    dds::Log::Reset();
+    const std::vector<std::string> said = with_log_captured([&] {
+      participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id), qos);
+    });
     if (participant_ == nullptr) refuse_security(Vendor::fastdds, config.security.identity_certificate, said);
   }
   Session(const Session&) = delete;
