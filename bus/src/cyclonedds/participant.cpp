@@ -78,8 +78,7 @@ class Session {
     }
     if (participant_ < 0) {
       throw BusError("Cyclone DDS could not create a participant on domain " + std::to_string(config.domain_id) +
-                     ": " + error_text(participant_) +
-                     " (check the configuration in CYCLONEDDS_URI)");
+                     ": " + error_text(participant_) + " (check the configuration in CYCLONEDDS_URI)");
     }
   }
   ~Session() { dds_delete(participant_); }

@@ -34,10 +34,11 @@ function el(tag, props = {}, ...children) {
 }
 
 // Replaces a table body's rows only when what they show changed (`key`).
+const shownKeys = new WeakMap();  // table body -> the key of its rows
 function replaceRows(body, key, makeRows) {
-  if (body.dataset.key === key) return;
+  if (shownKeys.get(body) === key) return;
   body.replaceChildren(...makeRows());
-  body.dataset.key = key;
+  shownKeys.set(body, key);
 }
 
 function fmt(x, digits) {
