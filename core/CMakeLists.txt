@@ -6,6 +6,7 @@
 add_library(windpitch_core STATIC
   src/aero_table.cpp
   src/config_path.cpp
+  src/latency_histogram.cpp
   src/physical_ranges.cpp
   src/running_statistics.cpp
   src/sample_check.cpp
@@ -15,7 +16,7 @@ target_compile_definitions(windpitch_core PRIVATE WINDPITCH_SOURCE_CONFIG_DIR="$
 target_link_libraries(windpitch_core PUBLIC yaml-cpp PRIVATE windpitch_warnings)
 
 if(WINDPITCH_BUILD_TESTS)
-  add_executable(core_test test/aero_table_test.cpp test/power_metric_test.cpp test/sample_check_test.cpp)
+  add_executable(core_test test/aero_table_test.cpp test/latency_histogram_test.cpp test/power_metric_test.cpp test/sample_check_test.cpp)
   target_compile_definitions(core_test PRIVATE WINDPITCH_CQ_TABLE="${PROJECT_SOURCE_DIR}/config/turbine/cq_table.csv")
   target_link_libraries(core_test PRIVATE windpitch_core GTest::gtest_main windpitch_warnings)
   gtest_discover_tests(core_test PROPERTIES LABELS "unit")

@@ -18,6 +18,18 @@ PeriodicSchedule::PeriodicSchedule(std::chrono::nanoseconds period) : period_(pe
 }
 
 bool PeriodicSchedule::wait_for_next_cycle() {
+  if (!advance()) return false;
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next_, nullptr) == EINTR) {
+  }
+  return true;
+}
+
+std::chrono::steady_clock::time_point PeriodicSchedule::deadline() const {
+  return std::chrono::steady_clock::time_point(std::chrono::seconds(next_.tv_sec) +
+                                               std::chrono::nanoseconds(next_.tv_nsec));
+}
+
+bool PeriodicSchedule::advance() {
   const long long ns = next_.tv_nsec + period_.count();
   next_.tv_sec += static_cast<time_t>(ns / kNsPerS);
   next_.tv_nsec = static_cast<long>(ns % kNsPerS);
@@ -27,8 +39,6 @@ bool PeriodicSchedule::wait_for_next_cycle() {
   if (before(next_, now)) {
     ++overruns_;
     return false;
-  }
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next_, nullptr) == EINTR) {
   }
   return true;
 }

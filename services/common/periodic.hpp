@@ -19,6 +19,12 @@ class PeriodicSchedule {
   // when that time has already passed.
   bool wait_for_next_cycle();
 
+  // For a loop that waits on something else (a reader) until the deadline:
+  // moves to the end of the present cycle, false (and an overrun counted)
+  // when it has already passed; deadline() is then that end.
+  bool advance();
+  std::chrono::steady_clock::time_point deadline() const;  // steady_clock is CLOCK_MONOTONIC
+
   std::uint64_t overruns() const { return overruns_; }
   std::uint64_t cycles() const { return cycles_; }
 

@@ -61,7 +61,12 @@ SampleCheck check_sample(const msg::PlantTruth& t, const turbine::PhysicalRanges
       .each_within("pitch_alpha_f2", t.pitch_alpha_f2.data(), 3, kFraction)
       .within("aero_torque_scale", t.aero_torque_scale, kFraction)
       .within("drivetrain_efficiency", t.drivetrain_efficiency, kFraction)
-      .within("last_command_latency_s", t.last_command_latency_s, {0.0, kInf});
+      .within("last_command_latency_s", t.last_command_latency_s, {0.0, kInf})
+      .within("round_trip_p50_s", t.round_trip_p50_s, {0.0, kInf})
+      .within("round_trip_p90_s", t.round_trip_p90_s, {0.0, kInf})
+      .within("round_trip_p99_s", t.round_trip_p99_s, {0.0, kInf})
+      .within("round_trip_p999_s", t.round_trip_p999_s, {0.0, kInf})
+      .within("round_trip_max_s", t.round_trip_max_s, {0.0, kInf});
   return c;
 }
 

@@ -66,7 +66,10 @@ monitor::TruthOfSample truth_of(const msg::PlantTruth& p) {
   o.plant.safe_mode = p.mode == msg::PlantMode::PLANT_SAFE_FEATHERING;
   o.plant.commands_late = p.commands_late;
   o.command_answered = p.commands_applied + p.commands_clamped > 0;
-  o.last_command_latency_s = p.last_command_latency_s;
+  o.loop.commands_late = p.commands_late;
+  o.loop.samples_unanswered = p.samples_unanswered;
+  o.loop.round_trip = {p.round_trip_p50_s, p.round_trip_p90_s, p.round_trip_p99_s, p.round_trip_p999_s,
+                       p.round_trip_max_s, 0};
   return o;
 }
 
@@ -87,8 +90,8 @@ void fill_alarm(std::uint32_t turbine_id, const monitor::AlarmEvent& e, monitor:
   out.message.assign(text);
 }
 
-void fill_report(std::uint32_t turbine_id, const monitor::TurbineMonitor& monitor, std::uint64_t late_commands,
-                 monitor::WindowStatistics& latency, msg::MonitorReport& m) {
+void fill_report(std::uint32_t turbine_id, const monitor::TurbineMonitor& monitor, const monitor::LoopTiming& loop,
+                 msg::MonitorReport& m) {
   const monitor::TurbineReport r = monitor.report();
   m.turbine_id = turbine_id;
   m.sim_time_s = r.time_s;
@@ -106,9 +109,13 @@ void fill_report(std::uint32_t turbine_id, const monitor::TurbineMonitor& monito
   m.constraint_violation_samples = r.violation_samples;
   m.time_in_violation_s = r.time_in_violation_s;
   m.active_alarms = static_cast<std::uint32_t>(r.active_alarms);
-  m.late_commands = late_commands;
-  m.loop_latency_p50_s = latency.percentile(0.5);
-  m.loop_latency_p99_s = latency.percentile(0.99);
+  m.late_commands = loop.commands_late;
+  m.samples_unanswered = loop.samples_unanswered;
+  m.round_trip_p50_s = loop.round_trip.p50_s;
+  m.round_trip_p90_s = loop.round_trip.p90_s;
+  m.round_trip_p99_s = loop.round_trip.p99_s;
+  m.round_trip_p999_s = loop.round_trip.p999_s;
+  m.round_trip_max_s = loop.round_trip.max_s;
 }
 
 nlohmann::json turbine_run_report(std::uint32_t turbine_id, const monitor::TurbineMonitor& monitor,

@@ -9,7 +9,7 @@
 
 #include "windpitch/monitor/alarm.hpp"
 #include "windpitch/monitor/sample_join.hpp"
-#include "windpitch/monitor/statistics.hpp"
+#include "windpitch/monitor/sample_join.hpp"
 #include "windpitch/monitor/turbine_monitor.hpp"
 #include "windpitch/msg/windpitch.hpp"
 
@@ -26,10 +26,10 @@ void fill_alarm(std::uint32_t turbine_id, const monitor::AlarmEvent& e, monitor:
 // false for a kind that is not a turbine's.
 bool restore_alarm(const msg::Alarm& a, monitor::TurbineMonitor& m);
 
-// The turbine's statistics as its MonitorReport sample. `latency` is not
-// const: its percentiles sort a buffer of its own.
-void fill_report(std::uint32_t turbine_id, const monitor::TurbineMonitor& m, std::uint64_t late_commands,
-                 monitor::WindowStatistics& latency, msg::MonitorReport& out);
+// The turbine's statistics, and the plant's figures of its loop, as its
+// MonitorReport sample.
+void fill_report(std::uint32_t turbine_id, const monitor::TurbineMonitor& m, const monitor::LoopTiming& loop,
+                 msg::MonitorReport& out);
 
 // The turbine's part of the run report (`--report`).
 nlohmann::json turbine_run_report(std::uint32_t turbine_id, const monitor::TurbineMonitor& m,

@@ -85,8 +85,7 @@ struct Turbine {
   std::array<double, monitor::kAlarmKindCount> raised_sim_s{};
   std::array<std::int64_t, monitor::kAlarmKindCount> raised_wall_ns{};
   std::array<std::uint64_t, monitor::kAlarmKindCount> raised_count{};
-  monitor::WindowStatistics latency{1000};  // the latest command latencies [s]
-  std::uint64_t late_commands = 0;
+  monitor::LoopTiming loop;  // the plant's latest figures of its loop
 };
 
 class MonitorService {
@@ -280,8 +279,7 @@ class MonitorService {
   void judge(Turbine& t, const monitor::JoinedSample& j) {
     publish(t, t.monitor.check_sample(j.truth.plant, j.controller));
     t.last_sim_time_s = j.truth.plant.time_s;
-    t.late_commands = j.truth.plant.commands_late;
-    if (j.truth.command_answered) t.latency.add(j.truth.last_command_latency_s);
+    t.loop = j.truth.loop;
     ++samples_;
   }
 
@@ -333,7 +331,7 @@ class MonitorService {
   }
 
   void publish_report(Turbine& t) {
-    fill_report(t.turbine_id, t.monitor, t.late_commands, t.latency, report_);
+    fill_report(t.turbine_id, t.monitor, t.loop, report_);
     reports_.write(report_);
   }
 

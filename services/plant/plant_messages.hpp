@@ -2,6 +2,7 @@
 // The plant library's signals as IDL samples (fault commands: common/fault_messages.hpp).
 // Plain copies into preallocated samples: nothing allocates.
 
+#include "windpitch/latency_histogram.hpp"
 #include "windpitch/msg/windpitch.hpp"
 #include "windpitch/plant/plant_runtime.hpp"
 
@@ -15,6 +16,7 @@ struct CommandCounters {
   std::uint64_t late_applied = 0; // of those, the owner's answer to the sample before, applied for want of one
   std::uint64_t invalid = 0;      // refused before the guard: out of range, bad enum (sample_validation.hpp)
   double last_latency_s = 0;      // measurement written to its command taken
+  LatencyPercentiles round_trip;  // of every command applied since start
   msg::FixedString<15> controller_in_command;  // whose command was applied last
   std::uint64_t controller_changes = 0;
 };

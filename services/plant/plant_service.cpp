@@ -3,9 +3,11 @@
 // Each sample, for every turbine: publish Measurement and PlantTruth, take the
 // PitchCommands that answer it, apply the one of the controller in command
 // (plant::CommandArbiter: hot standby), step. Real time: paced by absolute deadlines
-// on the monotonic clock (--speed scales them). Lockstep: wait for the answer
-// to every turbine's measurement before stepping, so the closed loop is
-// deterministic and as fast as the round trip.
+// on the monotonic clock (--speed scales them); commands are taken as they
+// arrive, so that each one's round trip is measured then, and applied at the
+// cycle's end (so a real-time run without late commands is the lockstep run).
+// Lockstep: wait for the answer to every turbine's measurement before
+// stepping, so the closed loop is deterministic and as fast as the round trip.
 
 #include <algorithm>
 #include <chrono>
@@ -26,6 +28,7 @@
 #include "../common/subcommands.hpp"
 #include "plant_messages.hpp"
 #include "windpitch/config_path.hpp"
+#include "windpitch/latency_histogram.hpp"
 #include "windpitch/plant/command_arbiter.hpp"
 #include "windpitch/plant/setup.hpp"
 
@@ -44,6 +47,7 @@ struct PlantOptions {
   int noise_set = -1;                // Table 4 set; -1: the scenario's
   std::string actuator_fault_model;  // empty: the scenario's
   bool lockstep = false;
+  bool await_controllers = false;    // real time: start when the controllers have matched
   double command_timeout_s = 1.0;    // lockstep: longest wait for an answer
   double speed = 1.0;                // real time: this many times faster
   double duration_s = 0;             // 0: the scenario's
@@ -61,6 +65,7 @@ struct Served {
   CommandCounters counters;
   Clock::time_point measured_at;
   Clock::time_point measured_before;     // when the sample before was written (a late answer's latency)
+  LatencyHistogram round_trip;           // of every command applied
   plant::MeasuredSignals last_measured;  // what was published for the present sample
   // The owner's answer came (lockstep waits for it); while no controller is
   // in command yet, the answers of all `controllers` (so that the strongest
@@ -88,7 +93,7 @@ class PlantService {
         static_cast<int>(std::llround(o.failback_after_s / scenario_.turbine.turbine.sample_time_s));
     for (std::uint32_t i = 0; i < o.turbines; ++i) {
       served_.push_back({o.first_turbine_id + i, std::make_unique<plant::PlantRuntime>(scenario_, wind, seed + i),
-                         plant::CommandArbiter(failback_samples), {}, {}, {}, {}});
+                         plant::CommandArbiter(failback_samples), {}, {}, {}, {}, {}});
     }
   }
 
@@ -103,13 +108,15 @@ class PlantService {
     const double dt = scenario_.turbine.turbine.sample_time_s;
     const double duration = options_.duration_s > 0 ? options_.duration_s : scenario_.duration_s;
     const auto samples = static_cast<std::uint64_t>(std::llround(duration / dt));
-    PeriodicSchedule schedule(
-        from_seconds(dt / options_.speed));
     std::fprintf(stderr, "windpitch plant: %s, noise set %d, %u turbine(s) from id %u, %.0f s, %s on %s domain %d\n",
                  scenario_.name.c_str(), scenario_.noise_set, options_.turbines, options_.first_turbine_id, duration,
                  options_.lockstep ? "lockstep" : "real time", bus::to_string(participant_->vendor()),
                  participant_->domain_id());
-    if (options_.lockstep) wait_for_controller();
+    if (options_.lockstep || options_.await_controllers) wait_for_controller();
+    // Real time: a reliable reader matched an instant ago may still miss a
+    // first write while discovery completes on its side.
+    if (!options_.lockstep && options_.await_controllers) std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    PeriodicSchedule schedule(from_seconds(dt / options_.speed));  // from now: no catching up on the wait
     std::uint64_t k = 0;
     for (; k < samples && !stop_requested(); ++k) {
       publish_sample();
@@ -127,8 +134,7 @@ class PlantService {
           truths_.wait_for_acknowledgments(from_seconds(options_.command_timeout_s));
         }
       } else {
-        schedule.wait_for_next_cycle();
-        take_commands();
+        take_commands_until_deadline(schedule);
       }
       apply_answers();
       take_fault_commands();
@@ -151,6 +157,17 @@ class PlantService {
             truths_.status().matched_readers < options_.truth_readers)) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
+  }
+
+  // Real time: takes commands as they arrive until the end of the cycle.
+  void take_commands_until_deadline(PeriodicSchedule& schedule) {
+    if (schedule.advance()) {
+      for (auto now = Clock::now(); now < schedule.deadline(); now = Clock::now()) {
+        take_commands();
+        commands_.wait(schedule.deadline() - now);
+      }
+    }
+    take_commands();
   }
 
   void publish_sample() {
@@ -212,6 +229,8 @@ class PlantService {
       if (chosen == nullptr) continue;  // the runtime counts the sample as missed
       if (s.runtime->command(chosen->pitch_reference_rad) == plant::CommandVerdict::rejected) continue;
       s.counters.last_latency_s = chosen->latency_s;
+      s.round_trip.add(chosen->latency_s);
+      s.counters.round_trip = s.round_trip.percentiles();
       s.counters.controller_in_command.assign(chosen->name.data());
       s.counters.controller_changes = s.arbiter.changes();
       if (owner != 0 && owner != s.arbiter.owner()) {
@@ -301,6 +320,12 @@ class PlantService {
                    static_cast<unsigned long long>(s.counters.late),
                    static_cast<unsigned long long>(s.counters.late_applied),
                    static_cast<unsigned long long>(s.runtime->missed_samples()));
+      const LatencyPercentiles r = s.round_trip.percentiles();
+      std::fprintf(stderr,
+                   "windpitch plant: turbine %u: round trip of %llu commands applied [us]: p50 %.1f, p90 %.1f, "
+                   "p99 %.1f, p99.9 %.1f, max %.1f\n",
+                   s.id, static_cast<unsigned long long>(r.count), r.p50_s * 1e6, r.p90_s * 1e6, r.p99_s * 1e6,
+                   r.p999_s * 1e6, r.max_s * 1e6);
     }
     if (!options_.lockstep) {
       std::fprintf(stderr, "windpitch plant: %llu deadline overrun(s)\n", static_cast<unsigned long long>(overruns));
@@ -343,6 +368,9 @@ void add_plant_command(CLI::App& app, int& exit_code) {
                   "paper (eqs. 6, 49 as printed) or benchmark (the benchmark's blend); default: the scenario's")
       ->check(CLI::IsMember({"paper", "benchmark"}));
   cmd->add_flag("--lockstep", o->lockstep, "Wait for the answer to each measurement before stepping (deterministic)");
+  cmd->add_flag("--await-controllers", o->await_controllers,
+                "Real time: start when the controllers (--wait-for-controllers) have matched, waiting at most "
+                "--wait-for-controller s");
   cmd->add_option("--command-timeout", o->command_timeout_s, "Lockstep: longest wait for an answer [s]")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -350,14 +378,15 @@ void add_plant_command(CLI::App& app, int& exit_code) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "Simulated seconds to run (default: the scenario's)");
-  cmd->add_option("--wait-for-controller", o->wait_for_peers_s, "Lockstep: how long to wait for a controller [s]")
+  cmd->add_option("--wait-for-controller", o->wait_for_peers_s,
+                  "Lockstep (and --await-controllers): how long to wait for a controller [s]")
       ->capture_default_str();
   cmd->add_option("--wait-for-truth-readers", o->truth_readers,
                   "Lockstep: also wait for this many PlantTruth readers (monitors) before the first sample, "
                   "and pace the run to them")
       ->capture_default_str();
   cmd->add_option("--wait-for-controllers", o->controllers,
-                  "Lockstep: wait for this many controllers before the first sample (hot standby: 2)")
+                  "Lockstep (and --await-controllers): wait for this many controllers before the first sample (hot standby: 2)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--failback-after", o->failback_after_s,

@@ -1,7 +1,8 @@
 // The plant service in lockstep with a scripted controller over DDS produces
 // exactly the trajectory of the plant library driven directly with the same
 // script: every measurement of every sample, bit for bit, on every pair of
-// vendors, with two turbines and every kind of fault.
+// vendors, with two turbines and every kind of fault. So does a real-time run
+// in which no command was late.
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <tuple>
+#include <utility>
 
 #include "../common/child_process.hpp"
 #include "../common/vendor_print.hpp"
@@ -70,6 +72,68 @@ TEST_P(LockstepOverDds, EqualsTheLibraryDrivenDirectly) {
       ASSERT_EQ(over_dds[id][k], expected[k]) << "turbine " << id << " sample " << k;
     }
   }
+}
+
+// The counts of the plant's summary line for one turbine ("late N" and
+// "samples without an answer N"), -1 when missing.
+std::pair<long, long> late_and_unanswered(const std::string& log, std::uint32_t turbine_id) {
+  const std::string head = "turbine " + std::to_string(turbine_id) + ": ";
+  for (std::size_t at = log.find(head); at != std::string::npos; at = log.find(head, at + 1)) {
+    const std::string line = log.substr(at, log.find('\n', at) - at);
+    const auto late = line.find(", late "), unanswered = line.find("samples without an answer ");
+    if (late == std::string::npos || unanswered == std::string::npos) continue;
+    return {std::stol(line.substr(late + 7)), std::stol(line.substr(unanswered + 26))};
+  }
+  return {-1, -1};
+}
+
+// Commands are applied at the cycle's end in real time as in lockstep, so a
+// real-time run in which every command came in time is the lockstep run,
+// bit for bit. A run with a late or missing command proves nothing either
+// way (a loaded machine): it is tried again, up to three times.
+TEST(RealTimeOverDds, WithoutLateCommandsEqualsTheLockstepRun) {
+  const int domain = 58;
+  const plant::Scenario s = plant::load_scenario(LOCKSTEP_SCENARIO);
+  for (int attempt = 1; attempt <= 3; ++attempt) {
+    const std::string out = ::testing::TempDir() + "/realtime_" + std::to_string(domain) + ".txt";
+    test::ChildProcess controller({SCRIPTED_CONTROLLER_PATH, "fastdds", std::to_string(domain),
+                                   std::to_string(kTurbines), std::to_string(kSamples), out});
+    // The plant's summary is on stderr: merged into what the test reads.
+    test::ChildProcess plant({"/bin/sh", "-c",
+                              std::string("exec \"$0\" \"$@\" 2>&1"), WINDPITCH_PATH, "plant", "--await-controllers",
+                              "--scenario", LOCKSTEP_SCENARIO, "--turbines", std::to_string(kTurbines),
+                              "--first-turbine-id", "7", "--seed", "40", "--dds", "cyclonedds", "--domain",
+                              std::to_string(domain)});
+    ASSERT_EQ(plant.wait(60s), 0);
+    ASSERT_EQ(controller.wait(10s), 0);
+    const std::string log = plant.drain_output();
+    bool all_in_time = true;
+    for (int i = 0; i < kTurbines; ++i) {
+      const auto [late, unanswered] = late_and_unanswered(log, 7 + static_cast<std::uint32_t>(i));
+      ASSERT_GE(late, 0) << "no summary of turbine " << 7 + i << " in the plant's output:\n" << log;
+      all_in_time = all_in_time && late == 0 && unanswered == 0;
+    }
+    if (!all_in_time) {
+      std::printf("attempt %d: a command was late or missing, trying again:\n%s\n", attempt, log.c_str());
+      continue;
+    }
+    std::map<std::uint32_t, std::vector<std::string>> real_time;
+    std::ifstream in(out);
+    for (std::string line; std::getline(in, line);) {
+      real_time[static_cast<std::uint32_t>(std::stoul(line.substr(0, line.find(' '))))].push_back(line);
+    }
+    for (int i = 0; i < kTurbines; ++i) {
+      const std::uint32_t id = 7 + static_cast<std::uint32_t>(i);
+      // The lockstep run over DDS is the library's run (EqualsTheLibraryDrivenDirectly).
+      const auto lockstep = direct_run(s, id, 40 + static_cast<std::uint64_t>(i));
+      ASSERT_EQ(real_time[id].size(), lockstep.size()) << "turbine " << id;
+      for (std::size_t k = 0; k < lockstep.size(); ++k) {
+        ASSERT_EQ(real_time[id][k], lockstep[k]) << "turbine " << id << " sample " << k;
+      }
+    }
+    return;
+  }
+  FAIL() << "three real-time runs in a row had a late or missing command";
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryPair, LockstepOverDds,

@@ -100,7 +100,9 @@ function turbineCard(id) {
     el("span", {}, "wind ", value("wind"), " m/s"),
     el("span", {}, "PM ", value("pm"), " % (mean ", value("pm-mean"), ", max ", value("pm-max"), ")"),
     el("span", {}, "law ", value("law")),
-    el("span", {}, "loop latency p50 ", value("latency-p50"), " ms, p99 ", value("latency-p99"), " ms"),
+    el("span", {}, "round trip p50 ", value("rtt-p50"), " ms, p99 ", value("rtt-p99"), " ms, p99.9 ", value("rtt-p999"),
+       " ms, max ", value("rtt-max"), " ms"),
+    el("span", {}, "late ", value("late"), ", unanswered ", value("unanswered")),
     el("span", {}, "faults ", value("faults")));
   const charts = el("div", {class: "charts"}, ...CHARTS.map(([title, key]) =>
     el("div", {class: "chart"}, el("div", {class: "title"}, title), el("canvas", {data: {chart: key}}))));
@@ -137,7 +139,9 @@ function showTurbine(t) {
   }
   if (r) {
     set("pm", fmt(r.pm_percent, 3)); set("pm-mean", fmt(r.pm_mean_percent, 3)); set("pm-max", fmt(r.pm_max_percent, 3));
-    set("latency-p50", fmt(r.loop_latency_p50_s * 1e3, 2)); set("latency-p99", fmt(r.loop_latency_p99_s * 1e3, 2));
+    set("rtt-p50", fmt(r.round_trip_p50_s * 1e3, 3)); set("rtt-p99", fmt(r.round_trip_p99_s * 1e3, 3));
+    set("rtt-p999", fmt(r.round_trip_p999_s * 1e3, 3)); set("rtt-max", fmt(r.round_trip_max_s * 1e3, 3));
+    set("late", String(r.late_commands)); set("unanswered", String(r.samples_unanswered));
   }
   const h = history.get(id) || {};
   const flat = (v, n) => new Array(n).fill(v);

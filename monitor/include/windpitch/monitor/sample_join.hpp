@@ -5,6 +5,7 @@
 // Fixed rings, nothing allocated after construction; the caller gives the
 // time (steady clock), so that the rules can be tested without waiting.
 
+#include "windpitch/latency_histogram.hpp"
 #include <array>
 #include <chrono>
 #include <cstddef>
@@ -25,13 +26,19 @@ struct StateOfSample {
   std::array<double, 3> pitch_reference_rad{};
 };
 
+// What the plant measured of its loop with the controller, whole run.
+struct LoopTiming {
+  std::uint64_t commands_late = 0, samples_unanswered = 0;
+  LatencyPercentiles round_trip;  // measurement written to its command taken (count unused)
+};
+
 // One sample of the plant's truth (from PlantTruth), and what the plant says
 // of the commands it was sent.
 struct TruthOfSample {
   std::uint64_t sequence = 0;
   PlantSample plant;
   bool command_answered = false;       // a command has been applied or clamped
-  double last_command_latency_s = 0;
+  LoopTiming loop;
 };
 
 // A truth ready to be judged, and the controller's signals to judge it with.
