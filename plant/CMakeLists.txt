@@ -16,7 +16,7 @@ target_link_libraries(windpitch_plant PUBLIC windpitch_core PRIVATE windpitch_wa
 if(WINDPITCH_BUILD_TESTS)
   add_executable(plant_test test/drivetrain_test.cpp test/pitch_actuator_test.cpp
                             test/wind_test.cpp test/faults_test.cpp test/turbine_test.cpp
-                            test/setup_test.cpp test/command_arbiter_test.cpp)
+                            test/setup_test.cpp test/command_arbiter_test.cpp test/step_convergence_test.cpp)
   target_compile_definitions(plant_test PRIVATE WINDPITCH_CQ_TABLE="${PROJECT_SOURCE_DIR}/config/turbine/cq_table.csv"
                                                WINDPITCH_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   target_link_libraries(plant_test PRIVATE windpitch_plant GTest::gtest_main windpitch_warnings)

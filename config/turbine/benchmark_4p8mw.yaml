@@ -67,7 +67,8 @@ sensors:                          # noise standard deviations come from the scen
 
 simulation:
   sample_time_s: 0.01             # measurements and commands at 100 Hz
-  substeps: 10                    # RK4 steps of 1 ms per sample (plant/include/windpitch/plant/rk4.hpp)
+  substeps: 2                     # RK4 steps of 5 ms per sample (plant/test/step_convergence_test.cpp says why)
+  substeps_at_limits: 5           # of which each is cut into this many (1 ms) where a blade meets a rate or position limit
 
 supervision:                      # when commands stop coming
   hold_after_s: 0.02              # hold the last reference

@@ -34,21 +34,34 @@ void require_increasing(const std::vector<double>& v, const std::string& what) {
   if (v.size() < 2) throw std::runtime_error(what + " needs at least two values");
 }
 
-// The segment [i, i+1] to interpolate in (the end segments extrapolate), and
-// the weight of point i+1 (below 0 or above 1 when extrapolating).
-std::pair<std::size_t, double> segment(const std::vector<double>& grid, double x) {
-  const auto upper = std::upper_bound(grid.begin() + 1, grid.end() - 1, x);
-  const std::size_t i = static_cast<std::size_t>(upper - grid.begin()) - 1;
-  return {i, (x - grid[i]) / (grid[i + 1] - grid[i])};
-}
-
 }  // namespace
 
+IndexedGrid::IndexedGrid(std::vector<double> points) : points_(std::move(points)) {
+  require_increasing(points_, "a grid's points");
+  // Cells no wider than the narrowest segment: a cell then meets at most two
+  // segments, and the one of its start is the one of a value in it or the
+  // one just before.
+  double narrowest = points_[1] - points_[0];
+  for (std::size_t i = 2; i < points_.size(); ++i) narrowest = std::min(narrowest, points_[i] - points_[i - 1]);
+  first_ = points_.front();
+  per_cell_ = 1 / narrowest;
+  const auto cells = static_cast<std::size_t>(std::ceil((points_.back() - first_) * per_cell_)) + 1;
+  cells_ = static_cast<double>(cells);
+  segment_of_cell_.resize(cells);
+  for (std::size_t i = 0; i + 1 < points_.size(); ++i) per_width_.push_back(1 / (points_[i + 1] - points_[i]));
+  std::size_t i = 0;
+  for (std::size_t c = 0; c < cells; ++c) {
+    const double start = first_ + static_cast<double>(c) / per_cell_;
+    while (i + 2 < points_.size() && points_[i + 1] <= start) ++i;
+    segment_of_cell_[c] = static_cast<std::uint32_t>(i);
+  }
+}
+
 AeroTable::AeroTable(std::vector<double> tip_speed_ratios, std::vector<double> pitches_rad, std::vector<double> values)
-    : lambda_(std::move(tip_speed_ratios)), pitch_rad_(std::move(pitches_rad)), values_(std::move(values)) {
-  require_increasing(lambda_, "the tip-speed ratios");
-  require_increasing(pitch_rad_, "the pitch angles");
-  if (values_.size() != lambda_.size() * pitch_rad_.size()) {
+    : lambda_((require_increasing(tip_speed_ratios, "the tip-speed ratios"), std::move(tip_speed_ratios))),
+      pitch_rad_((require_increasing(pitches_rad, "the pitch angles"), std::move(pitches_rad))),
+      values_(std::move(values)) {
+  if (values_.size() != lambda_.points().size() * pitch_rad_.points().size()) {
     throw std::runtime_error("the table needs one value per (tip-speed ratio, pitch) pair");
   }
   for (double v : values_) {
@@ -87,23 +100,6 @@ AeroTable AeroTable::load_csv(const std::string& path) {
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
-}
-
-double AeroTable::coefficient(double tip_speed_ratio, double pitch_rad) const {
-  const auto [i, u] = segment(lambda_, tip_speed_ratio);
-  const auto [j, w] = segment(pitch_rad_, pitch_rad);
-  const std::size_t n = pitch_rad_.size();
-  const double c00 = values_[i * n + j], c01 = values_[i * n + j + 1];
-  const double c10 = values_[(i + 1) * n + j], c11 = values_[(i + 1) * n + j + 1];
-  return (1 - u) * ((1 - w) * c00 + w * c01) + u * ((1 - w) * c10 + w * c11);
-}
-
-double blade_torque_nm(const AeroTable& table, double air_density_kg_m3, double radius_m, int blade_count,
-                       double rotor_speed_rad_s, double wind_m_s, double pitch_rad) {
-  if (!(wind_m_s > 0.0)) return 0.0;  // no wind, no lift; avoids lambda = w R / 0
-  const double lambda = rotor_speed_rad_s * radius_m / wind_m_s;
-  return air_density_kg_m3 * kPi * radius_m * radius_m * radius_m * table.coefficient(lambda, pitch_rad) * wind_m_s *
-         wind_m_s / (2.0 * blade_count);
 }
 
 }  // namespace windpitch::turbine

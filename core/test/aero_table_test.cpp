@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <vector>
 
 namespace {
 
@@ -54,6 +56,27 @@ TEST(AeroTable, ABadFileIsRefusedWithFileAndLine) {
   std::ofstream(path) << "lambda\\beta_deg,0,10\n1.0,0.1\n";
   EXPECT_THROW(AeroTable::load_csv(path), std::runtime_error);
   EXPECT_THROW(AeroTable::load_csv(path + ".missing"), std::runtime_error);
+}
+
+// The indexed grid finds the segment a binary search finds, on the grid's
+// points, between them, just beside them and beyond both ends.
+TEST(IndexedGrid, FindsTheSegmentABinarySearchFinds) {
+  const std::vector<double> points{-2.0, -1.5, -1.0, -0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 1.0, 2.0, 3.0, 5.0, 10.0, 95.0};
+  const windpitch::turbine::IndexedGrid grid(points);
+  std::vector<double> probes{-1e9, 1e9};
+  for (double p : points) {
+    for (double d : {0.0, 1e-12, -1e-12, 0.1, -0.1}) probes.push_back(p + d);
+    probes.push_back(std::nextafter(p, -1e300));
+    probes.push_back(std::nextafter(p, 1e300));
+  }
+  for (int k = 0; k < 20000; ++k) probes.push_back(-5.0 + k * 0.0051);
+  for (double x : probes) {
+    const auto upper = std::upper_bound(points.begin() + 1, points.end() - 1, x);
+    const auto expected = static_cast<std::size_t>(upper - points.begin()) - 1;
+    const auto [i, w] = grid.segment(x);
+    ASSERT_EQ(i, expected) << "x = " << x;
+    ASSERT_NEAR(w, (x - points[i]) / (points[i + 1] - points[i]), 1e-12 * std::max(1.0, std::abs(w))) << "x = " << x;
+  }
 }
 
 }  // namespace

@@ -12,6 +12,7 @@ ActuatorDynamics actuator_dynamics(const PitchActuatorParameters& p, const Actua
   ActuatorDynamics d;
   d.stiffness_rad2_s2 = wn * wn + f.alpha_f1 * d_w2;
   d.damping_rad_s = 2.0 * (wn * zn + f.alpha_f2 * d_wz);
+  d.max_rate_rad_s = p.max_rate_rad_s;
   if (p.fault_model == ActuatorFaultModel::paper) {
     d.input_gain_rad2_s2 = wn * wn;
     d.reference_gain_rad2_s2 = f.alpha_f1 * d_w2;
@@ -25,9 +26,12 @@ ActuatorDynamics actuator_dynamics(const PitchActuatorParameters& p, const Actua
 std::array<double, 2> actuator_derivative(const ActuatorDynamics& d, const ActuatorFaults& f,
                                           const ActuatorState& x, double reference_rad) {
   const double actuated = f.effectiveness * reference_rad + f.bias_rad;  // eq. 5
-  const double acceleration = -d.stiffness_rad2_s2 * x.pitch_rad - d.damping_rad_s * x.rate_rad_s +
-                              d.input_gain_rad2_s2 * actuated + d.reference_gain_rad2_s2 * reference_rad;
-  return {x.rate_rad_s, acceleration};
+  const double limit = d.max_rate_rad_s;
+  const double rate = limit > 0 ? std::clamp(x.rate_rad_s, -limit, limit) : x.rate_rad_s;
+  double acceleration = -d.stiffness_rad2_s2 * x.pitch_rad - d.damping_rad_s * rate +
+                        d.input_gain_rad2_s2 * actuated + d.reference_gain_rad2_s2 * reference_rad;
+  if (limit > 0 && ((rate >= limit && acceleration > 0) || (rate <= -limit && acceleration < 0))) acceleration = 0;
+  return {rate, acceleration};
 }
 
 ActuatorState apply_limits(const PitchActuatorParameters& p, ActuatorState x) {

@@ -99,6 +99,7 @@ void read_turbine_body(const YamlMap& top, TurbineSetup& s) {
     const YamlMap m = top.map("simulation");
     t.sample_time_s = m.number("sample_time_s", {0.0, 1.0, true});
     t.substeps = static_cast<int>(m.integer("substeps", between(1, 1000)));
+    t.substeps_at_limits = static_cast<int>(m.integer("substeps_at_limits", between(1, 1000)));
     m.finish();
   }
   {

@@ -14,7 +14,11 @@ enum Index : std::size_t { kWr, kWg, kTh, kTg, kPsi, kBeta0 };  // blade i: kBet
 
 Turbine::Turbine(TurbineConfig config, std::shared_ptr<const turbine::AeroTable> aero, std::shared_ptr<const WindSeries> wind,
                  FaultSchedule faults, const InitialCondition& initial)
-    : config_(config), aero_(std::move(aero)), wind_(std::move(wind)), faults_(std::move(faults)) {
+    : config_(config),
+      aero_(std::move(aero)),
+      wind_(std::move(wind)),
+      rotor_wind_(config_.wind_geometry),
+      faults_(std::move(faults)) {
   if (!aero_ || !wind_) throw std::invalid_argument("the turbine needs an aerodynamic table and a wind series");
   if (!(config_.sample_time_s > 0) || config_.substeps < 1) {
     throw std::invalid_argument("the sample time must be positive and there must be at least one sub-step");
@@ -35,11 +39,12 @@ Turbine::Turbine(TurbineConfig config, std::shared_ptr<const turbine::AeroTable>
 
 double Turbine::aerodynamic_torque(const Vector& x, double hub_wind_m_s, std::array<double, 3>* blade_wind) const {
   const turbine::RotorParameters& r = config_.rotor;
+  const std::array<double, 3> winds = rotor_wind_.blades_m_s(hub_wind_m_s, x[kPsi]);
+  if (blade_wind != nullptr) *blade_wind = winds;
   double torque = 0;
   for (int i = 0; i < 3; ++i) {
-    const double v = blade_wind_m_s(config_.wind_geometry, hub_wind_m_s, x[kPsi] + i * kTwoPi / 3);
-    if (blade_wind != nullptr) (*blade_wind)[i] = v;
-    torque += turbine::blade_torque_nm(*aero_, r.air_density_kg_m3, r.radius_m, r.blade_count, x[kWr], v, x[kBeta0 + 2 * i]);
+    torque += turbine::blade_torque_nm(*aero_, r.air_density_kg_m3, r.radius_m, r.blade_count, x[kWr], winds[i],
+                                       x[kBeta0 + 2 * i]);
   }
   return active_.aero_torque_scale * torque;  // BAPC scales C_q, hence C_p
 }
@@ -71,21 +76,50 @@ void Turbine::step(const std::array<double, 3>& reference) {
   std::array<ActuatorDynamics, 3> dynamics;
   for (int i = 0; i < 3; ++i) dynamics[i] = actuator_dynamics(config_.actuator, active_.actuator[i]);
   const double torque_reference = torque_reference_nm();
+  const auto f = [&](double t, const Vector& x) { return derivative(t, x, reference, dynamics, torque_reference); };
   const double h = config_.sample_time_s / config_.substeps;
   for (int k = 0; k < config_.substeps; ++k) {
     const double t = t0 + k * h;
-    x_ = rk4_step(x_, t, h, [&](double tt, const Vector& x) {
-      return derivative(tt, x, reference, dynamics, torque_reference);
-    });
-    for (int i = 0; i < 3; ++i) {
-      const ActuatorState held = apply_limits(config_.actuator, {x_[kBeta0 + 2 * i], x_[kBeta0 + 2 * i + 1]});
-      x_[kBeta0 + 2 * i] = held.pitch_rad;
-      x_[kBeta0 + 2 * i + 1] = held.rate_rad_s;
+    Vector next = rk4_step(x_, t, h, f);
+    // A limit met or left inside the step is a kink in the dynamics that RK4
+    // does not see: there, finer steps (step_convergence_test says how fine).
+    if (config_.substeps_at_limits > 1 && limits_change(x_, next)) {
+      const double fine = h / config_.substeps_at_limits;
+      next = x_;
+      for (int j = 0; j < config_.substeps_at_limits; ++j) {
+        next = rk4_step(next, t + j * fine, fine, f);
+        hold_limits(next);
+      }
     }
+    hold_limits(next);
+    x_ = next;
     x_[kPsi] = std::fmod(x_[kPsi], kTwoPi);
   }
   truth_.time_s = t0 + config_.sample_time_s;
   update_truth(reference);
+}
+
+// Which limits bind each blade: rate at +-max, pitch at min or max.
+int Turbine::limits_binding(const Vector& x) const {
+  const PitchActuatorParameters& a = config_.actuator;
+  int bits = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double pitch = x[kBeta0 + 2 * i], rate = x[kBeta0 + 2 * i + 1];
+    const int blade = (a.max_rate_rad_s > 0 && rate >= a.max_rate_rad_s) | (a.max_rate_rad_s > 0 && rate <= -a.max_rate_rad_s) << 1 |
+                      (pitch <= a.min_pitch_rad) << 2 | (pitch >= a.max_pitch_rad) << 3;
+    bits |= blade << (4 * i);
+  }
+  return bits;
+}
+
+bool Turbine::limits_change(const Vector& from, const Vector& to) const { return limits_binding(from) != limits_binding(to); }
+
+void Turbine::hold_limits(Vector& x) const {
+  for (int i = 0; i < 3; ++i) {
+    const ActuatorState held = apply_limits(config_.actuator, {x[kBeta0 + 2 * i], x[kBeta0 + 2 * i + 1]});
+    x[kBeta0 + 2 * i] = held.pitch_rad;
+    x[kBeta0 + 2 * i + 1] = held.rate_rad_s;
+  }
 }
 
 double Turbine::torque_reference_nm() {

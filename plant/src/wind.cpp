@@ -170,4 +170,39 @@ double blade_wind_m_s(const RotorWindParameters& p, double hub_wind_m_s, double 
   return std::max(wind, 0.0);
 }
 
+RotorWind::RotorWind(const RotorWindParameters& p) : shear_(p.shear), tower_shadow_(p.tower_shadow) {
+  const double r = p.rotor_radius_m, h = p.hub_height_m, al = p.shear_exponent;
+  // blade_wind_m_s's shear term divided by v, as a polynomial in cos(psi).
+  const double f = 2 / (3 * r * r);
+  shear_c1_ = f * r * r * r / 3 * al / h;
+  shear_c2_ = f * r * r * r * r / 4 * al * (al - 1) / (2 * h * h);
+  shear_c3_ = f * r * r * r * r * r / 5 * al * (al - 1) * (al - 2) / (6 * h * h * h);
+  r2_ = r * r;
+  r02_ = p.blade_root_radius_m * p.blade_root_radius_m;
+  k2_ = p.tower_distance_m * p.tower_distance_m;
+  const double a2 = p.tower_radius_m * p.tower_radius_m;
+  shadow_m_ = (1 + al * (al - 1) * r * r / (8 * h * h)) / (3 * r * r);
+  shadow_a_ = 2 * a2 * (r2_ - r02_);
+  shadow_b_ = 2 * a2 * k2_ * (r02_ - r2_);
+}
+
+std::array<double, 3> RotorWind::blades_m_s(double v, double azimuth_rad) const {
+  const double c0 = std::cos(azimuth_rad), s0 = std::sin(azimuth_rad);
+  constexpr double kCos120 = -0.5, kSin120 = 0.86602540378443864676;
+  const double cosines[3] = {c0, c0 * kCos120 - s0 * kSin120, c0 * kCos120 + s0 * kSin120};
+  const double sines[3] = {s0, s0 * kCos120 + c0 * kSin120, s0 * kCos120 - c0 * kSin120};
+  std::array<double, 3> out;
+  for (int i = 0; i < 3; ++i) {
+    const double c = cosines[i];
+    double wind = v;
+    if (shear_) wind += v * c * (shear_c1_ + c * (shear_c2_ + c * shear_c3_));
+    if (tower_shadow_ && c <= 0) {  // the blade's lower half turn, psi in [pi/2, 3 pi/2]
+      const double s2 = sines[i] * sines[i];
+      wind += shadow_m_ * v * (shadow_a_ / ((r2_ + r02_) * s2 + 2 * k2_) + shadow_b_ / ((r2_ * s2 + k2_) * (r02_ * s2 + k2_)));
+    }
+    out[static_cast<std::size_t>(i)] = std::max(wind, 0.0);
+  }
+  return out;
+}
+
 }  // namespace windpitch::plant

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cmath>
 #include <fstream>
 
@@ -70,6 +72,26 @@ TEST(BladeWind, ShearRaisesTheTopAndTheTowerShadowsTheBottom) {
   EXPECT_LT(blade_wind_m_s(p, 18.0, kPi), 18.0);          // shear alone lowers the bottom
   p.shear = false;
   EXPECT_DOUBLE_EQ(blade_wind_m_s(p, 18.0, kPi), 18.0);
+}
+
+// The plant's three-blade rotor wind is the one-blade model, blade i at
+// psi + 120 i deg, for every azimuth, with and without shear and shadow.
+TEST(RotorWind, EqualsTheOneBladeModelAtEveryAzimuth) {
+  for (int variant = 0; variant < 4; ++variant) {
+    RotorWindParameters p;
+    p.shear = (variant & 1) != 0;
+    p.tower_shadow = (variant & 2) != 0;
+    const RotorWind rotor(p);
+    for (int k = -720; k < 3600; ++k) {
+      const double psi = k * kPi / 1800 + 1e-7;  // off the shadow's edges at exactly 90 and 270 deg
+      const std::array<double, 3> all = rotor.blades_m_s(17.84, psi);
+      for (int i = 0; i < 3; ++i) {
+        const double one = blade_wind_m_s(p, 17.84, psi + i * 2 * kPi / 3);
+        ASSERT_NEAR(all[static_cast<std::size_t>(i)], one, 1e-12 * one) << "variant " << variant << " psi " << psi
+                                                                        << " blade " << i;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -37,9 +37,9 @@ ROTOR_SPEED_LIMIT = 1.736  # delta_omega_r [rad/s]
 LAWS = ("mnacc", "pi", "gspi")
 CELLS = [(s, c) for s in (1, 2, 3) for c in ("C1", "C2")]
 # Where results.md places Set 2's samples outside, per case [s]: the wind ramp
-# out of a lull at 155 s (C1); the end of the bias at 300 s, the hydraulic
-# leak (800 to 900 s) and the high air content that follows it (C2).
-SET2_PLACES = {"C1": [(154.0, 157.0)], "C2": [(299.0, 302.0), (800.0, 1000.0)]}
+# out of a lull at 155 s (C1); the end of the bias at 300 s (both); the
+# hydraulic leak (800 to 900 s) and the high air content that follows it (C2).
+SET2_PLACES = {"C1": [(154.0, 157.0), (299.0, 302.0)], "C2": [(299.0, 302.0), (800.0, 1000.0)]}
 BIAS_END = (300.0, 304.0)  # Set 3: most samples outside are here
 
 failures = []

@@ -52,7 +52,7 @@ def main():
     failures = []
 
     out = os.path.join(work, "sim")
-    # 20000 s simulated (about 35 s of work), every 100th sample written.
+    # 20000 s simulated (several seconds of work), every 100th sample written.
     interrupt([windpitch, "sim", "--law", "mnacc", "--scenario", "scenarios/single_fault.yaml", "--duration", "20000",
                "--every", "100", "--out", out], signal.SIGINT, failures, "sim")
     try:
@@ -68,7 +68,7 @@ def main():
 
     out = os.path.join(work, "montecarlo")
     interrupt([windpitch, "montecarlo", "--law", "pi", "--runs", "40", "--sets", "1", "--cases", "C2", "--jobs", "2",
-               "--duration", "200", "--out", out], signal.SIGTERM, failures, "montecarlo")
+               "--duration", "1000", "--out", out], signal.SIGTERM, failures, "montecarlo")
     try:
         runs = list(csv.DictReader(open(os.path.join(out, "runs.csv"))))
         table = json.load(open(os.path.join(out, "table.json")))

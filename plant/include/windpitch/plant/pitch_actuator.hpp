@@ -58,14 +58,20 @@ struct ActuatorDynamics {
   double damping_rad_s;      // effective 2 w_n zeta [1/s]
   double input_gain_rad2_s2; // the gain on beta_u: w_n^2 (eq. 6)
   double reference_gain_rad2_s2;  // the gain on beta_ref from f_beta: a1 D(w^2)
+  double max_rate_rad_s;          // the rate limit; <= 0: none
 };
 ActuatorDynamics actuator_dynamics(const PitchActuatorParameters& p, const ActuatorFaults& f);
 
-// d/dt of (pitch, rate) for reference beta_ref [rad].
+// d/dt of (pitch, rate) for reference beta_ref [rad]. The rate limit is part
+// of the dynamics: the pitch moves at most at the limit, and the rate does
+// not grow past it. (Clamping the rate only after each integration step
+// would let the pitch overshoot the limit inside every step: an error of the
+// order of the step, so the run would depend on the step size.)
 std::array<double, 2> actuator_derivative(const ActuatorDynamics& d, const ActuatorFaults& f,
                                           const ActuatorState& x, double reference_rad);
 
-// Holds the blade inside its position and rate limits (after each sub-step).
+// Holds the blade inside its position and rate limits (after each sub-step:
+// what is left of them once the dynamics respect the rate limit).
 ActuatorState apply_limits(const PitchActuatorParameters& p, ActuatorState x);
 
 }  // namespace windpitch::plant

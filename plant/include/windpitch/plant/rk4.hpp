@@ -1,14 +1,12 @@
 #pragma once
 // Classical fixed-step fourth-order Runge-Kutta on a fixed-size state.
 //
-// Why RK4 with a fixed sub-step: the drive train's torsional mode is near
+// Why RK4 with fixed sub-steps: the drive train's torsional mode is near
 // 4.5 Hz (28 rad/s), the generator lag 50 rad/s, the pitch actuators
-// 11 rad/s. With a 1 ms sub-step the largest |lambda h| is 0.05, deep inside
-// RK4's stability region (|lambda h| < 2.8 on the imaginary axis) and with a
-// local error of order (lambda h)^5 / 120, about 3e-9: accurate, and, unlike
-// a variable-step solver, deterministic in its number of evaluations, so a
-// run is reproduced bit for bit. plant/test/drivetrain_test checks the
-// convergence against a finer step.
+// 11 rad/s. With 5 ms sub-steps the largest |lambda h| is 0.25, well inside
+// RK4's stability region (|lambda h| < 2.8 on the imaginary axis), and the
+// steps taken depend only on the state, so a run is reproduced bit for bit.
+// plant/test/step_convergence_test chooses the step against a fine one.
 
 #include <array>
 #include <cstddef>

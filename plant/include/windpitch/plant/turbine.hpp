@@ -2,7 +2,8 @@
 // The benchmark turbine: drive train, generator/converter, three pitch
 // actuators, per-blade aerodynamics and wind, faults. step() advances one
 // sample period with the pitch reference held (zero-order hold), in
-// `substeps` RK4 steps (rk4.hpp says why). No allocation, no I/O in step().
+// `substeps` RK4 steps, finer where a blade meets a limit (docs/plant.md says
+// why). No allocation, no I/O in step().
 
 #include <array>
 #include <memory>
@@ -41,7 +42,8 @@ struct TurbineConfig {
   GeneratorTorqueMode torque_mode = GeneratorTorqueMode::constant_nominal;
   RegionSwitch region_switch;
   double sample_time_s = 0.01;
-  int substeps = 10;  // 1 ms RK4 steps
+  int substeps = 2;             // RK4 steps per sample
+  int substeps_at_limits = 5;   // finer steps for a sub-step in which a blade reaches or leaves a limit
 };
 
 // The paper's x(0) = [omega_r, omega_g, beta, T_g] (Section 8.1).
@@ -86,11 +88,15 @@ class Turbine {
                     const std::array<ActuatorDynamics, 3>& dynamics, double torque_reference_nm) const;
   double aerodynamic_torque(const Vector& x, double hub_wind_m_s, std::array<double, 3>* blade_wind) const;
   void update_truth(const std::array<double, 3>& reference);
+  int limits_binding(const Vector& x) const;
+  bool limits_change(const Vector& from, const Vector& to) const;
+  void hold_limits(Vector& x) const;
   double torque_reference_nm();
 
   TurbineConfig config_;
   std::shared_ptr<const turbine::AeroTable> aero_;
   std::shared_ptr<const WindSeries> wind_;
+  RotorWind rotor_wind_;
   FaultSchedule faults_;
   FaultState active_;
   Vector x_{};

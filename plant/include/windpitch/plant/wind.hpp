@@ -13,6 +13,7 @@
 // whose outputs are added to the mean V. None of it depends on the rotor's
 // state, so the whole series is made once, before the run.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -70,5 +71,20 @@ struct RotorWindParameters {
 // The blade-averaged wind one blade sees at azimuth psi [rad] (0: blade up),
 // for hub wind v [m/s]: v + wind shear + tower shadow (benchmark model).
 double blade_wind_m_s(const RotorWindParameters& p, double hub_wind_m_s, double azimuth_rad);
+
+// The same for the three blades at once, 120 degrees apart, blade 0 at
+// azimuth psi, with the model's constants worked out once and one sine and
+// cosine a call: the plant's inner loop calls it 40 times a sample.
+class RotorWind {
+ public:
+  explicit RotorWind(const RotorWindParameters& p);
+  std::array<double, 3> blades_m_s(double hub_wind_m_s, double azimuth_rad) const;
+
+ private:
+  bool shear_, tower_shadow_;
+  double shear_c1_, shear_c2_, shear_c3_;  // shear: v (1 + c1 cos + c2 cos^2 + c3 cos^3)
+  double shadow_m_, shadow_a_, shadow_b_;  // tower shadow: v m / (3 R^2) (a / (.) + b / (.)) (see blade_wind_m_s)
+  double r2_, r02_, k2_;
+};
 
 }  // namespace windpitch::plant
