@@ -56,6 +56,18 @@ windpitch_script_test(sim_plot_draws_the_papers_figures sim/plot_test.py PROPERT
 windpitch_script_test(up_starts_and_stops_the_system up/up_test.py ARGS 87 18487
                       PROPERTIES LABELS "multiprocess" TIMEOUT 120)
 
+# No allocation on the per-sample path of plant, controller and monitor, in
+# their own processes on each vendor, with a counting allocator preloaded.
+add_library(count_allocations SHARED alloc/count_allocations.c)
+foreach(case "fastdds;208;18408" "cyclonedds;209;18409")
+  list(GET case 0 vendor)
+  list(GET case 1 domain)
+  list(GET case 2 port)
+  windpitch_script_test(no_allocation_per_sample_${vendor} alloc/allocation_test.py
+                        ARGS $<TARGET_FILE:count_allocations> ${vendor} ${domain} ${port}
+                        PROPERTIES LABELS "multiprocess" TIMEOUT 120)
+endforeach()
+
 # The closed loop in real time for 60 s (run alone, so that other tests do not
 # take its CPU).
 windpitch_script_test(realtime_fault_free integration/realtime_test.py ARGS scenarios/fault_free.yaml 88 18488

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/allocation_watch.hpp"
 #include "../common/bus_options.hpp"
 #include "../common/per_turbine.hpp"
 #include "../common/seconds.hpp"
@@ -108,11 +109,18 @@ class ControllerService {
                    options_.state_readers, options_.wait_for_peers_s);
     }
     commands_.emplace(participant_->create_writer<msg::PitchCommand>());
+    bool watching = false;
+    AllocationWatch allocations;  // from the 200th answer on: none (tests/alloc)
     while (!stop_requested() && (options_.duration_s <= 0 || Clock::now() < until)) {
+      if (answered_ >= 200 && !watching) {
+        allocations.start(answered_);
+        watching = true;
+      }
       status_.tick(answered_, 0, instances_.size());
       if (!measurements_.wait(std::chrono::milliseconds(100))) continue;
       while (measurements_.take(measurement_, &info_)) answer(measurement_, info_);
     }
+    allocations.report("windpitch controller", answered_);
     commands_->wait_for_acknowledgments(std::chrono::seconds(2));
     states_.wait_for_acknowledgments(std::chrono::seconds(2));
     std::fprintf(stderr, "windpitch controller: answered %llu measurements of %zu turbine(s)\n",

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/allocation_watch.hpp"
 #include "../common/bus_options.hpp"
 #include "../common/per_turbine.hpp"
 #include "../common/periodic.hpp"
@@ -119,6 +120,10 @@ class MonitorService {
     started_ = Clock::now();
     PeriodicSchedule tick(std::chrono::milliseconds(10));
     int cycle = 0;
+    // After start-up (2 s: every turbine and stream seen, the ring buffers
+    // warm), the loop allocates nothing (tests/alloc counts).
+    constexpr int kStartUpCycles = 200;
+    AllocationWatch allocations;
     while (!stop_requested() && (options_.duration_s <= 0 || seconds_since(started_) < options_.duration_s)) {
       take_inputs();
       process_pending();
@@ -128,8 +133,10 @@ class MonitorService {
       }
       status_.tick(samples_, tick.overruns(), turbines_.size());
       ++cycle;
+      if (cycle == kStartUpCycles) allocations.start(samples_);
       tick.wait_for_next_cycle();
     }
+    allocations.report("windpitch monitor", samples_);
     // What has arrived is judged before the report: a lockstep run's last
     // samples are not lost to the wait for their ControllerState.
     take_inputs();

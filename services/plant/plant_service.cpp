@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "../common/allocation_watch.hpp"
 #include "../common/bus_options.hpp"
 #include "../common/fault_messages.hpp"
 #include "../common/periodic.hpp"
@@ -118,7 +119,9 @@ class PlantService {
     if (!options_.lockstep && options_.await_controllers) std::this_thread::sleep_for(std::chrono::milliseconds(300));
     PeriodicSchedule schedule(from_seconds(dt / options_.speed));  // from now: no catching up on the wait
     std::uint64_t k = 0;
+    AllocationWatch allocations;  // from the 200th sample on: none (tests/alloc)
     for (; k < samples && !stop_requested(); ++k) {
+      if (k == 200) allocations.start(k);
       publish_sample();
       if (options_.lockstep) {
         // The first answer is the handshake: discovery may still be one-sided
@@ -141,6 +144,7 @@ class PlantService {
       for (Served& s : served_) s.runtime->step();
       status_.tick(k + 1, schedule.overruns(), served_.size());
     }
+    allocations.report("windpitch plant", k);
     report(k, schedule.overruns());
     // Let reliable readers (a monitor, a recorder) receive the last samples.
     measurements_.wait_for_acknowledgments(std::chrono::seconds(2));
