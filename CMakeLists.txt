@@ -61,10 +61,10 @@ add_subdirectory(plant)    # the benchmark turbine simulated: a pure library
 add_subdirectory(control)  # the pitch laws: a pure library, without the simulator
 add_subdirectory(study)    # the laws on the simulated turbine: sim, Monte-Carlo, tuning
 add_subdirectory(monitor)  # the monitor's checks: a pure library
-add_subdirectory(bench)    # micro-benchmarks of the per-sample work
 if(WINDPITCH_LIBRARIES_ONLY)
   add_subdirectory(tests/sanitize)  # the services' parts without DDS, their tests, the fuzz targets
 else()
+  add_subdirectory(bench)     # micro-benchmarks, the raw DDS ping-pong
   add_subdirectory(services)  # the `windpitch` executable and its subcommands
   if(WINDPITCH_BUILD_TESTS)
     add_subdirectory(tests)

@@ -15,6 +15,7 @@ target_link_libraries(windpitch_services_common PUBLIC windpitch_bus CLI11::CLI1
 
 add_executable(windpitch
   main.cpp
+  bench/bench_command.cpp
   console/console_access.cpp
   console/console_requests.cpp
   console/console_service.cpp
@@ -54,4 +55,7 @@ target_link_libraries(windpitch PRIVATE PkgConfig::CPP_HTTPLIB OpenSSL::Crypto)
 target_compile_definitions(windpitch PRIVATE WINDPITCH_CONSOLE_WEB="${CMAKE_CURRENT_SOURCE_DIR}/console/web")
 target_compile_definitions(windpitch PRIVATE WINDPITCH_PLOT_TOOL="${PROJECT_SOURCE_DIR}/tools/plot/windpitch_plot.py"
                                              WINDPITCH_PLOT_PYTHON="${WINDPITCH_PLOT_PYTHON}")
+# `windpitch bench loop` runs the raw DDS ping-pong of bench/ (WINDPITCH_RAW_PINGPONG overrides).
+target_compile_definitions(windpitch PRIVATE WINDPITCH_RAW_PINGPONG="$<TARGET_FILE:windpitch_raw_pingpong>")
+add_dependencies(windpitch windpitch_raw_pingpong)
 install(TARGETS windpitch RUNTIME DESTINATION bin)

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   windpitch::services::add_up_command(app, exit_code);
   windpitch::services::add_echo_command(app, exit_code);
   windpitch::services::add_topics_command(app, exit_code);
+  windpitch::services::add_bench_command(app, exit_code);
 
   windpitch::services::install_stop_handlers();
   try {

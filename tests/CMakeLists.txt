@@ -68,6 +68,13 @@ foreach(case "fastdds;208;18408" "cyclonedds;209;18409")
                         PROPERTIES LABELS "multiprocess" TIMEOUT 120)
 endforeach()
 
+# scripts/bench, briefly: every part runs and writes what docs/benchmarks.md
+# is made of (its timings mean nothing here).
+add_test(NAME scripts_bench_smoke
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench --smoke --build ${CMAKE_BINARY_DIR}
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/scripts_bench_smoke --domain 226)
+set_tests_properties(scripts_bench_smoke PROPERTIES LABELS "multiprocess" TIMEOUT 180)
+
 # The closed loop in real time for 60 s (run alone, so that other tests do not
 # take its CPU).
 windpitch_script_test(realtime_fault_free integration/realtime_test.py ARGS scenarios/fault_free.yaml 88 18488

@@ -28,6 +28,7 @@
 #include "../common/sample_validation.hpp"
 #include "controller_messages.hpp"
 #include "windpitch/config_path.hpp"
+#include "windpitch/latency_histogram.hpp"
 #include "windpitch/control/guarded_law.hpp"
 #include "windpitch/control/law_config.hpp"
 #include "windpitch/plant/setup.hpp"
@@ -125,6 +126,9 @@ class ControllerService {
     states_.wait_for_acknowledgments(std::chrono::seconds(2));
     std::fprintf(stderr, "windpitch controller: answered %llu measurements of %zu turbine(s)\n",
                  static_cast<unsigned long long>(answered_), instances_.size());
+    const LatencyPercentiles c = compute_time_.percentiles();
+    std::fprintf(stderr, "windpitch controller: compute time of %llu steps [us]: p50 %.2f, p99 %.2f, max %.2f\n",
+                 static_cast<unsigned long long>(c.count), c.p50_s * 1e6, c.p99_s * 1e6, c.max_s * 1e6);
     return 0;
   }
 
@@ -185,6 +189,7 @@ class ControllerService {
     }
     if (in->guard.status() == control::LawStatus::held_law_failed) refuse(*in, in->guard.last_rejection(), {});
     const auto compute_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - started).count();
+    compute_time_.add(static_cast<double>(compute_ns) * 1e-9);
 
     in->answered_last = in->guard.answer();
     if (in->answered_last) {
@@ -222,6 +227,7 @@ class ControllerService {
   msg::PitchCommand command_{};
   msg::ControllerState state_{};
   std::uint64_t answered_ = 0;
+  LatencyHistogram compute_time_;  // of the guarded law's steps [s]
 };
 
 }  // namespace

@@ -118,6 +118,7 @@ class PlantService {
     // first write while discovery completes on its side.
     if (!options_.lockstep && options_.await_controllers) std::this_thread::sleep_for(std::chrono::milliseconds(300));
     PeriodicSchedule schedule(from_seconds(dt / options_.speed));  // from now: no catching up on the wait
+    const Clock::time_point loop_started = Clock::now();
     std::uint64_t k = 0;
     AllocationWatch allocations;  // from the 200th sample on: none (tests/alloc)
     for (; k < samples && !stop_requested(); ++k) {
@@ -145,6 +146,9 @@ class PlantService {
       status_.tick(k + 1, schedule.overruns(), served_.size());
     }
     allocations.report("windpitch plant", k);
+    const double loop_s = std::chrono::duration<double>(Clock::now() - loop_started).count();
+    std::fprintf(stderr, "windpitch plant: %llu samples in %.3f s of loop (%.0f samples/s)\n",
+                 static_cast<unsigned long long>(k), loop_s, static_cast<double>(k) / std::max(loop_s, 1e-9));
     report(k, schedule.overruns());
     // Let reliable readers (a monitor, a recorder) receive the last samples.
     measurements_.wait_for_acknowledgments(std::chrono::seconds(2));
