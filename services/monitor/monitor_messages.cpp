@@ -1,5 +1,7 @@
 #include "monitor_messages.hpp"
 
+#include "../plant/plant_messages.hpp"
+
 namespace windpitch::services {
 namespace {
 
@@ -111,11 +113,7 @@ void fill_report(std::uint32_t turbine_id, const monitor::TurbineMonitor& monito
   m.active_alarms = static_cast<std::uint32_t>(r.active_alarms);
   m.late_commands = loop.commands_late;
   m.samples_unanswered = loop.samples_unanswered;
-  m.round_trip_p50_s = loop.round_trip.p50_s;
-  m.round_trip_p90_s = loop.round_trip.p90_s;
-  m.round_trip_p99_s = loop.round_trip.p99_s;
-  m.round_trip_p999_s = loop.round_trip.p999_s;
-  m.round_trip_max_s = loop.round_trip.max_s;
+  fill_round_trip(loop.round_trip, m);
 }
 
 nlohmann::json turbine_run_report(std::uint32_t turbine_id, const monitor::TurbineMonitor& monitor,

@@ -63,11 +63,7 @@ void fill_truth(const plant::PlantRuntime& p, std::uint32_t turbine_id, const Co
   out.controller_changes = counters.controller_changes;
   out.commands_late = counters.late;
   out.last_command_latency_s = counters.last_latency_s;
-  out.round_trip_p50_s = counters.round_trip.p50_s;
-  out.round_trip_p90_s = counters.round_trip.p90_s;
-  out.round_trip_p99_s = counters.round_trip.p99_s;
-  out.round_trip_p999_s = counters.round_trip.p999_s;
-  out.round_trip_max_s = counters.round_trip.max_s;
+  fill_round_trip(counters.round_trip, out);
   out.samples_unanswered = p.missed_samples();
 }
 

@@ -11,6 +11,17 @@ namespace windpitch::services {
 void fill_measurement(const plant::PlantRuntime& p, const plant::MeasuredSignals& m, std::uint32_t turbine_id,
                       msg::Measurement& out);
 
+// The round-trip percentiles into a PlantTruth or a MonitorReport (both name
+// them alike) [s].
+template <class Sample>
+void fill_round_trip(const LatencyPercentiles& r, Sample& out) {
+  out.round_trip_p50_s = r.p50_s;
+  out.round_trip_p90_s = r.p90_s;
+  out.round_trip_p99_s = r.p99_s;
+  out.round_trip_p999_s = r.p999_s;
+  out.round_trip_max_s = r.max_s;
+}
+
 struct CommandCounters {
   std::uint64_t late = 0;         // commands that answered an older sample
   std::uint64_t late_applied = 0; // of those, the owner's answer to the sample before, applied for want of one

@@ -43,6 +43,16 @@ std::vector<std::string> direct_run(const plant::Scenario& s, std::uint32_t turb
   return lines;
 }
 
+// The scripted controller's file, its lines by turbine.
+std::map<std::uint32_t, std::vector<std::string>> lines_by_turbine(const std::string& path) {
+  std::map<std::uint32_t, std::vector<std::string>> out;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    out[static_cast<std::uint32_t>(std::stoul(line.substr(0, line.find(' '))))].push_back(line);
+  }
+  return out;
+}
+
 using Pair = std::tuple<bus::Vendor, bus::Vendor>;  // plant, controller
 class LockstepOverDds : public ::testing::TestWithParam<Pair> {};
 
@@ -58,11 +68,7 @@ TEST_P(LockstepOverDds, EqualsTheLibraryDrivenDirectly) {
   ASSERT_EQ(plant.wait(60s), 0);
   ASSERT_EQ(controller.wait(10s), 0);
 
-  std::map<std::uint32_t, std::vector<std::string>> over_dds;
-  std::ifstream in(out);
-  for (std::string line; std::getline(in, line);) {
-    over_dds[static_cast<std::uint32_t>(std::stoul(line.substr(0, line.find(' '))))].push_back(line);
-  }
+  auto over_dds = lines_by_turbine(out);
   const plant::Scenario s = plant::load_scenario(LOCKSTEP_SCENARIO);
   for (int i = 0; i < kTurbines; ++i) {
     const std::uint32_t id = 7 + static_cast<std::uint32_t>(i);
@@ -117,11 +123,7 @@ TEST(RealTimeOverDds, WithoutLateCommandsEqualsTheLockstepRun) {
       std::printf("attempt %d: a command was late or missing, trying again:\n%s\n", attempt, log.c_str());
       continue;
     }
-    std::map<std::uint32_t, std::vector<std::string>> real_time;
-    std::ifstream in(out);
-    for (std::string line; std::getline(in, line);) {
-      real_time[static_cast<std::uint32_t>(std::stoul(line.substr(0, line.find(' '))))].push_back(line);
-    }
+    auto real_time = lines_by_turbine(out);
     for (int i = 0; i < kTurbines; ++i) {
       const std::uint32_t id = 7 + static_cast<std::uint32_t>(i);
       // The lockstep run over DDS is the library's run (EqualsTheLibraryDrivenDirectly).
