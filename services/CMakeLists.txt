@@ -6,6 +6,7 @@ add_library(windpitch_services_common STATIC
   common/sample_validation.cpp
   common/periodic.cpp
   common/progress.cpp
+  common/realtime.cpp
   common/run_program.cpp
   common/service_status.cpp
   common/shutdown.cpp)

@@ -44,7 +44,7 @@ endfunction()
 
 # The laws built on their own, with core/ alone, and one MNACC step.
 windpitch_script_test(the_laws_build_without_the_simulator law_alone/law_alone_test.py ARGS ${CMAKE_COMMAND}
-                      PROPERTIES LABELS "unit" TIMEOUT 300)
+                      PROPERTIES LABELS "unit" TIMEOUT 180)
 windpitch_script_test(montecarlo_reduced_study sim/montecarlo_test.py PROPERTIES LABELS "unit")
 # What docs/results.md claims of the study, on 10 full-length runs per cell of
 # MNACC and both baselines (`ctest -R claims`); both cores.
@@ -82,6 +82,11 @@ windpitch_script_test(realtime_fault_free integration/realtime_test.py ARGS scen
 windpitch_script_test(realtime_severe_fault integration/realtime_test.py
                       ARGS ${CMAKE_CURRENT_SOURCE_DIR}/integration/severe_fault.yaml 89 18489
                       PROPERTIES LABELS "multiprocess" TIMEOUT 180 RUN_SERIAL TRUE)
+
+# --realtime-priority, --lock-memory and --cpu read back from the kernel on
+# every thread, permitted (root) and refused (capabilities dropped).
+windpitch_script_test(realtime_settings_apply_or_warn integration/realtime_settings_test.py ARGS 54
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 120 SKIP_RETURN_CODE 77)
 
 # Plant, controller and monitor on three hosts: network namespaces joined by a
 # bridge in a namespace of its own (needs root, as scripts/test runs in CI).
@@ -169,4 +174,4 @@ endforeach()
 # DDS Security across vendors, measured (docs/security.md has the table).
 windpitch_script_test(security_across_vendors security/across_vendors_test.py
                       ARGS ${PROJECT_SOURCE_DIR} $<TARGET_FILE:json_publisher> 188
-                      PROPERTIES LABELS "multiprocess" TIMEOUT 300)
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 180)

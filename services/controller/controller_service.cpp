@@ -20,6 +20,7 @@
 
 #include "../common/allocation_watch.hpp"
 #include "../common/bus_options.hpp"
+#include "../common/realtime.hpp"
 #include "../common/per_turbine.hpp"
 #include "../common/seconds.hpp"
 #include "../common/service_status.hpp"
@@ -40,6 +41,7 @@ using Clock = std::chrono::steady_clock;
 
 struct ControllerOptions {
   BusOptions bus;
+  RealtimeOptions realtime;
   std::string law = "mnacc";
   std::string law_config;
   std::string turbine = "turbine/benchmark_4p8mw.yaml";
@@ -255,7 +257,11 @@ void add_controller_command(CLI::App& app, int& exit_code) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   o->bus.add_to(*cmd);
-  cmd->callback([o, &exit_code] { exit_code = ControllerService(*o).run(); });
+  o->realtime.add_to(*cmd);
+  cmd->callback([o, &exit_code] {
+    o->realtime.apply("controller");  // before the participant: its threads inherit it
+    exit_code = ControllerService(*o).run();
+  });
 }
 
 }  // namespace windpitch::services

@@ -19,6 +19,7 @@
 
 #include "../common/allocation_watch.hpp"
 #include "../common/bus_options.hpp"
+#include "../common/realtime.hpp"
 #include "../common/per_turbine.hpp"
 #include "../common/periodic.hpp"
 #include "../common/seconds.hpp"
@@ -43,6 +44,7 @@ using monitor::AlarmKind;
 
 struct MonitorOptions {
   BusOptions bus;
+  RealtimeOptions realtime;
   std::string config = "monitor/monitor.yaml";
   std::string journal = "monitor-alarms.jsonl";
   std::string report = "monitor-report.json";
@@ -416,7 +418,11 @@ void add_monitor_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("!--no-recover", o->recover,
                 "Start with no alarm: do not take up those the journal leaves active or unacknowledged");
   o->bus.add_to(*cmd);
-  cmd->callback([o, &exit_code] { exit_code = MonitorService(*o).run(); });
+  o->realtime.add_to(*cmd);
+  cmd->callback([o, &exit_code] {
+    o->realtime.apply("monitor");  // before the participant: its threads inherit it
+    exit_code = MonitorService(*o).run();
+  });
 }
 
 }  // namespace windpitch::services

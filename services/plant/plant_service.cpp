@@ -20,6 +20,7 @@
 
 #include "../common/allocation_watch.hpp"
 #include "../common/bus_options.hpp"
+#include "../common/realtime.hpp"
 #include "../common/fault_messages.hpp"
 #include "../common/periodic.hpp"
 #include "../common/sample_validation.hpp"
@@ -40,6 +41,7 @@ using Clock = std::chrono::steady_clock;
 
 struct PlantOptions {
   BusOptions bus;
+  RealtimeOptions realtime;
   std::string scenario = "scenarios/fault_free.yaml";
   std::string name = "plant";
   std::uint32_t turbines = 1;
@@ -168,12 +170,15 @@ class PlantService {
   }
 
   // Real time: takes commands as they arrive until the end of the cycle.
+  // How late the loop wakes after each deadline is its jitter (bench jitter).
   void take_commands_until_deadline(PeriodicSchedule& schedule) {
     if (schedule.advance()) {
-      for (auto now = Clock::now(); now < schedule.deadline(); now = Clock::now()) {
+      auto now = Clock::now();
+      for (; now < schedule.deadline(); now = Clock::now()) {
         take_commands();
         commands_.wait(schedule.deadline() - now);
       }
+      wakeup_lateness_.add(std::chrono::duration<double>(now - schedule.deadline()).count());
     }
     take_commands();
   }
@@ -238,7 +243,10 @@ class PlantService {
       if (s.runtime->command(chosen->pitch_reference_rad) == plant::CommandVerdict::rejected) continue;
       s.counters.last_latency_s = chosen->latency_s;
       s.round_trip.add(chosen->latency_s);
-      s.counters.round_trip = s.round_trip.percentiles();
+      all_round_trips_.add(chosen->latency_s);
+      // A pass over the histogram's buckets: ten times a second at 100 Hz is
+      // fresh enough for PlantTruth, and costs nothing in a 200-turbine farm.
+      if (s.round_trip.count() % 10 == 1) s.counters.round_trip = s.round_trip.percentiles();
       s.counters.controller_in_command.assign(chosen->name.data());
       s.counters.controller_changes = s.arbiter.changes();
       if (owner != 0 && owner != s.arbiter.owner()) {
@@ -335,7 +343,25 @@ class PlantService {
                    s.id, static_cast<unsigned long long>(r.count), r.p50_s * 1e6, r.p90_s * 1e6, r.p99_s * 1e6,
                    r.p999_s * 1e6, r.max_s * 1e6);
     }
+    const LatencyPercentiles all = all_round_trips_.percentiles();
+    std::uint64_t late = 0, unanswered = 0;
+    for (const Served& s : served_) {
+      late += s.counters.late;
+      unanswered += s.runtime->missed_samples();
+    }
+    std::fprintf(stderr,
+                 "windpitch plant: all %zu turbine(s): round trip of %llu commands applied [us]: p50 %.1f, p90 %.1f, "
+                 "p99 %.1f, p99.9 %.1f, max %.1f; late %llu, samples without an answer %llu\n",
+                 served_.size(), static_cast<unsigned long long>(all.count), all.p50_s * 1e6, all.p90_s * 1e6,
+                 all.p99_s * 1e6, all.p999_s * 1e6, all.max_s * 1e6, static_cast<unsigned long long>(late),
+                 static_cast<unsigned long long>(unanswered));
     if (!options_.lockstep) {
+      const LatencyPercentiles w = wakeup_lateness_.percentiles();
+      std::fprintf(stderr,
+                   "windpitch plant: woke after %llu deadlines by [us]: p50 %.1f, p90 %.1f, p99 %.1f, p99.9 %.1f, "
+                   "max %.1f\n",
+                   static_cast<unsigned long long>(w.count), w.p50_s * 1e6, w.p90_s * 1e6, w.p99_s * 1e6,
+                   w.p999_s * 1e6, w.max_s * 1e6);
       std::fprintf(stderr, "windpitch plant: %llu deadline overrun(s)\n", static_cast<unsigned long long>(overruns));
     }
   }
@@ -350,6 +376,8 @@ class PlantService {
   StatusAnnouncer status_;
   turbine::PhysicalRanges ranges_;  // every PitchCommand is checked against them
   std::vector<Served> served_;
+  LatencyHistogram all_round_trips_;  // of every turbine's commands applied
+  LatencyHistogram wakeup_lateness_;  // real time: from each deadline to the loop's wake-up
   msg::Measurement measurement_{};
   msg::PlantTruth truth_{};
   msg::PitchCommand command_{};
@@ -403,7 +431,11 @@ void add_plant_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
   o->bus.add_to(*cmd);
-  cmd->callback([o, &exit_code] { exit_code = PlantService(*o).run(); });
+  o->realtime.add_to(*cmd);
+  cmd->callback([o, &exit_code] {
+    o->realtime.apply("plant");  // before the participant: its threads inherit it
+    exit_code = PlantService(*o).run();
+  });
 }
 
 }  // namespace windpitch::services
