@@ -17,6 +17,10 @@ target_link_libraries(windpitch_services_common PUBLIC windpitch_bus CLI11::CLI1
 add_executable(windpitch
   main.cpp
   bench/bench_command.cpp
+  bench/bench_farm.cpp
+  bench/bench_jitter.cpp
+  bench/bench_loop.cpp
+  bench/bench_process.cpp
   console/console_access.cpp
   console/console_requests.cpp
   console/console_service.cpp

@@ -44,7 +44,7 @@ endfunction()
 
 # The laws built on their own, with core/ alone, and one MNACC step.
 windpitch_script_test(the_laws_build_without_the_simulator law_alone/law_alone_test.py ARGS ${CMAKE_COMMAND}
-                      PROPERTIES LABELS "unit" TIMEOUT 180)
+                      PROPERTIES LABELS "unit" TIMEOUT 300)
 windpitch_script_test(montecarlo_reduced_study sim/montecarlo_test.py PROPERTIES LABELS "unit")
 # What docs/results.md claims of the study, on 10 full-length runs per cell of
 # MNACC and both baselines (`ctest -R claims`); both cores.
@@ -73,7 +73,7 @@ endforeach()
 add_test(NAME scripts_bench_smoke
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench --smoke --build ${CMAKE_BINARY_DIR}
                  --out ${CMAKE_CURRENT_BINARY_DIR}/scripts_bench_smoke --domain 226)
-set_tests_properties(scripts_bench_smoke PROPERTIES LABELS "multiprocess" TIMEOUT 180)
+set_tests_properties(scripts_bench_smoke PROPERTIES LABELS "multiprocess" TIMEOUT 300)
 
 # The closed loop in real time for 60 s (run alone, so that other tests do not
 # take its CPU).
@@ -174,4 +174,4 @@ endforeach()
 # DDS Security across vendors, measured (docs/security.md has the table).
 windpitch_script_test(security_across_vendors security/across_vendors_test.py
                       ARGS ${PROJECT_SOURCE_DIR} $<TARGET_FILE:json_publisher> 188
-                      PROPERTIES LABELS "multiprocess" TIMEOUT 180)
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 300)

@@ -1,0 +1,52 @@
+#pragma once
+// windpitch bench: loop (the round trip against raw DDS), jitter (real-time
+// settings against a bare loop and cyclictest), farm (1 to 200 turbines),
+// wakeup (the bare clock_nanosleep loop jitter measures).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "../common/realtime.hpp"
+
+namespace windpitch::services::bench {
+
+struct LoopOptions {
+  std::string out = "out/bench/loop";
+  double realtime_s = 20;  // each real-time run [s]
+  long lockstep_samples = 10000;
+  long raw_samples = 2000;  // per raw run
+  int domain = 210;         // the first of the domains used, one per run
+  std::vector<std::string> vendors{"fastdds", "cyclonedds"};
+};
+int run_loop_bench(const LoopOptions& o);
+
+struct JitterOptions {
+  std::string out = "out/bench/jitter";
+  double seconds = 20;     // each run [s]
+  long period_us = 10000;  // 100 Hz
+  int priority = 80;       // SCHED_FIFO priority of the real-time runs
+  int domain = 210;
+  std::vector<std::string> vendors{"cyclonedds", "fastdds"};
+};
+int run_jitter_bench(const JitterOptions& o);
+
+struct FarmOptions {
+  std::string out = "out/bench/farm";
+  double seconds = 20;
+  std::vector<std::uint32_t> turbines{1, 10, 50, 100, 200};  // keyed instances in one plant and one controller
+  std::vector<std::uint32_t> processes{1, 2, 5, 10, 20};     // a plant and a controller process per turbine
+  std::string vendor = "cyclonedds";
+  int priority = 0;  // SCHED_FIFO priority of plant and controller; 0: the default scheduler
+  int domain = 210;
+};
+int run_farm_bench(const FarmOptions& o);
+
+struct WakeupOptions {
+  double seconds = 20;
+  long period_us = 10000;
+  RealtimeOptions realtime;
+};
+int run_wakeup(const WakeupOptions& o);
+
+}  // namespace windpitch::services::bench

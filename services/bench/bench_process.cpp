@@ -1,0 +1,183 @@
+#include "bench_process.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "windpitch/config_path.hpp"
+
+extern char** environ;
+
+namespace windpitch::services::bench {
+
+namespace fs = std::filesystem;
+
+const std::string kPercentiles = R"(p50 ([\d.]+), p90 ([\d.]+), p99 ([\d.]+), p99\.9 ([\d.]+), max ([\d.]+))";
+
+Child spawn(const std::vector<std::string>& argv, const std::string& log) {
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&files, 1, 2);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  Child c;
+  c.log = log;
+  c.started = std::chrono::steady_clock::now();
+  if (posix_spawnp(&c.pid, args[0], &files, nullptr, args.data(), environ) != 0) c.pid = -1;
+  posix_spawn_file_actions_destroy(&files);
+  return c;
+}
+
+Ended finish(const Child& c, bool stop) {
+  Ended e;
+  if (c.pid < 0) return e;
+  if (stop) ::kill(c.pid, SIGTERM);
+  int status = 0;
+  rusage usage{};
+  if (wait4(c.pid, &status, 0, &usage) == c.pid) {
+    e.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - c.started).count();
+  const double cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                     static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
+  e.cpu_percent = 100 * cpu / std::max(wall, 1e-9);
+  e.max_rss_kib = usage.ru_maxrss;
+  std::ifstream in(c.log);
+  std::stringstream text;
+  text << in.rdbuf();
+  e.output = text.str();
+  return e;
+}
+
+std::vector<double> numbers(const std::string& text, const std::string& pattern) {
+  std::smatch m;
+  std::vector<double> out;
+  if (!std::regex_search(text, m, std::regex(pattern))) return out;
+  for (std::size_t i = 1; i < m.size(); ++i) out.push_back(std::stod(m[i].str()));
+  return out;
+}
+
+nlohmann::json percentiles_us(const std::vector<double>& v) {
+  if (v.size() < 5) return nullptr;
+  return {{"p50", v[0]}, {"p90", v[1]}, {"p99", v[2]}, {"p999", v[3]}, {"max", v[4]}};
+}
+
+double at(const nlohmann::json& percentiles, const char* key) {
+  return percentiles.is_null() ? -1.0 : percentiles[key].get<double>();
+}
+
+nlohmann::json machine() {
+  char date[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  long kib = 0;
+  in >> key >> kib;
+  return {{"date", date}, {"cores", std::thread::hardware_concurrency()}, {"memory_kib", kib}};
+}
+
+void use_loopback_configuration() {
+  ::setenv("CYCLONEDDS_URI", ("file://" + fs::weakly_canonical(config_file("dds/cyclonedds.xml")).string()).c_str(), 0);
+  ::setenv("FASTRTPS_DEFAULT_PROFILES_FILE", fs::weakly_canonical(config_file("dds/fastdds.xml")).c_str(), 0);
+}
+
+std::string self() { return fs::read_symlink("/proc/self/exe").string(); }
+
+}  // namespace windpitch::services::bench
+
+namespace windpitch::services::bench {
+
+RunningLoop start_closed_loop(const ClosedLoop& spec) {
+  RunningLoop r{spec, {}, {}, {}};
+  const std::string domain = std::to_string(spec.domain), turbines = std::to_string(spec.turbines);
+  const std::string exe = self();
+  if (spec.monitor) {
+    r.monitor = spawn({exe, "monitor", "--dds", spec.plant_vendor, "--domain", domain, "--name", "bench-monitor",
+                       "--max-turbines", turbines, "--report", spec.log_prefix + "_monitor.json", "--journal",
+                       spec.log_prefix + "_alarms.jsonl", "--no-recover"},
+                      spec.log_prefix + "_monitor.log");
+  }
+  std::vector<std::string> controller{exe, "controller", "--dds", spec.controller_vendor, "--domain", domain,
+                                      "--name", "bench-controller-" + std::to_string(spec.first_turbine_id),
+                                      "--max-turbines", turbines};
+  controller.insert(controller.end(), spec.controller_args.begin(), spec.controller_args.end());
+  r.controller = spawn(controller, spec.log_prefix + "_controller.log");
+  std::vector<std::string> plant{exe, "plant", "--dds", spec.plant_vendor, "--domain", domain, "--name",
+                                 "bench-plant-" + std::to_string(spec.first_turbine_id), "--turbines", turbines,
+                                 "--first-turbine-id", std::to_string(spec.first_turbine_id)};
+  if (spec.speed == 0) {
+    plant.insert(plant.end(), {"--lockstep", "--duration", std::to_string(spec.lockstep_samples / 100.0)});
+  } else {
+    plant.insert(plant.end(), {"--await-controllers", "--speed", std::to_string(spec.speed), "--duration",
+                               std::to_string(spec.seconds * spec.speed)});
+  }
+  plant.insert(plant.end(), spec.plant_args.begin(), spec.plant_args.end());
+  r.plant = spawn(plant, spec.log_prefix + "_plant.log");
+  return r;
+}
+
+namespace {
+
+int monitored_turbines(const std::string& report_path) {
+  std::ifstream in(report_path);
+  if (!in) return -1;
+  try {
+    const nlohmann::json report = nlohmann::json::parse(in);
+    return report.contains("turbines") ? static_cast<int>(report["turbines"].size()) : -1;
+  } catch (const nlohmann::json::exception&) {
+    return -1;
+  }
+}
+
+}  // namespace
+
+nlohmann::json finish_closed_loop(const RunningLoop& running) {
+  const ClosedLoop& spec = running.spec;
+  const Ended p = finish(running.plant);
+  const Ended c = finish(running.controller, true);
+  const Ended m = spec.monitor ? finish(running.monitor, true) : Ended{0, 0, 0, {}};
+  const auto all = numbers(p.output, R"(all \d+ turbine\(s\): round trip of \d+ commands applied \[us\]: )" +
+                                         kPercentiles + R"(; late (\d+), samples without an answer (\d+))");
+  const auto first = numbers(p.output, R"(late applied (\d+); samples)");
+  const auto overruns = numbers(p.output, R"((\d+) deadline overrun)");
+  const auto rate = numbers(p.output, R"((\d+) samples in ([\d.]+) s of loop)");
+  const auto compute = numbers(c.output, R"(compute time of \d+ steps \[us\]: p50 ([\d.]+), p99 ([\d.]+), max ([\d.]+))");
+  nlohmann::json cpu = {{"plant", p.cpu_percent}, {"controller", c.cpu_percent}};
+  nlohmann::json rss = {{"plant", p.max_rss_kib}, {"controller", c.max_rss_kib}};
+  if (spec.monitor) {
+    cpu["monitor"] = m.cpu_percent;
+    rss["monitor"] = m.max_rss_kib;
+  }
+  return {{"status", std::max({p.status, c.status, m.status})},
+          {"turbines", spec.turbines},
+          {"round_trip_us", percentiles_us(all)},
+          {"samples", rate.empty() ? 0.0 : rate[0]},
+          {"steps_per_s", rate.size() < 2 ? 0.0 : rate[0] / std::max(rate[1], 1e-9)},
+          {"late", all.size() < 7 ? -1.0 : all[5]},
+          {"unanswered", all.size() < 7 ? -1.0 : all[6]},
+          {"late_applied", first.empty() ? -1.0 : first[0]},
+          {"overruns", overruns.empty() ? 0.0 : overruns[0]},
+          {"wakeup_us", percentiles_us(numbers(p.output, R"(woke after \d+ deadlines by \[us\]: )" + kPercentiles))},
+          {"cpu_percent", cpu},
+          {"max_rss_kib", rss},
+          {"compute_us", compute.size() < 3 ? nlohmann::json(nullptr)
+                                            : nlohmann::json{{"p50", compute[0]}, {"p99", compute[1]}, {"max", compute[2]}}},
+          {"monitored_turbines", spec.monitor ? monitored_turbines(spec.log_prefix + "_monitor.json") : -1}};
+}
+
+nlohmann::json run_closed_loop(const ClosedLoop& spec) { return finish_closed_loop(start_closed_loop(spec)); }
+
+}  // namespace windpitch::services::bench
