@@ -69,9 +69,10 @@ foreach(case "fastdds;208;18408" "cyclonedds;209;18409")
 endforeach()
 
 # scripts/bench, briefly: every part runs and writes what docs/benchmarks.md
-# is made of (its timings mean nothing here).
+# is made of (its timings mean nothing here); Debian's python3, which has
+# the matplotlib the farm's plot needs.
 add_test(NAME scripts_bench_smoke
-         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench --smoke --build ${CMAKE_BINARY_DIR}
+         COMMAND ${WINDPITCH_PLOT_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/bench --smoke --build ${CMAKE_BINARY_DIR}
                  --out ${CMAKE_CURRENT_BINARY_DIR}/scripts_bench_smoke --domain 226)
 set_tests_properties(scripts_bench_smoke PROPERTIES LABELS "multiprocess" TIMEOUT 300)
 

@@ -99,14 +99,15 @@ MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConsta
   return p;
 }
 
-std::unique_ptr<PitchLaw> make_law(const std::string& law, const std::string& path,
-                                   const turbine::TurbineConstants& t) {
+LawFactory law_factory(const std::string& law, const std::string& path, const turbine::TurbineConstants& t) {
   if (!(t.sample_time_s > 0) || !(t.actuator_natural_frequency_rad_s > 0) || !(t.actuator_damping_ratio > 0)) {
     throw std::invalid_argument("the turbine's constants need the sample time and the healthy actuator's natural "
                                 "frequency and damping ratio");
   }
   const double dt = t.sample_time_s;
-  if (law == "mnacc" || law == "mnacc_as_printed") return std::make_unique<Mnacc>(load_mnacc(path, t, law), dt);
+  if (law == "mnacc" || law == "mnacc_as_printed") {
+    return [p = load_mnacc(path, t, law), dt] { return std::make_unique<Mnacc>(p, dt); };
+  }
   const YamlMap top = YamlMap::load_file(path);
   check_law(top, law);
   if (law == "pi") {
@@ -117,7 +118,7 @@ std::unique_ptr<PitchLaw> make_law(const std::string& law, const std::string& pa
     p.max_pitch_deg = top.number("max_pitch_deg", between(-90, 90));
     p.nominal_generator_speed_rad_s = t.generator.nominal_speed_rad_s;
     top.finish();
-    return std::make_unique<BenchmarkPi>(p);
+    return [p] { return std::make_unique<BenchmarkPi>(p); };
   }
   if (law == "gspi") {
     if (!t.aero) throw std::invalid_argument("the gain-scheduled PI needs the turbine's C_q table");
@@ -138,9 +139,14 @@ std::unique_ptr<PitchLaw> make_law(const std::string& law, const std::string& pa
     p.nominal_generator_speed_rad_s = c.generator.nominal_speed_rad_s;
     top.finish();
     p.schedule = gain_schedule(*t.aero, ts, w, zeta, from, to);
-    return std::make_unique<GainScheduledPi>(p);
+    return [p] { return std::make_unique<GainScheduledPi>(p); };
   }
   throw config::ConfigError("unknown law '" + law + "': use mnacc, mnacc_as_printed, pi or gspi");
+}
+
+std::unique_ptr<PitchLaw> make_law(const std::string& law, const std::string& path,
+                                   const turbine::TurbineConstants& t) {
+  return law_factory(law, path, t)();
 }
 
 }  // namespace windpitch::control

@@ -21,8 +21,9 @@ void BusOptions::add_to(CLI::App& app) {
       ->envname("WINDPITCH_SECURE");
 }
 
-bus::ParticipantConfig BusOptions::participant(const std::string& name) const {
+bus::ParticipantConfig BusOptions::participant(const std::string& name, bool batch_writes) const {
   bus::ParticipantConfig config;
+  config.batch_writes = batch_writes;
   const auto vendor = bus::parse_vendor(vendor_name);
   if (!vendor) throw CLI::ValidationError("--dds", "unknown DDS vendor '" + vendor_name + "'");
   config.vendor = *vendor;

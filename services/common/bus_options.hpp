@@ -18,7 +18,8 @@ struct BusOptions {
   // Adds --dds and --domain to `app`, defaulting from the environment.
   void add_to(CLI::App& app);
   // The participant configuration; throws CLI::ValidationError on a bad vendor.
-  bus::ParticipantConfig participant(const std::string& name) const;
+  // batch_writes: for a service that flushes its writers after each burst.
+  bus::ParticipantConfig participant(const std::string& name, bool batch_writes = false) const;
 };
 
 }  // namespace windpitch::services

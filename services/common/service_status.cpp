@@ -33,6 +33,7 @@ void StatusAnnouncer::tick(std::uint64_t samples_handled, std::uint64_t deadline
   status_.deadline_overruns = deadline_overruns;
   status_.turbine_count = static_cast<std::uint32_t>(turbine_count);
   writer_.write(status_);
+  writer_.flush();  // a service that batches its writes sends it now
 }
 
 }  // namespace windpitch::services

@@ -88,17 +88,27 @@ class ControllerService {
         turbine_(plant::turbine_constants(plant::load_turbine(config_file(o.turbine)))),
         ranges_(turbine::physical_ranges(turbine_)),
         law_file_(config_file(o.law_config.empty() ? control::default_law_file(o.law) : o.law_config)),
-        participant_(bus::Participant::create(o.bus.participant(o.name))),
+        // Batched: the answers to a burst of Measurements leave together.
+        participant_(bus::Participant::create(o.bus.participant(o.name, true))),
         measurements_(participant_->create_reader<msg::Measurement>()),
-        states_(participant_->create_writer<msg::ControllerState>()),
+        states_(participant_->create_writer<msg::ControllerState>(state_writer(o))),
         status_(*participant_, o.name, msg::ServiceRole::ROLE_CONTROLLER, law_id(o.law)) {
-    control::make_law(o.law, law_file_, turbine_);  // fail at start, not at the first sample
+    make_law_ = control::law_factory(o.law, law_file_, turbine_);  // fails at start, not at the first sample
     instances_.reserve(o.max_turbines);
     command_.law = state_.law = law_id(o.law);
     command_.vendor = state_.vendor = to_msg(participant_->vendor());
     command_.controller_name.assign(o.name);
     command_.ownership_strength = state_.ownership_strength = o.strength;
     state_.controller_name.assign(o.name);
+  }
+
+  // A second of ControllerState per turbine, as the plant's PlantTruth in
+  // real time; the topic's whole history when monitors are waited for
+  // (lockstep runs, paced by the plant).
+  static bus::WriterOptions state_writer(const ControllerOptions& o) {
+    bus::WriterOptions w;
+    if (o.state_readers == 0) w.history_depth = 100;
+    return w;
   }
 
   int run() {
@@ -122,6 +132,8 @@ class ControllerService {
       status_.tick(answered_, 0, instances_.size());
       if (!measurements_.wait(std::chrono::milliseconds(100))) continue;
       while (measurements_.take(measurement_, &info_)) answer(measurement_, info_);
+      commands_->flush();
+      states_.flush();
     }
     allocations.report("windpitch controller", answered_);
     commands_->wait_for_acknowledgments(std::chrono::seconds(2));
@@ -138,8 +150,7 @@ class ControllerService {
   Instance* instance_for(std::uint32_t turbine_id) {
     return entry_of_turbine(instances_, options_.max_turbines, turbine_id, [&] {
       std::fprintf(stderr, "windpitch controller: serving turbine %u\n", turbine_id);
-      return Instance(turbine_id, control::make_law(options_.law, law_file_, turbine_), ranges_,
-                      turbine_.sample_time_s);
+      return Instance(turbine_id, make_law_(), ranges_, turbine_.sample_time_s);
     });
   }
 
@@ -218,6 +229,7 @@ class ControllerService {
   turbine::TurbineConstants turbine_;  // what the laws are told of the turbine
   turbine::PhysicalRanges ranges_;     // every Measurement is checked against them
   std::string law_file_;
+  control::LawFactory make_law_;  // the law file read once, for every turbine's instance
   std::unique_ptr<bus::Participant> participant_;
   bus::Reader<msg::Measurement> measurements_;
   std::optional<bus::Writer<msg::PitchCommand>> commands_;  // from run() on

@@ -38,6 +38,7 @@ namespace windpitch::services {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr std::int32_t kRealTimeHistory = 100;  // samples per turbine: a second at 100 Hz
 
 struct PlantOptions {
   BusOptions bus;
@@ -83,9 +84,10 @@ class PlantService {
   explicit PlantService(const PlantOptions& o)
       : options_(o),
         scenario_(load(o)),
-        participant_(bus::Participant::create(o.bus.participant(o.name))),
+        // Batched: each cycle's burst of samples leaves in a few datagrams.
+        participant_(bus::Participant::create(o.bus.participant(o.name, true))),
         measurements_(participant_->create_writer<msg::Measurement>()),
-        truths_(participant_->create_writer<msg::PlantTruth>()),
+        truths_(participant_->create_writer<msg::PlantTruth>(truth_writer(o))),
         commands_(participant_->create_reader<msg::PitchCommand>()),
         faults_(participant_->create_reader<msg::FaultCommand>()),
         status_(*participant_, o.name, msg::ServiceRole::ROLE_PLANT, msg::ControlLaw::LAW_NONE),
@@ -98,6 +100,16 @@ class PlantService {
       served_.push_back({o.first_turbine_id + i, std::make_unique<plant::PlantRuntime>(scenario_, wind, seed + i),
                          plant::CommandArbiter(failback_samples), {}, {}, {}, {}, {}});
     }
+  }
+
+  // Real time keeps a second of PlantTruth per turbine: enough for a reader
+  // that matched a moment late, and ten seconds of a 200-turbine farm cost
+  // a gigabyte and the loop's deadlines. Lockstep keeps the topic's whole
+  // history, to which it paces itself.
+  static bus::WriterOptions truth_writer(const PlantOptions& o) {
+    bus::WriterOptions w;
+    if (!o.lockstep) w.history_depth = kRealTimeHistory;
+    return w;
   }
 
   static plant::Scenario load(const PlantOptions& o) {
@@ -183,39 +195,45 @@ class PlantService {
     take_commands();
   }
 
+  // Every turbine's Measurement first, sent as one burst, then the truths.
   void publish_sample() {
     for (Served& s : served_) {
       s.last_measured = s.runtime->measure();
       fill_measurement(*s.runtime, s.last_measured, s.id, measurement_);
-      fill_truth(*s.runtime, s.id, s.counters, truth_);
       s.arbiter.begin_sample();
       s.measured_before = s.measured_at;
       s.measured_at = Clock::now();
       measurements_.write(measurement_);
+    }
+    measurements_.flush();
+    for (Served& s : served_) {
+      fill_truth(*s.runtime, s.id, s.counters, truth_);
       truths_.write(truth_);
     }
+    truths_.flush();
   }
 
   // Offers every command taken to its turbine's arbiter; true when each
   // turbine has the answer it waits for.
   bool take_commands() {
     while (commands_.take(command_, &info_)) {
-      for (Served& s : served_) {
-        if (s.id != command_.turbine_id) continue;
-        // A refused command is no answer: a valid one may still come.
-        if (!check_sample(command_, ranges_).ok()) {
-          ++s.counters.invalid;  // never applied, not even clamped
-          continue;
-        }
-        if (command_.measurement_sequence != s.runtime->sample()) {
-          ++s.counters.late;  // answers an older sample: applied only for want of an answer to this one
-          if (command_.measurement_sequence + 1 == s.runtime->sample()) {
-            s.arbiter.offer_late(offer_of(command_, s.measured_before));
-          }
-          continue;
-        }
-        s.arbiter.offer(offer_of(command_, s.measured_at));
+      // The turbines served are numbered from the first: no search.
+      const std::uint32_t index = command_.turbine_id - options_.first_turbine_id;
+      if (command_.turbine_id < options_.first_turbine_id || index >= served_.size()) continue;
+      Served& s = served_[index];
+      // A refused command is no answer: a valid one may still come.
+      if (!check_sample(command_, ranges_).ok()) {
+        ++s.counters.invalid;  // never applied, not even clamped
+        continue;
       }
+      if (command_.measurement_sequence != s.runtime->sample()) {
+        ++s.counters.late;  // answers an older sample: applied only for want of an answer to this one
+        if (command_.measurement_sequence + 1 == s.runtime->sample()) {
+          s.arbiter.offer_late(offer_of(command_, s.measured_before));
+        }
+        continue;
+      }
+      s.arbiter.offer(offer_of(command_, s.measured_at));
     }
     const int controllers = commands_.status().matched_writers;
     for (const Served& s : served_) {
@@ -291,6 +309,7 @@ class PlantService {
       fill_measurement(*s.runtime, s.last_measured, s.id, measurement_);
       measurements_.write(measurement_);
     }
+    measurements_.flush();
   }
 
   void take_fault_commands() {

@@ -63,6 +63,7 @@ class Session {
       }
     }
     check_config_files(Vendor::cyclonedds);
+    if (config.batch_writes) batch_writes(config.domain_id);
     participant_ = dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), qos.get(), nullptr);
     if (participant_ < 0 && std::getenv(config_variable(Vendor::cyclonedds)) != nullptr) {
       // Once more with Cyclone's log captured: a configuration it refuses is
@@ -81,7 +82,10 @@ class Session {
                      ": " + error_text(participant_) + " (check the configuration in CYCLONEDDS_URI)");
     }
   }
-  ~Session() { dds_delete(participant_); }
+  ~Session() {
+    dds_delete(participant_);
+    if (domain_ > 0) dds_delete(domain_);
+  }
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
 
@@ -97,7 +101,20 @@ class Session {
   }
 
  private:
+  // Makes this process's domain with the user's configuration and
+  // Internal/WriteBatch on. When this process has the domain already (one
+  // made by another participant), its writes stay unbatched: slower, never
+  // lost.
+  void batch_writes(int domain_id) {
+    const char* user = std::getenv(config_variable(Vendor::cyclonedds));
+    std::string config = user != nullptr && *user != '\0' ? std::string(user) + "," : std::string();
+    config += "<CycloneDDS><Domain Id=\"any\"><Internal><WriteBatch>true</WriteBatch></Internal></Domain></CycloneDDS>";
+    const dds_entity_t domain = dds_create_domain(static_cast<dds_domainid_t>(domain_id), config.c_str());
+    if (domain > 0) domain_ = domain;
+  }
+
   dds_entity_t participant_;
+  dds_entity_t domain_ = 0;  // made here when batching writes
   std::mutex mutex_;
   std::map<std::string, dds_entity_t> topics_;
 };
@@ -119,6 +136,7 @@ class CycloneddsWriter final : public RawWriter {
   ~CycloneddsWriter() override { dds_delete(writer_); }
 
   bool write(const void* sample) override { return dds_write(writer_, sample) == DDS_RETCODE_OK; }
+  void flush() override { dds_write_flush(writer_); }
 
   bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) override {
     return dds_wait_for_acks(writer_, duration(timeout)) == DDS_RETCODE_OK;

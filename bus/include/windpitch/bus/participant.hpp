@@ -9,6 +9,7 @@
 // Reader::wait blocks by design, up to its timeout. A writer or a reader is
 // used by one thread at a time.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -35,6 +36,11 @@ struct ParticipantConfig {
   int domain_id = 0;         // 0 to kMaxDomainId
   std::string name;          // shown to other participants, e.g. "plant"
   SecurityFiles security;    // DDS Security; none when !security.enabled()
+  // Writes wait for Writer::flush() (or a full datagram) and leave in as few
+  // datagrams as they fill: for a process that writes a burst each cycle (a
+  // farm's plant and controller), one send instead of one per sample.
+  // Cyclone DDS only (its Internal/WriteBatch); Fast DDS sends each write.
+  bool batch_writes = false;
 };
 
 struct SampleInfo {
@@ -58,6 +64,10 @@ struct WriterStatus {
 
 struct WriterOptions {
   std::int32_t ownership_strength = 0;        // only with exclusive ownership
+  // Keep-last samples this writer keeps per instance, fewer than the topic's
+  // (a reader's history stays the topic's); 0: the topic's. A farm's plant
+  // keeps a second of PlantTruth, not ten (docs/benchmarks.md).
+  std::int32_t history_depth = 0;
 };
 
 class RawWriter {
@@ -68,6 +78,8 @@ class RawWriter {
   // Blocks until every reliable reader has acknowledged every sample written,
   // or the timeout passes (for a clean exit: not for per-sample paths).
   virtual bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) = 0;
+  // Sends what batched writes left queued (ParticipantConfig::batch_writes).
+  virtual void flush() {}
 };
 
 class RawReader {
@@ -87,6 +99,7 @@ class Writer {
   bool write(const T& sample) { return raw_->write(&sample); }
   WriterStatus status() { return raw_->status(); }
   bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) { return raw_->wait_for_acknowledgments(timeout); }
+  void flush() { raw_->flush(); }
   // Waits (polling, not for per-sample paths) until `count` readers match.
   bool wait_for_readers(std::int32_t count, std::chrono::nanoseconds timeout);
 
@@ -122,7 +135,11 @@ class Participant {
   template <class T>
   Writer<T> create_writer(const WriterOptions& options = {}) {
     const TopicDescriptor& topic = msg::TopicTraits<T>::descriptor();
-    return Writer<T>(create_raw_writer(topic, topic_qos(topic), options));
+    TopicQos qos = topic_qos(topic);
+    if (options.history_depth > 0 && qos.history == History::keep_last) {
+      qos.depth = std::min(qos.depth, options.history_depth);
+    }
+    return Writer<T>(create_raw_writer(topic, qos, options));
   }
   template <class T>
   Reader<T> create_reader() {

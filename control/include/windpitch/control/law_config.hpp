@@ -2,6 +2,7 @@
 // A pitch law from its YAML file (config/controller/*.yaml) and the turbine it
 // controls. Every problem is reported with file and key.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +25,12 @@ inline const std::vector<std::string>& law_names() {
 // (config/controller/mnacc_as_printed.yaml).
 std::unique_ptr<PitchLaw> make_law(const std::string& law, const std::string& config_file,
                                    const turbine::TurbineConstants& turbine);
+
+// The same, with the file read once: each call makes a fresh law of those
+// parameters (a farm's controller makes one per turbine as it comes).
+using LawFactory = std::function<std::unique_ptr<PitchLaw>()>;
+LawFactory law_factory(const std::string& law, const std::string& config_file,
+                       const turbine::TurbineConstants& turbine);
 
 // Where a law's parameters are, relative to config/: "controller/LAW.yaml".
 std::string default_law_file(const std::string& law);
