@@ -15,8 +15,9 @@ add_executable(bus_unit_test msg_test.cpp topic_qos_test.cpp)
 target_link_libraries(bus_unit_test PRIVATE windpitch_bus windpitch_test_common GTest::gtest_main windpitch_warnings)
 gtest_discover_tests(bus_unit_test PROPERTIES LABELS "unit")
 
-# Multi-process tests of the default configuration and of `windpitch echo`.
-foreach(t loopback_test echo_test)
+# Multi-process tests of the default configuration, of `windpitch echo` and
+# of a writer's own history depth.
+foreach(t loopback_test echo_test writer_history_test)
   add_executable(${t} ${t}.cpp)
   target_compile_definitions(${t} PRIVATE
     WINDPITCH_PATH="$<TARGET_FILE:windpitch>"
