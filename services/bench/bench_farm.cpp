@@ -63,8 +63,11 @@ class FarmBench {
     spec.turbines = turbines;
     spec.first_turbine_id = first;
     spec.log_prefix = o_.out + "/" + tag;
+    spec.plant_args = spec.controller_args = {"--batch-writes"};
     if (o_.priority > 0) {
-      spec.plant_args = spec.controller_args = {"--realtime-priority", std::to_string(o_.priority), "--lock-memory"};
+      for (auto* args : {&spec.plant_args, &spec.controller_args}) {
+        args->insert(args->end(), {"--realtime-priority", std::to_string(o_.priority), "--lock-memory"});
+      }
     }
     return spec;
   }

@@ -42,6 +42,7 @@ using Clock = std::chrono::steady_clock;
 struct ControllerOptions {
   BusOptions bus;
   RealtimeOptions realtime;
+  bool batch_writes = false;  // a farm's burst of writes in a few datagrams (bus::ParticipantConfig)
   std::string law = "mnacc";
   std::string law_config;
   std::string turbine = "turbine/benchmark_4p8mw.yaml";
@@ -88,8 +89,8 @@ class ControllerService {
         turbine_(plant::turbine_constants(plant::load_turbine(config_file(o.turbine)))),
         ranges_(turbine::physical_ranges(turbine_)),
         law_file_(config_file(o.law_config.empty() ? control::default_law_file(o.law) : o.law_config)),
-        // Batched: the answers to a burst of Measurements leave together.
-        participant_(bus::Participant::create(o.bus.participant(o.name, true))),
+        // Batched (--batch-writes): the answers to a burst leave together.
+        participant_(bus::Participant::create(o.bus.participant(o.name, o.batch_writes))),
         measurements_(participant_->create_reader<msg::Measurement>()),
         states_(participant_->create_writer<msg::ControllerState>(state_writer(o))),
         status_(*participant_, o.name, msg::ServiceRole::ROLE_CONTROLLER, law_id(o.law)) {
@@ -102,12 +103,12 @@ class ControllerService {
     state_.controller_name.assign(o.name);
   }
 
-  // A second of ControllerState per turbine, as the plant's PlantTruth in
-  // real time; the topic's whole history when monitors are waited for
-  // (lockstep runs, paced by the plant).
+  // At most 10,000 ControllerState samples over the turbines it may serve,
+  // as the plant's PlantTruth in real time; the topic's whole history when
+  // monitors are waited for (lockstep runs, paced by the plant).
   static bus::WriterOptions state_writer(const ControllerOptions& o) {
     bus::WriterOptions w;
-    if (o.state_readers == 0) w.history_depth = 100;
+    if (o.state_readers == 0) w.history_depth = per_turbine_history(o.max_turbines);
     return w;
   }
 
@@ -270,6 +271,10 @@ void add_controller_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   o->bus.add_to(*cmd);
   o->realtime.add_to(*cmd);
+  cmd->add_flag("--batch-writes", o->batch_writes,
+                "Send each cycle's writes as one burst (Cyclone DDS; for a farm: a datagram for many samples). "
+                "After a network partition a batched writer is heard again only at its next heartbeat, up to a "
+                "second later");
   cmd->callback([o, &exit_code] {
     o->realtime.apply("controller");  // before the participant: its threads inherit it
     exit_code = ControllerService(*o).run();

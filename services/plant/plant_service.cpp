@@ -22,6 +22,7 @@
 #include "../common/bus_options.hpp"
 #include "../common/realtime.hpp"
 #include "../common/fault_messages.hpp"
+#include "../common/per_turbine.hpp"
 #include "../common/periodic.hpp"
 #include "../common/sample_validation.hpp"
 #include "../common/seconds.hpp"
@@ -38,11 +39,11 @@ namespace windpitch::services {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr std::int32_t kRealTimeHistory = 100;  // samples per turbine: a second at 100 Hz
 
 struct PlantOptions {
   BusOptions bus;
   RealtimeOptions realtime;
+  bool batch_writes = false;  // a farm's burst of writes in a few datagrams (bus::ParticipantConfig)
   std::string scenario = "scenarios/fault_free.yaml";
   std::string name = "plant";
   std::uint32_t turbines = 1;
@@ -84,8 +85,8 @@ class PlantService {
   explicit PlantService(const PlantOptions& o)
       : options_(o),
         scenario_(load(o)),
-        // Batched: each cycle's burst of samples leaves in a few datagrams.
-        participant_(bus::Participant::create(o.bus.participant(o.name, true))),
+        // Batched (--batch-writes): each cycle's burst leaves in a few datagrams.
+        participant_(bus::Participant::create(o.bus.participant(o.name, o.batch_writes))),
         measurements_(participant_->create_writer<msg::Measurement>()),
         truths_(participant_->create_writer<msg::PlantTruth>(truth_writer(o))),
         commands_(participant_->create_reader<msg::PitchCommand>()),
@@ -102,13 +103,13 @@ class PlantService {
     }
   }
 
-  // Real time keeps a second of PlantTruth per turbine: enough for a reader
-  // that matched a moment late, and ten seconds of a 200-turbine farm cost
-  // a gigabyte and the loop's deadlines. Lockstep keeps the topic's whole
+  // Real time keeps at most 10,000 PlantTruth samples over all turbines
+  // (per_turbine_history): ten seconds of a 200-turbine farm cost a
+  // gigabyte and the loop's deadlines. Lockstep keeps the topic's whole
   // history, to which it paces itself.
   static bus::WriterOptions truth_writer(const PlantOptions& o) {
     bus::WriterOptions w;
-    if (!o.lockstep) w.history_depth = kRealTimeHistory;
+    if (!o.lockstep) w.history_depth = per_turbine_history(o.turbines);
     return w;
   }
 
@@ -451,6 +452,10 @@ void add_plant_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
   o->bus.add_to(*cmd);
   o->realtime.add_to(*cmd);
+  cmd->add_flag("--batch-writes", o->batch_writes,
+                "Send each cycle's writes as one burst (Cyclone DDS; for a farm: a datagram for many samples). "
+                "After a network partition a batched writer is heard again only at its next heartbeat, up to a "
+                "second later");
   cmd->callback([o, &exit_code] {
     o->realtime.apply("plant");  // before the participant: its threads inherit it
     exit_code = PlantService(*o).run();

@@ -105,8 +105,9 @@ def stop(processes):
 
 
 def plant_counts(log_text):
-    """commands applied, late and samples without an answer, from the plant's last summary line."""
-    line = [x for x in log_text.splitlines() if "samples without an answer" in x][-1]
+    """commands applied, late and samples without an answer, from the plant's last summary line of a turbine
+    (not the one over all its turbines, which has no "late applied")."""
+    line = [x for x in log_text.splitlines() if "samples without an answer" in x and "late applied" in x][-1]
     fields = line.split("commands applied ")[1].replace(";", ",").split(",")
 
     def number(name):
