@@ -21,7 +21,14 @@ void BusOptions::add_to(CLI::App& app) {
       ->envname("WINDPITCH_SECURE");
 }
 
-bus::ParticipantConfig BusOptions::participant(const std::string& name, bool batch_writes) const {
+void BusOptions::add_batch_writes_to(CLI::App& app) {
+  app.add_flag("--batch-writes", batch_writes,
+               "Send each cycle's writes as one burst (Cyclone DDS; for a farm: a datagram for many samples). "
+               "After a network partition a batched writer is heard again only at its next heartbeat, up to a "
+               "second later");
+}
+
+bus::ParticipantConfig BusOptions::participant(const std::string& name) const {
   bus::ParticipantConfig config;
   config.batch_writes = batch_writes;
   const auto vendor = bus::parse_vendor(vendor_name);

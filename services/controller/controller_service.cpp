@@ -42,7 +42,6 @@ using Clock = std::chrono::steady_clock;
 struct ControllerOptions {
   BusOptions bus;
   RealtimeOptions realtime;
-  bool batch_writes = false;  // a farm's burst of writes in a few datagrams (bus::ParticipantConfig)
   std::string law = "mnacc";
   std::string law_config;
   std::string turbine = "turbine/benchmark_4p8mw.yaml";
@@ -90,7 +89,7 @@ class ControllerService {
         ranges_(turbine::physical_ranges(turbine_)),
         law_file_(config_file(o.law_config.empty() ? control::default_law_file(o.law) : o.law_config)),
         // Batched (--batch-writes): the answers to a burst leave together.
-        participant_(bus::Participant::create(o.bus.participant(o.name, o.batch_writes))),
+        participant_(bus::Participant::create(o.bus.participant(o.name))),
         measurements_(participant_->create_reader<msg::Measurement>()),
         states_(participant_->create_writer<msg::ControllerState>(state_writer(o))),
         status_(*participant_, o.name, msg::ServiceRole::ROLE_CONTROLLER, law_id(o.law)) {
@@ -271,10 +270,7 @@ void add_controller_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   o->bus.add_to(*cmd);
   o->realtime.add_to(*cmd);
-  cmd->add_flag("--batch-writes", o->batch_writes,
-                "Send each cycle's writes as one burst (Cyclone DDS; for a farm: a datagram for many samples). "
-                "After a network partition a batched writer is heard again only at its next heartbeat, up to a "
-                "second later");
+  o->bus.add_batch_writes_to(*cmd);
   cmd->callback([o, &exit_code] {
     o->realtime.apply("controller");  // before the participant: its threads inherit it
     exit_code = ControllerService(*o).run();

@@ -43,7 +43,6 @@ using Clock = std::chrono::steady_clock;
 struct PlantOptions {
   BusOptions bus;
   RealtimeOptions realtime;
-  bool batch_writes = false;  // a farm's burst of writes in a few datagrams (bus::ParticipantConfig)
   std::string scenario = "scenarios/fault_free.yaml";
   std::string name = "plant";
   std::uint32_t turbines = 1;
@@ -86,7 +85,7 @@ class PlantService {
       : options_(o),
         scenario_(load(o)),
         // Batched (--batch-writes): each cycle's burst leaves in a few datagrams.
-        participant_(bus::Participant::create(o.bus.participant(o.name, o.batch_writes))),
+        participant_(bus::Participant::create(o.bus.participant(o.name))),
         measurements_(participant_->create_writer<msg::Measurement>()),
         truths_(participant_->create_writer<msg::PlantTruth>(truth_writer(o))),
         commands_(participant_->create_reader<msg::PitchCommand>()),
@@ -452,10 +451,7 @@ void add_plant_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
   o->bus.add_to(*cmd);
   o->realtime.add_to(*cmd);
-  cmd->add_flag("--batch-writes", o->batch_writes,
-                "Send each cycle's writes as one burst (Cyclone DDS; for a farm: a datagram for many samples). "
-                "After a network partition a batched writer is heard again only at its next heartbeat, up to a "
-                "second later");
+  o->bus.add_batch_writes_to(*cmd);
   cmd->callback([o, &exit_code] {
     o->realtime.apply("plant");  // before the participant: its threads inherit it
     exit_code = PlantService(*o).run();
