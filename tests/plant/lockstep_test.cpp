@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <tuple>
 #include <utility>
@@ -111,7 +112,11 @@ TEST(RealTimeOverDds, WithoutLateCommandsEqualsTheLockstepRun) {
                               "--first-turbine-id", "7", "--seed", "40", "--dds", "cyclonedds", "--domain",
                               std::to_string(domain)});
     ASSERT_EQ(plant.wait(60s), 0);
-    ASSERT_EQ(controller.wait(10s), 0);
+    // A measurement the controller never took (keep-last 1: replaced by the
+    // next one while it was descheduled) leaves it waiting for its 800th;
+    // the plant then counts that sample unanswered, checked below.
+    std::optional<int> controller_exit = controller.wait(10s);
+    if (!controller_exit) controller.terminate();
     const std::string log = plant.drain_output();
     bool all_in_time = true;
     for (int i = 0; i < kTurbines; ++i) {
@@ -123,6 +128,7 @@ TEST(RealTimeOverDds, WithoutLateCommandsEqualsTheLockstepRun) {
       std::printf("attempt %d: a command was late or missing, trying again:\n%s\n", attempt, log.c_str());
       continue;
     }
+    ASSERT_EQ(controller_exit, 0) << "every command came in time, yet the controller did not see every sample";
     auto real_time = lines_by_turbine(out);
     for (int i = 0; i < kTurbines; ++i) {
       const std::uint32_t id = 7 + static_cast<std::uint32_t>(i);
