@@ -73,7 +73,7 @@ endforeach()
 # the matplotlib the farm's plot needs.
 add_test(NAME scripts_bench_smoke
          COMMAND ${WINDPITCH_PLOT_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/bench --smoke --build ${CMAKE_BINARY_DIR}
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/scripts_bench_smoke --domain 226)
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/scripts_bench_smoke --domain 1)
 set_tests_properties(scripts_bench_smoke PROPERTIES LABELS "multiprocess" TIMEOUT 300)
 
 # The closed loop in real time for 60 s (run alone, so that other tests do not

@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +26,19 @@ namespace fs = std::filesystem;
 
 const std::string kPercentiles = R"(p50 ([\d.]+), p90 ([\d.]+), p99 ([\d.]+), p99\.9 ([\d.]+), max ([\d.]+))";
 
+namespace {
+
+// A process's peak resident memory [KiB] from /proc; 0 once it has exited.
+long high_water_kib(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::atol(line.c_str() + 6);
+  }
+  return 0;
+}
+
+}  // namespace
+
 Child spawn(const std::vector<std::string>& argv, const std::string& log) {
   posix_spawn_file_actions_t files;
   posix_spawn_file_actions_init(&files);
@@ -37,6 +52,14 @@ Child spawn(const std::vector<std::string>& argv, const std::string& log) {
   c.started = std::chrono::steady_clock::now();
   if (posix_spawnp(&c.pid, args[0], &files, nullptr, args.data(), environ) != 0) c.pid = -1;
   posix_spawn_file_actions_destroy(&files);
+  if (c.pid > 0) {
+    // Until the child has exited (a zombie's status has no VmHWM line).
+    std::thread([pid = c.pid, peak = c.peak_rss_kib] {
+      for (long kib = 0; (kib = high_water_kib(pid)) > 0; std::this_thread::sleep_for(std::chrono::milliseconds(100))) {
+        peak->store(std::max(peak->load(), kib));
+      }
+    }).detach();
+  }
   return c;
 }
 
@@ -53,7 +76,7 @@ Ended finish(const Child& c, bool stop) {
   const double cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
                      static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
   e.cpu_percent = 100 * cpu / std::max(wall, 1e-9);
-  e.max_rss_kib = usage.ru_maxrss;
+  e.max_rss_kib = c.peak_rss_kib->load();
   std::ifstream in(c.log);
   std::stringstream text;
   text << in.rdbuf();

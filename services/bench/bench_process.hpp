@@ -5,8 +5,10 @@
 
 #include <sys/types.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,11 +16,15 @@
 
 namespace windpitch::services::bench {
 
-// A child with stdout and stderr in a file.
+// A child with stdout and stderr in a file. Its peak resident memory is
+// sampled from /proc (VmHWM) every 100 ms while it runs: the rusage of
+// wait4 cannot give it, since a spawned child's ru_maxrss starts from the
+// spawning process's (Linux keeps the larger across execve).
 struct Child {
   pid_t pid = -1;
   std::string log;
   std::chrono::steady_clock::time_point started;
+  std::shared_ptr<std::atomic<long>> peak_rss_kib = std::make_shared<std::atomic<long>>(0);
 };
 
 Child spawn(const std::vector<std::string>& argv, const std::string& log);
@@ -26,7 +32,7 @@ Child spawn(const std::vector<std::string>& argv, const std::string& log);
 struct Ended {
   int status = -1;         // exit status; 128 + signal when killed
   double cpu_percent = 0;  // of one core, over the process's life
-  long max_rss_kib = 0;
+  long max_rss_kib = 0;    // VmHWM, sampled
   std::string output;      // its log
 };
 
