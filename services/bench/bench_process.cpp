@@ -135,7 +135,8 @@ RunningLoop start_closed_loop(const ClosedLoop& spec) {
   }
   std::vector<std::string> controller{exe, "controller", "--dds", spec.controller_vendor, "--domain", domain,
                                       "--name", "bench-controller-" + std::to_string(spec.first_turbine_id),
-                                      "--max-turbines", turbines};
+                                      "--max-turbines", turbines, "--turbines", turbines, "--first-turbine-id",
+                                      std::to_string(spec.first_turbine_id)};
   controller.insert(controller.end(), spec.controller_args.begin(), spec.controller_args.end());
   r.controller = spawn(controller, spec.log_prefix + "_controller.log");
   std::vector<std::string> plant{exe, "plant", "--dds", spec.plant_vendor, "--domain", domain, "--name",

@@ -48,6 +48,11 @@ struct ControllerOptions {
   std::string name = "controller";
   std::int32_t strength = 100;      // hot standby: the plant follows the strongest controller in command
   std::uint32_t max_turbines = 64;  // law instances made at most (each made once)
+  // Turbines first_turbine_id .. + turbines - 1 get their law instance at
+  // start instead of at their first sample: a farm's first cycle is then
+  // answered in time (a hundred laws made in it are not).
+  std::uint32_t turbines = 0;
+  std::uint32_t first_turbine_id = 1;
   double duration_s = 0;            // wall time to run; 0: until stopped
   // Offer commands (create the PitchCommand writer a plant waits for) only
   // once this many ControllerState readers (monitors) are matched, waiting
@@ -95,6 +100,7 @@ class ControllerService {
         status_(*participant_, o.name, msg::ServiceRole::ROLE_CONTROLLER, law_id(o.law)) {
     make_law_ = control::law_factory(o.law, law_file_, turbine_);  // fails at start, not at the first sample
     instances_.reserve(o.max_turbines);
+    for (std::uint32_t i = 0; i < o.turbines; ++i) instance_for(o.first_turbine_id + i);
     command_.law = state_.law = law_id(o.law);
     command_.vendor = state_.vendor = to_msg(participant_->vendor());
     command_.controller_name.assign(o.name);
@@ -255,6 +261,11 @@ void add_controller_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--law-config", o->law_config, "The law's parameter file (default: controller/LAW.yaml)");
   cmd->add_option("--turbine", o->turbine, "Turbine file the law's plant constants come from")->capture_default_str();
   cmd->add_option("--max-turbines", o->max_turbines, "Most turbines served (a law instance each)")->capture_default_str();
+  cmd->add_option("--turbines", o->turbines,
+                  "Make the laws of this many turbines at start, from --first-turbine-id on (others at their first "
+                  "sample)")
+      ->capture_default_str();
+  cmd->add_option("--first-turbine-id", o->first_turbine_id, "The first of --turbines")->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "Wall-clock seconds to run (0: until Ctrl-C)");
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
   cmd->add_option("--strength", o->strength,
@@ -272,6 +283,10 @@ void add_controller_command(CLI::App& app, int& exit_code) {
   o->realtime.add_to(*cmd);
   o->bus.add_batch_writes_to(*cmd);
   cmd->callback([o, &exit_code] {
+    if (o->turbines > o->max_turbines) {
+      throw CLI::ValidationError("--turbines", std::to_string(o->turbines) + " is more than --max-turbines " +
+                                                   std::to_string(o->max_turbines));
+    }
     o->realtime.apply("controller");  // before the participant: its threads inherit it
     exit_code = ControllerService(*o).run();
   });
