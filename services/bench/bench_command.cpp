@@ -29,13 +29,17 @@ void add_loop(CLI::App* bench, int& exit_code) {
   cmd->add_option("--raw-samples", o->raw_samples, "Round trips of each raw ping-pong run")
       ->check(CLI::Range(10L, 10000000L))
       ->capture_default_str();
-  add_domain(cmd, o->domain, "one per run: 24 with both vendors and every mode");
+  add_domain(cmd, o->domain, "one per run: 24 with both vendors and every mode, 30 with --secure");
   cmd->add_option("--vendors", o->vendors, "The vendors to pair")
       ->check(CLI::IsMember({"fastdds", "cyclonedds"}))
       ->capture_default_str();
   cmd->add_option("--modes", o->modes, "Real time at 100 Hz or 1 kHz, lockstep as fast as it goes")
       ->check(CLI::IsMember({"100Hz", "1kHz", "lockstep"}))
       ->capture_default_str();
+  cmd->add_option("--secure", o->secure,
+                  "Each single-vendor loop again with DDS Security: the directory scripts/make-security made "
+                  "(its plant/ and controller/)")
+      ->check(CLI::ExistingDirectory);
   cmd->callback([o, &exit_code] {
     const int runs = bench::loop_bench_runs(*o);
     if (o->domain + runs - 1 > 232) {

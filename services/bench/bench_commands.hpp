@@ -16,9 +16,10 @@ struct LoopOptions {
   double realtime_s = 20;  // each real-time run [s]
   long lockstep_samples = 10000;
   long raw_samples = 2000;  // per raw run
-  int domain = 209;         // the first of the domains used, one per run (to 232 with every run)
+  int domain = 200;         // the first of the domains used, one per run (to 229 with every run)
   std::vector<std::string> vendors{"fastdds", "cyclonedds"};
   std::vector<std::string> modes{"100Hz", "1kHz", "lockstep"};  // each with its raw run (lockstep: back to back)
+  std::string secure;       // scripts/make-security's directory: single-vendor loops again with DDS Security
 };
 // How many runs, each on a domain of its own: a raw ping-pong per vendor and
 // mode, two ddsperf ping-pongs (listener, waitset) per mode when Cyclone is

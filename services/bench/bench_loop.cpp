@@ -6,7 +6,8 @@
 // Cyclone's own ddsperf ping-pong of a sample of the same size, so that
 // our round trip is read as a ratio to what DDS itself does on this machine
 // today (the plant's vendor's raw run of the same rate; lockstep against
-// back to back). For each run:
+// back to back); with --secure, each single-vendor loop run again with DDS
+// Security right after it. For each run:
 // round-trip percentiles, late and unanswered samples, overruns, CPU (% of
 // one core) and peak resident memory of each process, the controller's
 // compute time. A table on stdout, everything as JSON in --out.
@@ -118,7 +119,11 @@ class LoopBench {
       for (const std::string& cv : o_.vendors) {
         for (const Mode* m : modes_) {
           if (stop_requested()) break;
-          runs.push_back(loop(pv, cv, *m));
+          runs.push_back(loop(pv, cv, *m, false));
+          progress.update(++done);
+          // DDS Security right after the same run without it (one vendor only: docs/security.md).
+          if (o_.secure.empty() || pv != cv || stop_requested()) continue;
+          runs.push_back(loop(pv, cv, *m, true));
           progress.update(++done);
         }
       }
@@ -181,17 +186,24 @@ class LoopBench {
             {"max_rss_kib", {{"ping", pinged.max_rss_kib}, {"pong", ponged.max_rss_kib}}}};
   }
 
-  nlohmann::json loop(const std::string& plant_vendor, const std::string& controller_vendor, const Mode& m) {
+  nlohmann::json loop(const std::string& plant_vendor, const std::string& controller_vendor, const Mode& m,
+                      bool secure) {
     ClosedLoop spec;
+    if (secure) {
+      spec.plant_args = {"--secure", o_.secure + "/plant"};
+      spec.controller_args = {"--secure", o_.secure + "/controller"};
+    }
     spec.plant_vendor = plant_vendor;
     spec.controller_vendor = controller_vendor;
     spec.domain = next_domain();
     spec.speed = m.speed;
     spec.seconds = o_.realtime_s;
     spec.lockstep_samples = o_.lockstep_samples;
-    spec.log_prefix = log("loop_" + plant_vendor + "_" + controller_vendor + "_" + m.option);
+    spec.log_prefix =
+        log("loop_" + plant_vendor + "_" + controller_vendor + "_" + m.option + (secure ? "_secure" : ""));
     nlohmann::json r = run_closed_loop(spec);
     r["kind"] = "loop";
+    r["secure"] = secure;
     r["plant"] = plant_vendor;
     r["controller"] = controller_vendor;
     r["mode"] = m.name;
@@ -253,7 +265,8 @@ class LoopBench {
                       r["unanswered"].get<double>(), r["steps_per_s"].get<double>());
         char law[16] = "-";
         if (!r["compute_us"].is_null()) std::snprintf(law, sizeof law, "%.2f", r["compute_us"]["p50"].get<double>());
-        row(r["plant"], r["controller"], ratio(r, raw), counts, "plant", "controller", law);
+        const std::string plant = r["plant"].get<std::string>() + (r["secure"].get<bool>() ? " secure" : "");
+        row(plant, r["controller"], ratio(r, raw), counts, "plant", "controller", law);
       }
     }
   }
@@ -274,7 +287,8 @@ class LoopBench {
 
 int loop_bench_runs(const LoopOptions& o) {
   const auto modes = static_cast<int>(modes_of(o).size()), vendors = static_cast<int>(o.vendors.size());
-  return vendors * modes + (with_cyclone(o) ? 2 * modes : 0) + vendors * vendors * modes;
+  const int secured = o.secure.empty() ? 0 : vendors * modes;
+  return vendors * modes + (with_cyclone(o) ? 2 * modes : 0) + vendors * vendors * modes + secured;
 }
 
 int run_loop_bench(const LoopOptions& o) { return LoopBench(o).run(); }
