@@ -235,7 +235,7 @@ class LoopBench {
   }
 
   void print(const nlohmann::json& runs) const {
-    std::printf("\n%-14s %-10s %-12s %9s %9s %9s %9s %9s %7s %7s %7s %9s %11s %11s %9s\n", "plant", "controller",
+    std::printf("\n%-17s %-10s %-12s %9s %9s %9s %9s %9s %7s %7s %7s %9s %11s %11s %9s\n", "plant", "controller",
                 "mode", "p50 [us]", "p90", "p99", "p99.9", "max", "x raw", "late", "unansw", "steps/s", "CPU % p/c",
                 "RSS MiB p/c", "law [us]");
     for (const nlohmann::json& r : runs) {
@@ -244,7 +244,7 @@ class LoopBench {
       const auto row = [&](const std::string& plant, const std::string& controller, const std::string& x_raw,
                            const std::string& counts, const char* process_a, const char* process_b,
                            const std::string& law) {
-        std::printf("%-14s %-10s %-12s %9s %9s %9s %9s %9s %7s %s %5.0f/%-5.0f %5.1f/%-5.1f %9s\n", plant.c_str(),
+        std::printf("%-17s %-10s %-12s %9s %9s %9s %9s %9s %7s %s %5.0f/%-5.0f %5.1f/%-5.1f %9s\n", plant.c_str(),
                     controller.c_str(), mode.c_str(), cell(rt, "p50").c_str(), cell(rt, "p90").c_str(),
                     cell(rt, "p99").c_str(), cell(rt, "p999").c_str(), cell(rt, "max").c_str(), x_raw.c_str(),
                     counts.c_str(), r["cpu_percent"][process_a].get<double>(),

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
@@ -63,15 +64,31 @@ Child spawn(const std::vector<std::string>& argv, const std::string& log) {
   return c;
 }
 
+constexpr std::chrono::seconds kStopGrace{15};
+
 Ended finish(const Child& c, bool stop) {
   Ended e;
   if (c.pid < 0) return e;
-  if (stop) ::kill(c.pid, SIGTERM);
   int status = 0;
   rusage usage{};
-  if (wait4(c.pid, &status, 0, &usage) == c.pid) {
-    e.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  pid_t ended = 0;
+  if (stop) {
+    // A child that does not end within kStopGrace of SIGTERM is killed (a
+    // Fast DDS writer's deletion has been seen to wait minutes on its
+    // heartbeat thread): the run's status says so, the bench goes on.
+    ::kill(c.pid, SIGTERM);
+    const auto deadline = std::chrono::steady_clock::now() + kStopGrace;
+    while ((ended = wait4(c.pid, &status, WNOHANG, &usage)) == 0 && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    if (ended == 0) {
+      std::fprintf(stderr, "windpitch bench: %s did not end %lld s after SIGTERM: killed\n", c.log.c_str(),
+                   static_cast<long long>(kStopGrace.count()));
+      ::kill(c.pid, SIGKILL);
+    }
   }
+  if (ended == 0) ended = wait4(c.pid, &status, 0, &usage);
+  if (ended == c.pid) e.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - c.started).count();
   const double cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
                      static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;

@@ -36,7 +36,7 @@ struct Ended {
   std::string output;      // its log
 };
 
-// Waits for the child (after SIGTERM when `stop`).
+// Waits for the child (after SIGTERM when `stop`; killed 15 s after it).
 Ended finish(const Child& c, bool stop = false);
 
 // The numbers of `pattern`'s groups in `text`; empty when it is not there.
