@@ -23,8 +23,8 @@ struct LoopOptions {
 };
 // How many runs, each on a domain of its own: a raw ping-pong per vendor and
 // mode, two ddsperf ping-pongs (listener, waitset) per mode when Cyclone is
-// among the vendors, a
-// loop per vendor pair and mode.
+// among the vendors, a loop per vendor pair and mode, and with --secure a
+// secure loop per vendor and mode.
 int loop_bench_runs(const LoopOptions& o);
 int run_loop_bench(const LoopOptions& o);
 
