@@ -52,6 +52,8 @@ windpitch_script_test(claims_of_the_montecarlo_study sim/claims_test.py ARGS 10
                       PROPERTIES LABELS "study" TIMEOUT 900 PROCESSORS 2)
 windpitch_script_test(ctrl_c_stops_sim_and_montecarlo_promptly sim/interrupt_test.py PROPERTIES LABELS "unit" TIMEOUT 120)
 windpitch_script_test(tune_writes_a_file_the_controller_accepts sim/tune_test.py PROPERTIES LABELS "unit")
+windpitch_script_test(controller_makes_the_laws_of_its_turbines_at_start controller/prepared_laws_test.py ARGS 61
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 60)
 windpitch_script_test(sim_plot_draws_the_papers_figures sim/plot_test.py PROPERTIES LABELS "unit")
 windpitch_script_test(up_starts_and_stops_the_system up/up_test.py ARGS 87 18487
                       PROPERTIES LABELS "multiprocess" TIMEOUT 120)
