@@ -4,7 +4,10 @@ target_compile_definitions(stranger_test PRIVATE WINDPITCH_PATH="$<TARGET_FILE:w
 target_link_libraries(stranger_test PRIVATE windpitch_study windpitch_bus windpitch_test_common
                                             nlohmann_json::nlohmann_json GTest::gtest_main windpitch_warnings)
 add_dependencies(stranger_test windpitch)
-gtest_discover_tests(stranger_test PROPERTIES LABELS "multiprocess" TIMEOUT 300)
+# Lockstep as fast as the loop goes, with a monitor that judges a sample
+# without its controller state after 200 ms (SampleJoin::kStateWait): beside
+# a browser test on 2 cores it was starved longer than that (CI). Alone.
+gtest_discover_tests(stranger_test PROPERTIES LABELS "multiprocess" TIMEOUT 300 RUN_SERIAL TRUE)
 
 add_executable(ownership_writer ownership_writer.cpp)
 target_link_libraries(ownership_writer PRIVATE windpitch_services_common windpitch_warnings)

@@ -119,6 +119,7 @@ TEST_P(AStranger, NeverChangesTheLoopAndIsAlarmed) {
   const auto [plant_vendor, controller_vendor] = GetParam();
   const int domain = 90 + static_cast<int>(plant_vendor);
   const std::string dir = ::testing::TempDir() + "/stranger_" + std::to_string(domain);
+  std::filesystem::remove_all(dir);  // no journal of an earlier run for the monitor to take up
   std::filesystem::create_directories(dir);
   const InProcess expected = in_process();
   ASSERT_EQ(expected.summary.samples, kSamples);
@@ -220,6 +221,7 @@ TEST_P(AStranger, NeverChangesTheLoopAndIsAlarmed) {
 TEST(AWeakerStandby, NeverHasACommandApplied) {
   const int domain = 93;
   const std::string dir = ::testing::TempDir() + "/standby_lockstep";
+  std::filesystem::remove_all(dir);  // no journal of an earlier run for the monitor to take up
   std::filesystem::create_directories(dir);
   const InProcess expected = in_process();
   auto participant = bus::Participant::create({bus::Vendor::cyclonedds, domain, "standby_test", {}});
