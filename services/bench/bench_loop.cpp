@@ -140,6 +140,12 @@ class LoopBench {
  private:
   int next_domain() { return o_.domain + domains_used_++; }
 
+  // CPU and peak memory of a ping-pong's two processes.
+  static nlohmann::json usage(const Ended& pinged, const Ended& ponged) {
+    return {{"cpu_percent", {{"ping", pinged.cpu_percent}, {"pong", ponged.cpu_percent}}},
+            {"max_rss_kib", {{"ping", pinged.max_rss_kib}, {"pong", ponged.max_rss_kib}}}};
+  }
+
   nlohmann::json raw(const std::string& vendor, const Mode& m) {
     const std::string domain = std::to_string(next_domain());
     const std::string tag = "raw_" + vendor + "_" + m.option;
@@ -147,13 +153,13 @@ class LoopBench {
     const Child pong = spawn({raw_pingpong(), vendor, "pong", domain, samples, period}, log(tag + "_pong") + ".log");
     const Child ping = spawn({raw_pingpong(), vendor, "ping", domain, samples, period}, log(tag + "_ping") + ".log");
     const Ended pinged = finish(ping), ponged = finish(pong);
-    return {{"kind", "raw"},
+    nlohmann::json r = usage(pinged, ponged);
+    r.update({{"kind", "raw"},
             {"vendor", vendor},
             {"mode", m.raw_name},
             {"status", std::max(pinged.status, ponged.status)},
-            {"round_trip_us", percentiles_us(numbers(pinged.output, "round trips \\[us\\]: " + kPercentiles))},
-            {"cpu_percent", {{"ping", pinged.cpu_percent}, {"pong", ponged.cpu_percent}}},
-            {"max_rss_kib", {{"ping", pinged.max_rss_kib}, {"pong", ponged.max_rss_kib}}}};
+            {"round_trip_us", percentiles_us(numbers(pinged.output, "round trips \\[us\\]: " + kPercentiles))}});
+    return r;
   }
 
   // Cyclone's own ddsperf ping-pong (its KS topic, keep-last 1, reliable) as
@@ -176,14 +182,14 @@ class LoopBench {
     ping.insert(ping.end(), {"size", std::to_string(kMeasurementBytes), trigger});
     const Ended pinged = finish(spawn(ping, log(tag + "_ping") + ".log"));
     const Ended ponged = finish(pong, true);
-    return {{"kind", "ddsperf"},
+    nlohmann::json r = usage(pinged, ponged);
+    r.update({{"kind", "ddsperf"},
             {"trigger", trigger},
             {"vendor", "cyclonedds"},
             {"mode", m.raw_name},
             {"status", pinged.status},
-            {"round_trip_us", ddsperf_round_trip_us(pinged.output)},
-            {"cpu_percent", {{"ping", pinged.cpu_percent}, {"pong", ponged.cpu_percent}}},
-            {"max_rss_kib", {{"ping", pinged.max_rss_kib}, {"pong", ponged.max_rss_kib}}}};
+            {"round_trip_us", ddsperf_round_trip_us(pinged.output)}});
+    return r;
   }
 
   nlohmann::json loop(const std::string& plant_vendor, const std::string& controller_vendor, const Mode& m,
