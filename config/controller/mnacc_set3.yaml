@@ -11,3 +11,4 @@ rotor_observer_pole_rad_s: 5.0      # double pole; 7 and faster lose the loop (d
 nominal_torque_pitch_slope_nm_per_deg: -5.9e5  # dT_a/dbeta at 17.84 m/s, 11.2 deg (plant_test)
 pitch_gp:
   noise_std: 0.035                  # 2 deg (not used while the observer runs)
+zeta1_dead_zone_rad_s2: 0.0         # none, as Set 2 (8165 samples outside in C1 instead of 5565)

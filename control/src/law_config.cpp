@@ -57,6 +57,7 @@ MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConsta
   p.warm_up_samples = static_cast<int>(top.integer("warm_up_samples", between(0, 100000)));
   p.theta_initial = top.number("theta_initial", at_least(0));
   p.zeta1_leak_per_s = top.number_or("zeta1_leak_per_s", 0.0, at_least(0));
+  p.zeta1_dead_zone_rad_s2 = top.number_or("zeta1_dead_zone_rad_s2", 0.0, at_least(0));
   p.zeta1_rate_limit_per_s = top.number_or("zeta1_rate_limit_per_s", 0.1, positive());
   const std::string output = top.choice("output", {"incremental", "as_printed", "integrating", "model_incremental"});
   p.output = output == "incremental"    ? MnaccOutput::incremental
@@ -70,6 +71,7 @@ MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConsta
   p.chi_max = top.number("chi_max", {0.0, 1.0, true});
   p.min_reference_rad = top.number("min_reference_deg", between(-180, 180)) * kRadPerDeg;
   p.max_reference_rad = top.number("max_reference_deg", between(-180, 180)) * kRadPerDeg;
+  p.reference_rate_limit_rad_s = top.number_or("reference_rate_limit_deg_s", 0.0, at_least(0)) * kRadPerDeg;
   if (p.max_reference_rad <= p.min_reference_rad) top.fail("max_reference_deg", "must be above min_reference_deg");
   p.rotor_speed_gp = read_gp(top.map("rotor_speed_gp"));
   p.regressed_rotor_speed = top.boolean_or("regressed_rotor_speed", false);

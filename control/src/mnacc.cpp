@@ -205,6 +205,16 @@ double Mnacc::unclamped_reference(double measured_pitch, double u, double dt) co
   return u;
 }
 
+// The reference within its range and, from the last one published, its rate
+// bound. A reference outside the range (a start outside it) comes back at the
+// rate bound rather than in one jump.
+double Mnacc::bounded_reference(double unclamped, double dt) const {
+  const double ranged = std::clamp(unclamped, p_.min_reference_rad, p_.max_reference_rad);
+  if (p_.reference_rate_limit_rad_s <= 0) return ranged;
+  const double step = p_.reference_rate_limit_rad_s * dt;
+  return std::clamp(ranged, reference_ - step, reference_ + step);
+}
+
 ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   ControllerOutput out;
   ControllerSignals& s = out.signals;
@@ -219,6 +229,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
     s.e1_rad_s = e1;
     const double hold = p_.output == MnaccOutput::as_printed ? 0.0 : pitch;
     out.pitch_reference_rad = {hold, hold, hold};
+    reference_ = hold;
     if (--warm_up_left_ == 0) start_constraints(in.time_s, e1, acceleration);
     return out;
   }
@@ -244,7 +255,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
 
   // 7. The Nussbaum gain and the reference (eqs. 33, 18).
   const double unclamped = unclamped_reference(pitch, nussbaum_gain(zeta1_) * alpha2, dt);
-  const double reference = std::clamp(unclamped, p_.min_reference_rad, p_.max_reference_rad);
+  const double reference = bounded_reference(unclamped, dt);
   reference_ = reference;  // the integrator stops at the limits (anti-windup)
   s.output_saturated = reference != unclamped;
   if (p_.output == MnaccOutput::model_incremental) advance_actuator_model(reference, pitch, s.output_saturated, dt);
@@ -258,7 +269,8 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   // grow while the output is saturated or an error is past its bound, where
   // sec^2 means nothing (mnacc-notes item 4).
   const bool outside = p_.guard && (s.output_saturated || s.constraint_breached);
-  double zeta_rate = e2 * sec2_e2 * alpha2 - p_.zeta1_leak_per_s * (zeta1_ - p_.zeta1_initial);
+  const double adapted = std::abs(e2) > p_.zeta1_dead_zone_rad_s2 ? e2 * sec2_e2 * alpha2 : 0.0;
+  double zeta_rate = adapted - p_.zeta1_leak_per_s * (zeta1_ - p_.zeta1_initial);
   if (p_.guard) {
     zeta_rate = std::clamp(zeta_rate, -p_.zeta1_rate_limit_per_s, p_.zeta1_rate_limit_per_s);
     // Past a bound or saturated, search for the gain's sign only while the

@@ -34,7 +34,9 @@ PlantRuntime::PlantRuntime(const Scenario& scenario, std::shared_ptr<const WindS
         return p;
       }(), noise_seed),
       guard_(setup_.reference_limits, collective(scenario.initial.pitch_rad)),
-      applied_(collective(scenario.initial.pitch_rad)) {
+      applied_(collective(scenario.initial.pitch_rad)),
+      delay_samples_(scenario.command_delay_samples) {
+  delayed_.fill(applied_);
   const double dt = setup_.turbine.sample_time_s;
   hold_after_samples_ = samples(setup_.supervision.hold_after_s, dt);
   feather_after_samples_ = samples(setup_.supervision.feather_after_s, dt);
@@ -79,11 +81,21 @@ void PlantRuntime::step() {
     const SupervisionSettings& s = setup_.supervision;
     const double step = s.feather_rate_rad_s * setup_.turbine.sample_time_s;
     for (double& r : applied_) r = r < s.feather_pitch_rad ? std::min(r + step, s.feather_pitch_rad) : r;
+    delayed_.fill(applied_);  // no command from before the safe mode comes out after it
   } else {
-    applied_ = guard_.reference();  // the latest good reference (held when none came)
+    applied_ = delayed(guard_.reference());  // the latest good reference (held when none came)
   }
   turbine_.step(applied_);
   ++sample_;
+}
+
+// The reference of command_delay_samples ago; this one waits its turn.
+std::array<double, 3> PlantRuntime::delayed(const std::array<double, 3>& reference) {
+  if (delay_samples_ == 0) return reference;
+  const std::array<double, 3> due = delayed_[delayed_next_];
+  delayed_[delayed_next_] = reference;
+  delayed_next_ = (delayed_next_ + 1) % delay_samples_;
+  return due;
 }
 
 void PlantRuntime::inject(Fault fault) {

@@ -215,6 +215,8 @@ Scenario load_scenario(const std::string& path) {
   }
   const std::string turbine = top.path("turbine", "../turbine/benchmark_4p8mw.yaml");
   const std::string fault_model = top.choice_or("actuator_fault_model", "", {"paper", "benchmark"});
+  s.command_delay_samples =
+      static_cast<int>(top.integer_or("command_delay_samples", 0, between(0, kMaxCommandDelaySamples)));
   top.finish();
   s.turbine = load_turbine(turbine);
   if (!fault_model.empty()) set_actuator_fault_model(s, fault_model);

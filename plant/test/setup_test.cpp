@@ -187,4 +187,22 @@ TEST(PlantRuntime, InjectedFaultsStartNowAndClearNow) {
   EXPECT_DOUBLE_EQ(plant.truth().faults.actuator[0].bias_rad, 0.0);
 }
 
+// command_delay_samples: each command reaches the actuators that many samples
+// after the one it answers; until then the actuators keep the initial pitch.
+TEST(PlantRuntime, AppliesEachCommandTheConfiguredSamplesLate) {
+  for (int delay : {0, 1, 3}) {
+    Scenario s = load_scenario(kScenarios + "fault_free.yaml");
+    s.command_delay_samples = delay;
+    PlantRuntime plant(s, make_wind(s, 0.01), 1);
+    for (int k = 0; k < 10; ++k) {
+      plant.measure();
+      plant.command({0.01 * k, 0.01 * k, 0.01 * k});
+      plant.step();
+      const double expected = k >= delay ? 0.01 * (k - delay) : s.initial.pitch_rad;
+      EXPECT_DOUBLE_EQ(plant.applied_reference()[2], expected) << "delay " << delay << ", sample " << k;
+    }
+  }
+  expect_error(scenario_text("  []\n", "command_delay_samples: 11\n"), "command_delay_samples");
+}
+
 }  // namespace

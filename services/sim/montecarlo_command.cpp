@@ -29,6 +29,7 @@ struct MonteCarloOptions {
   std::string law_config;  // one file for every set; default: law_file_for
   std::string scenario = "scenarios/single_fault.yaml";
   std::string actuator_fault_model;
+  int command_delay_samples = -1;  // < 0: the scenario's
   std::vector<int> sets{1, 2, 3};
   std::vector<std::string> cases{"C1", "C2"};
   int runs = 100;
@@ -90,6 +91,7 @@ int run(const MonteCarloOptions& o) {
   const plant::Scenario base = [&] {
     plant::Scenario s = plant::load_scenario(config_file(o.scenario));
     if (!o.actuator_fault_model.empty()) plant::set_actuator_fault_model(s, o.actuator_fault_model);
+    if (o.command_delay_samples >= 0) s.command_delay_samples = o.command_delay_samples;
     return s;
   }();
   // Every law file is read once here, so a mistake stops the study before it starts.
@@ -175,6 +177,7 @@ void add_montecarlo_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--scenario", o->scenario, "Scenario file (a path, or relative to config/)")->capture_default_str();
   cmd->add_option("--actuator-fault-model", o->actuator_fault_model, "paper or benchmark (default: the scenario's)")
       ->check(CLI::IsMember({"paper", "benchmark"}));
+  add_command_delay_option(*cmd, o->command_delay_samples);
   cmd->add_option("--runs", o->runs, "Runs per set and case")->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->add_option("--sets", o->sets, "Table 4 noise sets")
       ->check(CLI::Range(0, 3))

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "windpitch/units.hpp"
+
 namespace windpitch::services {
 namespace {
 
@@ -97,7 +99,8 @@ std::string runs_csv(const std::vector<StudyRun>& plan, const std::vector<RunSum
   std::ostringstream out;
   out << "noise_set,case,run,noise_seed,pm_max_percent,pm_min_percent,pm_mean_percent,pm_std_percent,"
          "constraint_violation_samples,estimated_constraint_violation_samples,peak_rotor_speed_rad_s,completed,"
-         "peak_rotor_speed_after_start_rad_s,samples_outside_at\n";
+         "peak_rotor_speed_after_start_rad_s,pitch_travel_deg,reference_travel_deg,reference_step_median_deg,"
+         "reference_step_p99_deg,reference_step_max_deg,samples_outside_at\n";
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const RunSummary& r = results[i];
     out << plan[i].noise_set << ',' << study::to_string(plan[i].study_case) << ',' << plan[i].run << ','
@@ -105,7 +108,10 @@ std::string runs_csv(const std::vector<StudyRun>& plan, const std::vector<RunSum
         << exact(r.pm_mean_percent) << ',' << exact(r.pm_std_percent) << ',' << r.constraint_violation_samples << ','
         << r.estimated_constraint_violation_samples << ',' << exact(r.peak_rotor_speed_rad_s) << ','
         << (r.finite && r.samples == samples ? "true" : "false") << ','
-        << exact(r.peak_rotor_speed_after_start_rad_s) << ',' << violation_places(r) << '\n';
+        << exact(r.peak_rotor_speed_after_start_rad_s) << ',' << exact(rad_to_deg(r.pitch_travel_rad)) << ','
+        << exact(rad_to_deg(r.reference_travel_rad)) << ',' << exact(rad_to_deg(r.reference_step_median_rad)) << ','
+        << exact(rad_to_deg(r.reference_step_p99_rad)) << ',' << exact(rad_to_deg(r.reference_step_max_rad)) << ','
+        << violation_places(r) << '\n';
   }
   return out.str();
 }

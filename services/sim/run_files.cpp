@@ -4,6 +4,7 @@
 
 #include "windpitch/config_path.hpp"
 #include "windpitch/control/law_config.hpp"
+#include "windpitch/plant/setup.hpp"
 
 namespace windpitch::services {
 namespace {
@@ -41,5 +42,11 @@ std::string law_file_for(const std::string& law, int noise_set, const std::strin
 }
 
 void write_timeseries_header(std::FILE* f) { std::fputs(kColumns, f); }
+
+void add_command_delay_option(CLI::App& cmd, int& samples) {
+  cmd.add_option("--command-delay", samples,
+                 "Apply each command this many samples late (default: the scenario's command_delay_samples, 0)")
+      ->check(CLI::Range(0, plant::kMaxCommandDelaySamples));
+}
 
 }  // namespace windpitch::services

@@ -1,9 +1,11 @@
 #pragma once
 // What `windpitch sim` and `windpitch montecarlo` share: the law's parameter
-// file for a noise set, and the time series' CSV.
+// file for a noise set, the command delay option, and the time series' CSV.
 
 #include <cstdio>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "windpitch/study/closed_loop.hpp"
 
@@ -13,6 +15,9 @@ namespace windpitch::services {
 // (the law's estimators matched to that set's sensor noise), else the law's
 // default file.
 std::string law_file_for(const std::string& law, int noise_set, const std::string& override_file);
+
+// --command-delay: the scenario's command_delay_samples, overridden.
+void add_command_delay_option(CLI::App& cmd, int& samples);
 
 // One row per sample; the header first. The writer returns false on a failed
 // write.

@@ -29,6 +29,7 @@ struct SimOptions {
   std::int64_t seed = -1;
   int noise_set = -1;
   std::string actuator_fault_model;  // empty: the scenario's
+  int command_delay_samples = -1;    // < 0: the scenario's
   double duration_s = 0;
   std::string out_dir;
   int every = 1;
@@ -51,6 +52,7 @@ int run(const SimOptions& o) {
   plant::Scenario scenario = plant::load_scenario(config_file(o.scenario));
   if (o.noise_set >= 0) scenario.noise_set = o.noise_set;
   if (!o.actuator_fault_model.empty()) plant::set_actuator_fault_model(scenario, o.actuator_fault_model);
+  if (o.command_delay_samples >= 0) scenario.command_delay_samples = o.command_delay_samples;
   const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.noise_seed;
   const std::string law_file = law_file_for(o.law, scenario.noise_set, o.law_config);
   auto law = control::make_law(o.law, law_file, plant::turbine_constants(scenario.turbine));
@@ -90,7 +92,10 @@ int run(const SimOptions& o) {
       {"pm_statistics_from_s", o.limits.pm_statistics_from_s},
       {"rotor_speed_over_limit_samples", s.rotor_speed_over_limit_samples},
       {"peak_rotor_speed_rad_s", s.peak_rotor_speed_rad_s}, {"min_rotor_speed_rad_s", s.min_rotor_speed_rad_s},
-      {"pitch_travel_deg", rad_to_deg(s.pitch_travel_rad)}, {"saturated_samples", s.saturated_samples},
+      {"pitch_travel_deg", rad_to_deg(s.pitch_travel_rad)}, {"reference_travel_deg", rad_to_deg(s.reference_travel_rad)},
+      {"reference_step_median_deg", rad_to_deg(s.reference_step_median_rad)},
+      {"reference_step_p99_deg", rad_to_deg(s.reference_step_p99_rad)},
+      {"reference_step_max_deg", rad_to_deg(s.reference_step_max_rad)}, {"saturated_samples", s.saturated_samples},
       {"finite", s.finite}, {"completed", s.samples == samples}, {"interrupted", s.interrupted}, {"wall_time_s", wall},
       {"rotor_speed_reference_rad_s", turbine::nominal_rotor_speed_rad_s(scenario.turbine.turbine.drivetrain,
                                                                       scenario.turbine.turbine.generator)},
@@ -126,6 +131,7 @@ void add_sim_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--actuator-fault-model", o->actuator_fault_model,
                   "paper (eqs. 6, 49 as printed) or benchmark (the benchmark's blend); default: the scenario's")
       ->check(CLI::IsMember({"paper", "benchmark"}));
+  add_command_delay_option(*cmd, o->command_delay_samples);
   cmd->add_option("--duration", o->duration_s, "Simulated seconds (default: the scenario's)");
   CLI::Option* out = cmd->add_option("--out", o->out_dir, "Write DIR/timeseries.csv and DIR/summary.json");
   cmd->add_option("--pm-from", o->limits.pm_statistics_from_s,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "windpitch/control/guarded_law.hpp"
 #include "windpitch/running_statistics.hpp"
@@ -25,6 +26,20 @@ void place_violation(RunSummary& s, double time_s) {
   s.violation_spans[s.violation_span_count++] = {time_s, time_s, 1};
 }
 
+// Order statistics by nth_element: the steps' order is not needed after.
+void summarise_reference_steps(std::vector<double>& steps, RunSummary& s) {
+  if (steps.empty()) return;
+  for (double d : steps) s.reference_travel_rad += d;
+  const auto at = [&steps](double fraction) {
+    const auto nth = steps.begin() + static_cast<std::ptrdiff_t>(fraction * static_cast<double>(steps.size() - 1));
+    std::nth_element(steps.begin(), nth, steps.end());
+    return *nth;
+  };
+  s.reference_step_median_rad = at(0.5);
+  s.reference_step_p99_rad = at(0.99);
+  s.reference_step_max_rad = *std::max_element(steps.begin(), steps.end());
+}
+
 }  // namespace
 
 RunSummary run_closed_loop(plant::PlantRuntime& plant, control::PitchLaw& law, std::uint64_t samples, const RunLimits& limits,
@@ -40,6 +55,9 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, control::PitchLaw& law, s
   RunSummary s;
   RunningStatistics pm_statistics;
   std::array<double, 3> last_pitch{};
+  std::vector<double> reference_steps;  // reserved here: the loop does not allocate
+  reference_steps.reserve(samples);
+  double last_reference = 0;
   for (std::uint64_t k = 0; k < samples; ++k) {
     if (stop && k % 100 == 0 && stop()) {
       s.interrupted = true;
@@ -84,9 +102,15 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, control::PitchLaw& law, s
       if (k > 0) s.pitch_travel_rad += std::abs(truth.blades[i].pitch_rad - last_pitch[i]);
       last_pitch[i] = truth.blades[i].pitch_rad;
     }
+    if (guarded.answer()) {
+      const double reference = control::collective_pitch(out.pitch_reference_rad);
+      if (k > 0) reference_steps.push_back(std::abs(reference - last_reference));
+      last_reference = reference;
+    }
     if (observe) observe({k, truth.time_s, &truth, &m, &out, plant.mode(), pm});
     plant.step();
   }
+  summarise_reference_steps(reference_steps, s);
   const Summary pm = pm_statistics.summary();
   s.pm_max_percent = pm.max;
   s.pm_min_percent = pm.min;

@@ -17,7 +17,9 @@ table by control_test) and from the baselines run on the same seeds:
   only at the places results.md names, Set 3's mostly (more than half) where
   Table 2's bias ends (300 to 304 s);
 - MNACC's average PM maximum, mean and standard deviation below the
-  benchmark PI's and the gain-scheduled PI's.
+  benchmark PI's and the gain-scheduled PI's;
+- MNACC's average true-blade pitch travel at most the PI's, and with Set 1
+  its average PM maximum at most a third of the PI's (the actuator duty).
 
 usage: claims_test.py WINDPITCH WORK_DIR [RUNS]
        claims_test.py --study DIR RUNS   (the same checks on studies already run:
@@ -144,6 +146,13 @@ def main():
                 ours, theirs = average(mnacc_rows[(s, c)], column), average(rows, column)
                 check(ours < theirs, f"Set {s} {c}: MNACC's average {column} {ours:.3f} not below "
                                      f"{baseline}'s {theirs:.3f}")
+        # The actuator duty: travel at most the PI's; with Set 1 a PM maximum at most a third of it.
+        pi_rows = results["pi"][0][(s, c)]
+        limits = [("pitch_travel_deg", 1.0)] + ([("pm_max_percent", 1 / 3)] if s == 1 else [])
+        for column, share in limits:
+            ours, pi = average(mnacc_rows[(s, c)], column), average(pi_rows, column)
+            check(ours <= share * pi, f"Set {s} {c}: MNACC's average {column} {ours:.3f} above {share:.3g} "
+                                      f"times the PI's {pi:.3f}")
         print(f"Set {s} {c}: MNACC PM max {average(mnacc_rows[(s, c)], 'pm_max_percent'):.3f} % "
               f"(paper average {mnacc_cells[(s, c)]['pm_percent']['maximum']['paper']['average']} %), "
               f"{sum(int(x['constraint_violation_samples']) for x in mnacc_rows[(s, c)])} samples outside")

@@ -45,6 +45,21 @@ def pm_statistics(series_file):
     return {"maximum": max(pm), "minimum": min(pm), "mean": mean, "standard_deviation": std}
 
 
+def actuator_duty(series_file):
+    """The true blades' travel and the reference's steps [deg], from a run's time series."""
+    with open(series_file, newline="") as f:
+        rows = list(csv.DictReader(f))
+    blades = [[float(r[f"pitch{i}_rad"]) for r in rows] for i in range(3)]
+    reference = [float(r["pitch_reference_rad"]) for r in rows]
+    steps = sorted(abs(b - a) for a, b in zip(reference, reference[1:]))
+    at = lambda fraction: steps[int(fraction * (len(steps) - 1))]  # noqa: E731
+    return {"pitch_travel_deg": math.degrees(sum(abs(b - a) for p in blades for a, b in zip(p, p[1:]))),
+            "reference_travel_deg": math.degrees(sum(steps)),
+            "reference_step_median_deg": math.degrees(at(0.5)),
+            "reference_step_p99_deg": math.degrees(at(0.99)),
+            "reference_step_max_deg": math.degrees(steps[-1])}
+
+
 def main():
     windpitch, work = sys.argv[1], sys.argv[2]
     out = os.path.join(work, "study")
@@ -82,6 +97,10 @@ def main():
                                              "pm_std_percent")):
             check(close(float(row[column]), own[key][stat]), f"runs.csv {key} {stat}: {row[column]} vs {own[key][stat]}")
         check(row["completed"] == "true", f"run {key} did not complete")
+        duty = actuator_duty(os.path.join(out, "series", f"set{key[0]}_{key[1]}_run{key[2]:03d}.csv"))
+        for column, value in duty.items():  # the CSV's 9 digits: not exact
+            check(math.isclose(float(row[column]), value, rel_tol=1e-5, abs_tol=1e-6),
+                  f"runs.csv {key} {column}: {row[column]} vs {value}")
     check(all(len(v) == 1 for v in seeds.values()), "run r must have the same noise seed in every cell")
     check(len({next(iter(v)) for v in seeds.values()}) == RUNS, "runs of a cell must have their own seeds")
 

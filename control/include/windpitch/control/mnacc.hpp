@@ -84,6 +84,8 @@ struct MnaccParameters {
   // it zeta_1, and the loop gain N(zeta_1), drift up until the loop is
   // unstable (docs/mnacc.md).
   double zeta1_leak_per_s = 0.0;
+  // zeta_1 adapts only while |e2| is above this [rad/s^2] (0: always, eq. 34).
+  double zeta1_dead_zone_rad_s2 = 0.0;
   // With the guard, |d zeta_1 / dt| is held below this [1/s].
   double zeta1_rate_limit_per_s = 0.1;
   MnaccOutput output = MnaccOutput::model_incremental;
@@ -109,6 +111,11 @@ struct MnaccParameters {
   double actuator_offset_limit_rad = deg_to_rad(20);
   double min_reference_rad = deg_to_rad(-45);
   double max_reference_rad = deg_to_rad(90);
+  // The published reference moves at most this fast [rad/s] (<= 0: no bound).
+  // It is part of the law, not a clamp after it: the actuator model is driven
+  // by the reference as published, and the adaptive laws are held while the
+  // bound acts, as at the range's limits (docs/mnacc.md).
+  double reference_rate_limit_rad_s = 0;
   GpSettings rotor_speed_gp{30, 0.2, 0.01, 0.002, 1};
   // e1 from the same regression's posterior mean of omega_r at the newest
   // sample instead of the raw measurement: near e1's bound the barrier term
@@ -150,6 +157,7 @@ class Mnacc final : public PitchLaw {
   void start_constraints(double time_s, double e1, double acceleration);
   void advance_actuator_model(double reference, double measured_pitch, bool saturated, double dt);
   double unclamped_reference(double measured_pitch, double u, double dt) const;
+  double bounded_reference(double unclamped, double dt) const;
   struct Estimates {
     double rotor_speed_rad_s, rotor_acceleration_rad_s2, pitch_rad, pitch_acceleration_rad_s2;
   };

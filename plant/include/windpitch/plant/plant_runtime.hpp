@@ -49,6 +49,8 @@ class PlantRuntime {
   const std::array<double, 3>& applied_reference() const { return applied_; }
 
  private:
+  std::array<double, 3> delayed(const std::array<double, 3>& reference);
+
   TurbineSetup setup_;
   Turbine turbine_;
   Sensors sensors_;
@@ -56,6 +58,9 @@ class PlantRuntime {
   MeasuredSignals measured_;
   PlantMode mode_ = PlantMode::normal;
   std::array<double, 3> applied_;
+  // The commands on their way to the actuators, oldest at delayed_next_.
+  std::array<std::array<double, 3>, kMaxCommandDelaySamples> delayed_{};
+  int delay_samples_ = 0, delayed_next_ = 0;
   std::uint64_t sample_ = 0;
   std::uint64_t missed_total_ = 0;
   int missed_in_row_ = 0;    // samples without a fresh command

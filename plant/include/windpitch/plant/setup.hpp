@@ -60,7 +60,11 @@ struct Scenario {
   std::uint64_t noise_seed = 1;
   std::vector<Fault> faults;
   TurbineSetup turbine;
+  // Each command reaches the actuators this many samples late (0: in the
+  // sample it answers): a deployment's computation and transport delay.
+  int command_delay_samples = 0;
 };
+inline constexpr int kMaxCommandDelaySamples = 10;
 
 // Throws config::ConfigError naming the file, the key and what is wrong.
 TurbineSetup load_turbine(const std::string& path);

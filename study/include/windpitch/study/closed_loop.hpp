@@ -64,7 +64,11 @@ struct RunSummary {
   std::uint64_t rotor_speed_over_limit_samples = 0;
   double peak_rotor_speed_rad_s = 0;
   double min_rotor_speed_rad_s = 0;
-  double pitch_travel_rad = 0;                     // sum over blades of |d beta|
+  double pitch_travel_rad = 0;                     // sum over blades of |d beta| (true blades)
+  // The collective reference the law published, sample to sample: the sum of
+  // |d beta_ref| and the median, 99th percentile and largest |d beta_ref| [rad].
+  double reference_travel_rad = 0;
+  double reference_step_median_rad = 0, reference_step_p99_rad = 0, reference_step_max_rad = 0;
   std::uint64_t saturated_samples = 0;
   // Samples the guard did not step the law for as usual (input rejected, law
   // failed or restarted): 0 in a sound run.
