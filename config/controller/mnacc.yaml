@@ -23,7 +23,7 @@ zeta1_initial: 0.4         # not in the paper (mnacc-notes item 1): N(0.4) = 0.1
 warm_up_samples: 0         # samples of holding the pitch before the law starts (0: from the first sample)
 theta_initial: 0.0         # not in the paper
 zeta1_leak_per_s: 0.0      # 0: eq. 34 as printed
-zeta1_dead_zone_rad_s2: 0.03  # zeta_1 adapts only while |e2| is above this: the noise alone drives it, and the loop gain, up (docs/mnacc.md)
+zeta1_dead_zone_rad_s2: 0.04  # zeta_1 adapts only while |e2| is above this: the noise alone would drive it, and the loop gain, up until N(zeta_1) turns (docs/mnacc.md)
 zeta1_rate_limit_per_s: 0.1  # with the guard: |d zeta_1/dt| at most this (docs/mnacc.md)
 # model_incremental: beta_ref = beta_hat + N alpha_2, beta_hat the pitch of a
 # healthy actuator model; incremental: beta_s + N alpha_2; as_printed: N alpha_2;

@@ -10,4 +10,4 @@ rotor_speed_gp:
   noise_std: 0.004          # Table 4, Set 2
 pitch_gp:
   noise_std: 0.0175         # 1 deg
-zeta1_dead_zone_rad_s2: 0.0  # none: Set 1's costs this set its constraints (957 samples outside in C1 instead of 139; docs/mnacc.md)
+zeta1_initial: 0.6                # with the dead zone the gain no longer drifts up with the noise: start it higher for the ramp out of the lull (docs/mnacc.md)

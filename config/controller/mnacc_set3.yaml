@@ -7,8 +7,8 @@
 inherits: mnacc.yaml
 kappa2: 16.0                        # the observer's estimate lags less than the regression: more gain on e2
 actuator_observer_pole_rad_s: 15.0  # slower: the pitch sensors are ten times noisier than Set 1's
-rotor_observer_pole_rad_s: 5.0      # double pole; 7 and faster lose the loop (docs/results.md)
+rotor_observer_pole_rad_s: 5.0      # double pole; faster passes more noise into e2, and more travel (docs/mnacc.md)
 nominal_torque_pitch_slope_nm_per_deg: -5.9e5  # dT_a/dbeta at 17.84 m/s, 11.2 deg (plant_test)
 pitch_gp:
   noise_std: 0.035                  # 2 deg (not used while the observer runs)
-zeta1_dead_zone_rad_s2: 0.0         # none, as Set 2 (8165 samples outside in C1 instead of 5565)
+zeta1_initial: 0.6                  # as Set 2: the dead zone holds the gain, so it starts higher (docs/mnacc.md)

@@ -102,4 +102,29 @@ TEST(MnaccCommandDelay, HoldsItsConstraintsWithOneSampleOfDelay) {
   EXPECT_LT(ours.pm_max_percent, pi.pm_max_percent);
 }
 
+// An hour of full-load turbulence (scenarios/full_load_hour.yaml) with each
+// noise set and its shipped file: the Nussbaum argument stays below pi/2,
+// where N(zeta_1) = zeta_1^2 cos zeta_1 would change sign, and e1 and e2 stay
+// inside their constraints. Without the dead zone on zeta_1's adaptation the
+// sensors' noise alone carries zeta_1 past pi/2 within the hour and the
+// rotor is lost (docs/mnacc.md, "The Nussbaum argument's dead zone").
+TEST(MnaccLongRun, TheNoiseDoesNotTurnTheNussbaumGainInAnHour) {
+  constexpr std::uint64_t kHour = 360000;
+  for (int noise_set : {1, 2, 3}) {
+    plant::Scenario s = scenario("full_load_hour");
+    s.noise_set = noise_set;
+    const std::string file = noise_set == 1 ? "mnacc.yaml" : "mnacc_set" + std::to_string(noise_set) + ".yaml";
+    control::Mnacc mnacc(control::load_mnacc(WINDPITCH_CONFIG_DIR "/controller/" + file, plant::turbine_constants(s.turbine)),
+                         s.turbine.turbine.sample_time_s);
+    double largest_argument = 0;
+    const study::RunSummary r = run(s, mnacc, kHour, [&](const study::SampleRecord& x) {
+      largest_argument = std::max(largest_argument, x.output->signals.nussbaum_argument);
+    });
+    ASSERT_EQ(r.samples, kHour) << "Set " << noise_set;
+    EXPECT_LT(largest_argument, kPi / 2) << "Set " << noise_set;
+    EXPECT_LT(r.peak_rotor_speed_after_start_rad_s, kLimits.rotor_speed_limit_rad_s) << "Set " << noise_set;
+    EXPECT_EQ(r.constraint_violation_samples, 0u) << "Set " << noise_set;
+  }
+}
+
 }  // namespace

@@ -80,11 +80,10 @@ struct MnaccParameters {
   int warm_up_samples = 30;
   double theta_initial = 0.0;              // not given by the paper
   // Leak of zeta_1 towards zeta1_initial [1/s]; 0 is eq. 34 as printed.
-  // Measurement noise makes e2 sec^2 alpha_2 positive on average, so without
-  // it zeta_1, and the loop gain N(zeta_1), drift up until the loop is
-  // unstable (docs/mnacc.md).
   double zeta1_leak_per_s = 0.0;
   // zeta_1 adapts only while |e2| is above this [rad/s^2] (0: always, eq. 34).
+  // e2 sec^2 alpha_2 is positive for any e2, so the sensors' noise alone
+  // walks zeta_1 up until N(zeta_1) turns negative (docs/mnacc.md).
   double zeta1_dead_zone_rad_s2 = 0.0;
   // With the guard, |d zeta_1 / dt| is held below this [1/s].
   double zeta1_rate_limit_per_s = 0.1;
