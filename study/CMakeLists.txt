@@ -10,8 +10,9 @@ target_include_directories(windpitch_study PUBLIC include)
 target_link_libraries(windpitch_study PUBLIC windpitch_control windpitch_plant Threads::Threads PRIVATE windpitch_warnings)
 
 if(WINDPITCH_BUILD_TESTS)
-  add_executable(study_test test/guarded_loop_test.cpp test/mnacc_regulation_test.cpp test/mnacc_actuator_duty_test.cpp test/montecarlo_test.cpp
-                            test/parallel_runs_test.cpp test/tune_test.cpp)
+  add_executable(study_test test/guarded_loop_test.cpp test/mnacc_regulation_test.cpp test/mnacc_actuator_duty_test.cpp
+                            test/mnacc_reversal_test.cpp test/montecarlo_test.cpp test/parallel_runs_test.cpp
+                            test/tune_test.cpp)
   target_compile_definitions(study_test PRIVATE WINDPITCH_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   target_link_libraries(study_test PRIVATE windpitch_study GTest::gtest_main windpitch_warnings)
   gtest_discover_tests(study_test PROPERTIES LABELS "unit")

@@ -33,7 +33,7 @@ output: model_incremental
 # pole [rad/s] of the observer that estimates the actuator's input offset from
 # the measured pitch (0: none), and the estimate's limit.
 actuator_observer_pole_rad_s: 40.0
-actuator_offset_limit_deg: 20.0
+actuator_offset_limit_deg: 40.0   # the 15 deg bias of Table 3 acts as 36 deg under eq. 49 as printed (docs/mnacc.md)
 guard: true                # hold |e_i / delta_i| below chi_max; no adaptation while saturated
 chi_max: 0.99
 min_reference_deg: -45.0

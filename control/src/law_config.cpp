@@ -66,7 +66,7 @@ MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConsta
                                         : MnaccOutput::model_incremental;
   p.integrating_rate_per_s = top.number_or("integrating_rate_per_s", 0.0, at_least(0));
   p.actuator_observer_pole_rad_s = top.number_or("actuator_observer_pole_rad_s", 0.0, at_least(0));
-  p.actuator_offset_limit_rad = top.number_or("actuator_offset_limit_deg", 20.0, positive()) * kRadPerDeg;
+  p.actuator_offset_limit_rad = top.number_or("actuator_offset_limit_deg", 40.0, positive()) * kRadPerDeg;
   p.guard = top.boolean_or("guard", true);
   p.chi_max = top.number("chi_max", {0.0, 1.0, true});
   p.min_reference_rad = top.number("min_reference_deg", between(-180, 180)) * kRadPerDeg;

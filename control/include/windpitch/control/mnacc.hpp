@@ -107,7 +107,7 @@ struct MnaccParameters {
   // |input offset| at most this [rad], and frozen while the reference is
   // saturated: an actuator whose gain has reversed (eq. 49 under Table 3)
   // would otherwise drive the estimate, and the reference, away without end.
-  double actuator_offset_limit_rad = deg_to_rad(20);
+  double actuator_offset_limit_rad = deg_to_rad(40);
   double min_reference_rad = deg_to_rad(-45);
   double max_reference_rad = deg_to_rad(90);
   // The published reference moves at most this fast [rad/s] (<= 0: no bound).
