@@ -11,7 +11,7 @@ target_link_libraries(windpitch_study PUBLIC windpitch_control windpitch_plant T
 
 if(WINDPITCH_BUILD_TESTS)
   add_executable(study_test test/guarded_loop_test.cpp test/mnacc_regulation_test.cpp test/mnacc_actuator_duty_test.cpp
-                            test/mnacc_reversal_test.cpp test/montecarlo_test.cpp test/parallel_runs_test.cpp
+                            test/mnacc_reversal_test.cpp test/mnacc_standby_test.cpp test/montecarlo_test.cpp test/parallel_runs_test.cpp
                             test/tune_test.cpp)
   target_compile_definitions(study_test PRIVATE WINDPITCH_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   target_link_libraries(study_test PRIVATE windpitch_study GTest::gtest_main windpitch_warnings)

@@ -41,6 +41,10 @@ bool GuardedLaw::input_valid(const ControllerInput& in) {
       .within("generator_torque_nm", in.generator_torque_nm, ranges_.generator_torque_nm)
       .within("electrical_power_w", in.electrical_power_w, ranges_.electrical_power_w)
       .require(!started_ || in.time_s > last_time_s_, "time_s did not move forward");
+  if (in.has_applied_reference) {
+    check.each_within("pitch_reference_applied_rad", in.pitch_reference_applied_rad.data(), 3,
+                      ranges_.pitch_reference_rad);
+  }
   if (check.ok()) return true;
   check.describe(rejection_, sizeof rejection_);
   ++rejected_inputs_;

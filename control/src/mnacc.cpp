@@ -68,7 +68,7 @@ double Mnacc::core_function(const ControllerInput& in, double pitch, double pitc
 bool Mnacc::state_finite() const {
   const double states[] = {reference_,     model_pitch_,          model_rate_,     observed_pitch_,
                            observed_rate_, input_offset_,         observed_rotor_speed_, unknown_torque_,
-                           start_s_,       zeta1_,                theta_};
+                           start_s_,       zeta1_,                theta_,       model_input_};
   for (double v : states) {
     if (!std::isfinite(v)) return false;
   }
@@ -87,6 +87,9 @@ void Mnacc::reset(const ControllerInput& first) {
   observed_pitch_ = model_pitch_;
   observed_rate_ = 0;
   input_offset_ = 0;
+  model_input_ = reference_;
+  last_model_sample_.valid = false;
+  sent_count_ = sent_next_ = 0;
   observed_rotor_speed_ = first.rotor_speed_rad_s;
   unknown_torque_ = shaft_torque(first) - p_.nominal_torque_pitch_slope_nm_per_rad * model_pitch_;  // at rest
   warm_up_left_ = p_.warm_up_samples;
@@ -133,6 +136,9 @@ void advance_actuator(const MnaccPlantConstants& c, double u, double low, double
 // reference subtracts.
 void Mnacc::advance_actuator_model(double reference, double measured_pitch, bool saturated, double dt) {
   const MnaccPlantConstants& c = p_.plant;
+  last_model_sample_ = {true,           model_pitch_,   model_rate_, observed_pitch_, observed_rate_,
+                        input_offset_,  measured_pitch, dt,          saturated};
+  model_input_ = reference;
   const double asked = reference + input_offset_;
   const bool observed = p_.actuator_observer_pole_rad_s > 0;
   advance_actuator(c, asked, observed ? c.min_pitch_rad : p_.min_reference_rad,
@@ -144,6 +150,39 @@ void Mnacc::advance_actuator_model(double reference, double measured_pitch, bool
   if (saturated) return;
   input_offset_ = std::clamp(input_offset_ + dt * observer_gain_[2] * innovation, -p_.actuator_offset_limit_rad,
                              p_.actuator_offset_limit_rad);
+}
+
+bool Mnacc::sent_recently(double reference) const {
+  for (std::size_t i = 0; i < sent_count_; ++i) {
+    if (std::abs(sent_[i] - reference) <= 1e-9) return true;  // the law's own, to the collective's rounding
+  }
+  return false;
+}
+
+void Mnacc::remember_sent(double reference) {
+  sent_[sent_next_] = reference;
+  sent_next_ = (sent_next_ + 1) % sent_.size();
+  sent_count_ = std::min(sent_count_ + 1, sent_.size());
+}
+
+// The model ran the last sample on the law's own reference. When the plant
+// reports that the actuator followed one the law did not send (a standby's
+// is not applied; the plant feathers), run that sample again on the one it
+// followed: otherwise the offset estimate absorbs the difference, and a
+// standby takes over with a jump of that size. One of its own, applied late,
+// it leaves: the model runs ahead of the delay, which holds the constraints
+// better (docs/mnacc.md, "Hot standby").
+void Mnacc::follow_applied_reference(const ControllerInput& in) {
+  if (!in.has_applied_reference || !last_model_sample_.valid) return;
+  const double applied = collective_pitch(in.pitch_reference_applied_rad);
+  if (sent_recently(applied)) return;
+  const ModelSample s = last_model_sample_;
+  model_pitch_ = s.model_pitch;
+  model_rate_ = s.model_rate;
+  observed_pitch_ = s.observed_pitch;
+  observed_rate_ = s.observed_rate;
+  input_offset_ = s.input_offset;
+  advance_actuator_model(applied, s.measured_pitch, s.saturated, s.dt);
 }
 
 // The generator's torque on the rotor's side of the gearbox [N m].
@@ -175,7 +214,7 @@ Mnacc::Estimates Mnacc::estimate(const ControllerInput& in, double measured_pitc
     advance_rotor_observer(in, dt);
     const MnaccPlantConstants& c = p_.plant;
     const double wn = c.actuator_natural_frequency_rad_s, z = c.actuator_damping_ratio;
-    const double model_acceleration = wn * wn * (reference_ + input_offset_ - model_pitch_) - 2 * z * wn * model_rate_;
+    const double model_acceleration = wn * wn * (model_input_ + input_offset_ - model_pitch_) - 2 * z * wn * model_rate_;
     return {observed_rotor_speed_, observed_rotor_acceleration(in), model_pitch_, model_acceleration};
   }
   const double acceleration = rotor_acceleration_.update(in.rotor_speed_rad_s);
@@ -219,6 +258,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   ControllerOutput out;
   ControllerSignals& s = out.signals;
   const double pitch = collective_pitch(in.pitch_rad);
+  if (p_.output == MnaccOutput::model_incremental) follow_applied_reference(in);
 
   // 1. Tracking error and the rotor acceleration (eq. 11).
   const Estimates x = estimate(in, pitch, dt);
@@ -230,6 +270,8 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
     const double hold = p_.output == MnaccOutput::as_printed ? 0.0 : pitch;
     out.pitch_reference_rad = {hold, hold, hold};
     reference_ = hold;
+    model_input_ = hold;
+    remember_sent(hold);
     if (--warm_up_left_ == 0) start_constraints(in.time_s, e1, acceleration);
     return out;
   }
@@ -257,6 +299,8 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   const double unclamped = unclamped_reference(pitch, nussbaum_gain(zeta1_) * alpha2, dt);
   const double reference = bounded_reference(unclamped, dt);
   reference_ = reference;  // the integrator stops at the limits (anti-windup)
+  model_input_ = reference;
+  remember_sent(reference);
   s.output_saturated = reference != unclamped;
   if (p_.output == MnaccOutput::model_incremental) advance_actuator_model(reference, pitch, s.output_saturated, dt);
   out.pitch_reference_rad = {reference, reference, reference};

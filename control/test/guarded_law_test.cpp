@@ -39,19 +39,20 @@ turbine::TurbineConstants benchmark() {
 // A plausible full-load sample k: the rotor a little fast and slowing.
 ControllerInput good(int k) {
   const double w = 1.712 - 0.00002 * k;
-  return {k * kDt, w, 95 * w, {0.15, 0.15, 0.15}, 30234, 4.8e6};
+  return {k * kDt, w, 95 * w, {0.15, 0.15, 0.15}, 30234, 4.8e6, true, {0.15, 0.15, 0.15}};
 }
 
 // Bad inputs at sample k, each with one field (or the time) wrong.
 std::vector<ControllerInput> bad_inputs(int k) {
   std::vector<ControllerInput> bad;
   for (double v : {std::nan(""), kInf, -kInf, 1e300}) {
-    ControllerInput speed = good(k), pitch = good(k), power = good(k), torque = good(k);
+    ControllerInput speed = good(k), pitch = good(k), power = good(k), torque = good(k), applied = good(k);
     speed.rotor_speed_rad_s = v;
     pitch.pitch_rad[1] = v;
     power.electrical_power_w = v;
     torque.generator_torque_nm = v;
-    bad.insert(bad.end(), {speed, pitch, power, torque});
+    applied.pitch_reference_applied_rad[2] = v;
+    bad.insert(bad.end(), {speed, pitch, power, torque, applied});
   }
   ControllerInput backwards = good(k);
   backwards.time_s = (k - 50) * kDt;  // an old sample replayed
@@ -76,7 +77,11 @@ TEST_P(EveryLaw, NoBadInputChangesItsState) {
     ASSERT_EQ(guard.status(), LawStatus::ok);
     EXPECT_EQ(out.pitch_reference_rad, bare->step(good(k), kDt).pitch_reference_rad);
   }
-  for (const ControllerInput& in : bad_inputs(k)) {
+  // Each bad input at the sample it claims to be, so that only its wrong
+  // field, not a time gone backwards, is what the guard can refuse it for.
+  const std::size_t kinds = bad_inputs(k).size();
+  for (std::size_t i = 0; i < kinds; ++i) {
+    const ControllerInput in = bad_inputs(k)[i];
     const ControllerOutput held = guard.output();
     const ControllerOutput& out = guard.step(in);
     // Held; or not sent at all where the sample's time makes the held output

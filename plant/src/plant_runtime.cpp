@@ -48,6 +48,7 @@ const MeasuredSignals& PlantRuntime::measure() {
   measured_ = sensors_.measure({t.drivetrain.rotor_speed_rad_s, t.drivetrain.generator_speed_rad_s,
                                 {t.blades[0].pitch_rad, t.blades[1].pitch_rad, t.blades[2].pitch_rad},
                                 t.generator_torque_nm, t.hub_wind_m_s});
+  measured_.pitch_reference_applied_rad = applied_;
   return measured_;
 }
 

@@ -26,7 +26,8 @@ SampleCheck check_sample(const msg::Measurement& m, const turbine::PhysicalRange
       .each_within("pitch_rad", m.pitch_rad.data(), 3, r.pitch_rad)
       .within("generator_torque_nm", m.generator_torque_nm, r.generator_torque_nm)
       .within("electrical_power_w", m.electrical_power_w, r.electrical_power_w)
-      .within("wind_speed_m_s", m.wind_speed_m_s, r.wind_speed_m_s);
+      .within("wind_speed_m_s", m.wind_speed_m_s, r.wind_speed_m_s)
+      .each_within("pitch_reference_applied_rad", m.pitch_reference_applied_rad.data(), 3, r.pitch_reference_rad);
   return c;
 }
 

@@ -24,6 +24,7 @@ void fill_measurement(const plant::PlantRuntime& p, const plant::MeasuredSignals
   out.generator_torque_nm = m.generator_torque_nm;
   out.electrical_power_w = m.electrical_power_w;
   out.wind_speed_m_s = m.wind_speed_m_s;
+  out.pitch_reference_applied_rad = m.pitch_reference_applied_rad;
 }
 
 void fill_truth(const plant::PlantRuntime& p, std::uint32_t turbine_id, const CommandCounters& counters,

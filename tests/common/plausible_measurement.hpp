@@ -20,6 +20,7 @@ inline msg::Measurement plausible_measurement(std::uint32_t turbine_id, std::uin
   m.generator_torque_nm = 30234;                        // P_nom / omega_g [N m]
   m.electrical_power_w = 4.8e6;
   m.wind_speed_m_s = 18;
+  m.pitch_reference_applied_rad = {0.1, 0.1, 0.1};
   return m;
 }
 

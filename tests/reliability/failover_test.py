@@ -2,23 +2,28 @@
 """Hot standby: a primary controller (strength 100) and a backup (strength 50)
 answer every sample of a real-time plant at 100 Hz; from 8 s of simulation
 on, once the primary has been in command for IN_COMMAND_S (a loaded machine
-may have made it miss a deadline and hand over before), the primary is
-killed (SIGKILL) or hung (SIGSTOP, then SIGCONT 3 s later).
+may have made it miss a deadline and hand over since it joined), the primary is
+killed (SIGKILL) or hung (SIGSTOP, then SIGCONT 3 s later). The primary
+starts PRIMARY_JOINS_AFTER_S after the plant, so the backup is in command
+first.
 
-From the plant's own record of every sample (PlantTruth, through
-`windpitch echo`): the primary is in command before the fault (a hand-over
-before it, after a deadline the primary missed, is printed; that a weaker
-controller never interleaves is stripped of timing in stranger_test's
-AWeakerStandby, in lockstep); the backup's first applied command comes at most
-MAX_TAKEOVER_SAMPLES control periods after the primary's last; a hung primary
-that comes back takes command again (after the plant's --failback-after, 1 s);
-the monitor raises controller_changed, and no constraint or speed alarm is
-raised from 1 s before the change to 3 s after it.
+From the plant's own record of every sample (PlantTruth, through `windpitch
+echo`): the primary is in command before the fault (a hand-over before it,
+after a deadline the primary missed or because the primary joined after the
+backup, is printed; that a weaker controller never interleaves is stripped of
+timing in stranger_test's AWeakerStandby, in lockstep); the backup's first
+applied command comes at most MAX_TAKEOVER_SAMPLES control periods after the
+primary's last, and moves the applied reference by no more than the largest
+step of the second before it (bumpless); a hung primary that comes back takes
+command again (after the plant's --failback-after, 1 s); the monitor raises
+controller_changed, and no constraint or speed alarm is raised from 1 s before
+the change to 3 s after it.
 
 usage: failover_test.py WINDPITCH WORK_DIR PRIMARY_VENDOR BACKUP_VENDOR kill|stop DOMAIN
 """
 
 import json
+import math
 import os
 import signal
 import subprocess
@@ -30,6 +35,7 @@ from script_test import fresh_directory, verdict  # noqa: E402
 
 SAMPLE_TIME_S = 0.01
 FAULT_AT_S = 8.0            # simulation time of the kill or the stop, at the earliest
+PRIMARY_JOINS_AFTER_S = 1.0  # wall time after the plant's start
 IN_COMMAND_S = 1.5          # the primary in command this long before it
 RESUME_AFTER_S = 3.0        # SIGCONT this long after SIGSTOP
 RUN_S = 20.0
@@ -49,12 +55,16 @@ def main():
         return subprocess.Popen([windpitch] + args + ["--dds", vendor] + dds, stdout=log, stderr=log)
 
     monitor = start(["monitor", "--journal", f"{work}/alarms.jsonl", "--report", f"{work}/report.json"], "cyclonedds")
-    primary = start(["controller", "--name", "primary", "--strength", "100"], primary_vendor)
     backup = start(["controller", "--name", "backup", "--strength", "50"], backup_vendor)
     echo = subprocess.Popen([windpitch, "echo", "PlantTruth", "--turbine", "1", "--dds", "cyclonedds"] + dds,
                             stdout=subprocess.PIPE, stderr=log, text=True)
     time.sleep(1.5)  # discovery, before the plant's first sample
     plant = start(["plant", "--scenario", "scenarios/fault_free.yaml", "--duration", str(RUN_S)], "fastdds")
+    # The primary joins late, as after its own restart: the backup is in
+    # command first, then stands by while its references are not applied,
+    # which its actuator model must survive to take over without a jump.
+    time.sleep(PRIMARY_JOINS_AFTER_S)
+    primary = start(["controller", "--name", "primary", "--strength", "100"], primary_vendor)
 
     truths, faulted_at, resumed = [], None, False
     window = round(IN_COMMAND_S / SAMPLE_TIME_S)
@@ -97,7 +107,8 @@ def main():
     fault_k = round(faulted_at / SAMPLE_TIME_S)
     before = sorted(k for k in applied if k < fault_k)
     handovers = [k for i, k in enumerate(before) if i > 0 and applied[k] != applied[before[i - 1]]]
-    print(f"hand-overs before the fault (a deadline missed on a loaded machine): {len(handovers)} {handovers[:6]}")
+    print(f"hand-overs before the fault (the primary's late join, and any deadline it missed on a loaded "
+          f"machine): {len(handovers)} {handovers[:6]}")
     last_primary = max((k for k in applied if applied[k] == "primary" and k <= fault_k + 50), default=None)
     if last_primary is None or last_primary < fault_k - 5:
         failures.append(f"the primary was not in command at the fault (its last applied sample: {last_primary})")
@@ -112,6 +123,17 @@ def main():
               f"{first_backup}: {takeover} control period(s), {takeover * SAMPLE_TIME_S * 1000:.0f} ms")
         if takeover > MAX_TAKEOVER_SAMPLES:
             failures.append(f"the backup took {takeover} control periods, more than {MAX_TAKEOVER_SAMPLES}")
+        # Bumpless: the backup's first reference continues the primary's
+        # (its actuator model ran on the references applied, not on its own).
+        reference = lambda k: by_seq[k + 1]["pitch_reference_applied_rad"][0]  # noqa: E731
+        steps = [abs(reference(k) - reference(k - 1)) for k in range(last_primary - 100, last_primary + 1)
+                 if k in applied and k - 1 in applied]
+        jump = abs(reference(first_backup) - reference(last_primary))
+        print(f"the takeover's reference step: {math.degrees(jump):.3f} deg; the largest in the second "
+              f"before: {math.degrees(max(steps, default=0)):.3f} deg")
+        if not steps or jump > max(steps):
+            failures.append(f"the takeover moved the reference by {math.degrees(jump):.3f} deg, more than any "
+                            f"step of the second before ({math.degrees(max(steps, default=0)):.3f} deg)")
     unanswered = [k for k in range(fault_k - 100, fault_k + 300) if k in by_seq and k + 1 in by_seq and k not in applied]
     print(f"samples without an applied command from 1 s before the fault to 3 s after: {len(unanswered)}")
     if how == "stop":

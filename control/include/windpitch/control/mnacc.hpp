@@ -36,6 +36,7 @@
 // is the law as printed: output as_printed, no guard.
 
 #include <array>
+#include <cstddef>
 
 #include "windpitch/control/constraints.hpp"
 #include "windpitch/control/gp_derivative.hpp"
@@ -155,6 +156,9 @@ class Mnacc final : public PitchLaw {
   T sec2_of_error(T e, T delta) const;
   void start_constraints(double time_s, double e1, double acceleration);
   void advance_actuator_model(double reference, double measured_pitch, bool saturated, double dt);
+  void follow_applied_reference(const ControllerInput& in);
+  bool sent_recently(double reference_rad) const;
+  void remember_sent(double reference_rad);
   double unclamped_reference(double measured_pitch, double u, double dt) const;
   double bounded_reference(double unclamped, double dt) const;
   struct Estimates {
@@ -175,6 +179,22 @@ class Mnacc final : public PitchLaw {
   // offset [1/s].
   double observed_pitch_ = 0, observed_rate_ = 0, input_offset_ = 0;
   double observer_gain_[3] = {0, 0, 0};
+  // The reference the actuator model last ran on [rad]: the law's own, or the
+  // one the plant reports it applied instead.
+  double model_input_ = 0;
+  // The model's and the observer's states before their last sample, and that
+  // sample's inputs, to run it again on the reference the actuator followed.
+  struct ModelSample {
+    bool valid = false;
+    double model_pitch = 0, model_rate = 0, observed_pitch = 0, observed_rate = 0, input_offset = 0;
+    double measured_pitch = 0, dt = 0;
+    bool saturated = false;
+  } last_model_sample_;
+  // The law's last references [rad]: an applied reference among them is the
+  // law's own, applied late (a delayed or held command), which the model has
+  // run on already. More than the longest delay a plant applies (10 samples).
+  std::array<double, 16> sent_{};
+  std::size_t sent_count_ = 0, sent_next_ = 0;
   // The rotor-speed observer's states [rad/s, N m].
   double observed_rotor_speed_ = 0, unknown_torque_ = 0;
   TimeVaryingConstraint e1_bound_, e2_bound_;

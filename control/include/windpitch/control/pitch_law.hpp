@@ -17,6 +17,11 @@ struct ControllerInput {
   std::array<double, 3> pitch_rad{}; // beta_s per blade
   double generator_torque_nm = 0;    // T_g,s
   double electrical_power_w = 0;     // P_g,s
+  // The reference the actuator followed over the last sample (the pitch
+  // drives' echo), when the plant reports it: a standby's, or a late or
+  // delayed command's, is not the law's own last output.
+  bool has_applied_reference = false;
+  std::array<double, 3> pitch_reference_applied_rad{};
 };
 
 // The law's internal signals; fields a law does not have stay 0.

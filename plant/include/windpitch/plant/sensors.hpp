@@ -34,6 +34,10 @@ struct MeasuredSignals {
   double generator_torque_nm = 0;
   double electrical_power_w = 0;
   double wind_speed_m_s = 0;
+  // The reference the pitch drives follow (their echo of the setpoint, a
+  // digital value: no noise) [rad]. A standby controller's actuator model
+  // follows it, so that it takes over without a jump.
+  std::array<double, 3> pitch_reference_applied_rad{};
 };
 
 struct TrueSignals {

@@ -1,0 +1,87 @@
+// Hot standby without a jump: two MNACCs answer every sample, the plant
+// applies one of them. The one not applied runs its actuator model on the
+// reference the pitch drives report they follow (Measurement's
+// pitch_reference_applied_rad), so that its estimate of the actuator's input
+// offset stays the true one, and its first applied reference continues the
+// other's (docs/reliability.md, "Hot standby").
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "windpitch/control/law_config.hpp"
+#include "windpitch/control/mnacc.hpp"
+#include "windpitch/plant/plant_runtime.hpp"
+#include "windpitch/study/closed_loop.hpp"
+#include "windpitch/units.hpp"
+
+namespace {
+
+using namespace windpitch;
+
+struct Takeover {
+  double step_rad = 0;          // |applied reference at the takeover - the one before|
+  double largest_before_rad = 0; // the largest sample-to-sample step in the second before
+};
+
+// The law `first` is in command from the start, `late` (reset at late_start_s)
+// from late_start_s, and `first` again from takeover_s: the sequence of a
+// failover whose primary joined after its backup.
+Takeover hand_back(const std::string& scenario_name, double late_start_s, double takeover_s, bool echo) {
+  const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/" + scenario_name + ".yaml");
+  const control::MnaccParameters p =
+      control::load_mnacc(WINDPITCH_CONFIG_DIR "/controller/mnacc.yaml", plant::turbine_constants(s.turbine));
+  const double dt = s.turbine.turbine.sample_time_s;
+  control::Mnacc first(p, dt), late(p, dt);
+  plant::PlantRuntime plant(s, plant::make_wind(s, dt), s.noise_seed);
+  const auto late_k = static_cast<std::uint64_t>(std::lround(late_start_s / dt));
+  const auto takeover_k = static_cast<std::uint64_t>(std::lround(takeover_s / dt));
+  Takeover t;
+  double previous = 0;
+  for (std::uint64_t k = 0; k <= takeover_k; ++k) {
+    const plant::MeasuredSignals& m = plant.measure();
+    const control::ControllerInput in{plant.time_s(),         m.rotor_speed_rad_s, m.generator_speed_rad_s,
+                                      m.pitch_rad,            m.generator_torque_nm, m.electrical_power_w,
+                                      echo,                   m.pitch_reference_applied_rad};
+    if (k == 0) first.reset(in);
+    if (k == late_k) late.reset(in);
+    const control::ControllerOutput a = first.step(in, dt);
+    const control::ControllerOutput b = k >= late_k ? late.step(in, dt) : a;
+    const bool late_in_command = k >= late_k && k < takeover_k;
+    const double applied = (late_in_command ? b : a).pitch_reference_rad[0];
+    const double step = std::abs(applied - previous);
+    if (k == takeover_k) t.step_rad = step;
+    else if (k + 100 >= takeover_k) t.largest_before_rad = std::max(t.largest_before_rad, step);
+    previous = applied;
+    plant.command((late_in_command ? b : a).pitch_reference_rad);
+    plant.step();
+  }
+  return t;
+}
+
+// Without the echo the law back in command had run its actuator model for 6 s
+// on references the plant did not apply; its offset estimate absorbed the
+// difference, and its first reference jumps by 42 deg here (by 4.6 deg in the
+// CI run of failover_kill_cyclonedds_to_fastdds that raised e2 alarms). With
+// the echo the takeover (0.02 deg) is no larger than the steps the loop makes
+// anyway (up to 2.3 deg in the second before, Set 1's noise).
+TEST(MnaccStandby, TakesCommandBackWithoutAJumpAfterALateStartedLawRan) {
+  const Takeover with_echo = hand_back("fault_free", 2.0, 8.0, true);
+  const Takeover without = hand_back("fault_free", 2.0, 8.0, false);
+  EXPECT_LE(with_echo.step_rad, with_echo.largest_before_rad)
+      << rad_to_deg(with_echo.step_rad) << " deg against " << rad_to_deg(with_echo.largest_before_rad);
+  EXPECT_GT(without.step_rad, 2 * without.largest_before_rad)  // the mechanism the echo removes
+      << rad_to_deg(without.step_rad) << " deg against " << rad_to_deg(without.largest_before_rad);
+}
+
+// Table 2's 10 deg bias starts at 200 s while the law that will take over is
+// standing by: it learns the offset from the echo as the one in command does.
+TEST(MnaccStandby, LearnsABiasThatStartsWhileItStandsBy) {
+  const Takeover t = hand_back("single_fault", 150.0, 250.0, true);
+  EXPECT_LE(t.step_rad, t.largest_before_rad)
+      << rad_to_deg(t.step_rad) << " deg against " << rad_to_deg(t.largest_before_rad);
+}
+
+}  // namespace
