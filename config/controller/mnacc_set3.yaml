@@ -2,11 +2,12 @@
 # deg). Here no regression of the measured rotor speed is both quiet enough
 # for e2's bound and fast enough for the loop (docs/results.md), so omega_r
 # and its acceleration come from an observer of the drive train, driven by
-# the actuator model's noise-free pitch and the measured generator torque.
+# the actuator observer's estimate of the blade's pitch and the measured
+# generator torque.
 # `windpitch sim` and `windpitch montecarlo` take this file for --noise-set 3.
 inherits: mnacc.yaml
 kappa2: 16.0                        # the observer's estimate lags less than the regression: more gain on e2
-actuator_observer_pole_rad_s: 15.0  # slower: the pitch sensors are ten times noisier than Set 1's
+actuator_observer_pole_rad_s: 10.0  # slower: the pitch sensors are ten times noisier than Set 1's
 rotor_observer_pole_rad_s: 5.0      # double pole; faster passes more noise into e2, and more travel (docs/mnacc.md)
 nominal_torque_pitch_slope_nm_per_deg: -5.9e5  # dT_a/dbeta at 17.84 m/s, 11.2 deg (plant_test)
 pitch_gp:

@@ -201,8 +201,12 @@ void Mnacc::advance_rotor_observer(const ControllerInput& in, double dt) {
   unknown_torque_ += dt * pole * pole * inertia * innovation;
 }
 
+// The blade's pitch in it is the actuator observer's estimate, which follows
+// the blade when it moves against the law's model (a bias that ends), not
+// the model's, which waits for the offset estimate (docs/mnacc.md).
 double Mnacc::observed_rotor_acceleration(const ControllerInput& in) const {
-  return (unknown_torque_ + p_.nominal_torque_pitch_slope_nm_per_rad * model_pitch_ - shaft_torque(in)) /
+  const double pitch = p_.actuator_observer_pole_rad_s > 0 ? observed_pitch_ : model_pitch_;
+  return (unknown_torque_ + p_.nominal_torque_pitch_slope_nm_per_rad * pitch - shaft_torque(in)) /
          p_.plant.drivetrain_inertia_kg_m2;
 }
 

@@ -47,6 +47,9 @@ struct Outcome {
   double max_abs_e1_after_10_s = 0;
   double final_nussbaum_gain = 0;
   double first_violation_s = -1, last_violation_s = -1;  // of the true state
+  // The largest error of the law's rotor acceleration estimate in the 3 s
+  // after Table 2's bias ends at 300 s [rad/s^2].
+  double acceleration_error_at_bias_end_rad_s2 = 0;
 };
 
 Outcome simulate(const std::string& law, const control::MnaccParameters* mnacc, std::uint64_t samples,
@@ -82,6 +85,11 @@ Outcome simulate(const std::string& law, const control::MnaccParameters* mnacc, 
     if (outside && r.first_violation_s < 0) r.first_violation_s = x.time_s;
     if (outside) r.last_violation_s = x.time_s;
     r.final_nussbaum_gain = c.nussbaum_gain;
+    if (x.time_s >= 300 && x.time_s < 303) {
+      r.acceleration_error_at_bias_end_rad_s2 =
+          std::max(r.acceleration_error_at_bias_end_rad_s2,
+                   std::abs(c.rotor_acceleration_estimate_rad_s2 - x.truth->rotor_acceleration_rad_s2));
+    }
   });
   r.pm_mean_after_100_s = pm_count ? pm_sum / pm_count : 0;
   return r;
@@ -192,8 +200,12 @@ TEST(MnaccOnTheBenchmark, StartingWithTheWrongSignOfTheGainStillRegulates) {
 // rotor below its limit after the start, the power inside the band the limit
 // implies and its PM mean below the paper's average for Set 3 (Table 5, C2);
 // it leaves its constraints only where Table 2's bias ends (300 to 303 s,
-// docs/results.md). The same law with the rotor speed regressed instead
-// loses the rotor.
+// docs/results.md), and there its acceleration estimate stays within e2's
+// bound (0.05 rad/s^2) of the truth: the rotor observer sees the blade move
+// through the actuator observer's pitch (0.032 rad/s^2 at most; with the
+// actuator model's pitch 0.051, and samples outside from 201.5 s;
+// docs/mnacc.md). The same law with the rotor speed
+// regressed instead loses the rotor.
 TEST(MnaccOnTheBenchmark, RegulatesNoiseSet3WithTheRotorSpeedObserver) {
   control::MnaccParameters p = shipped("mnacc_set3.yaml");
   ASSERT_GT(p.rotor_observer_pole_rad_s, 0.0);
@@ -202,8 +214,12 @@ TEST(MnaccOnTheBenchmark, RegulatesNoiseSet3WithTheRotorSpeedObserver) {
   EXPECT_LT(observed.peak_rotor_speed_after_start, kRotorSpeedLimit);
   EXPECT_LT(observed.summary.pm_max_percent, kPowerBandPercent);
   EXPECT_LT(observed.summary.pm_mean_percent, paper_average(3, study::PmStatistic::mean));
-  EXPECT_GE(observed.first_violation_s, 300.0);
-  EXPECT_LT(observed.last_violation_s, 303.0);
+  for (std::size_t i = 0; i < observed.summary.violation_span_count; ++i) {
+    EXPECT_GE(observed.summary.violation_spans[i].from_s, 300.0);
+    EXPECT_LT(observed.summary.violation_spans[i].to_s, 303.0);
+  }
+  EXPECT_EQ(observed.summary.unplaced_violation_samples, 0u);
+  EXPECT_LT(observed.acceleration_error_at_bias_end_rad_s2, 0.05);
 
   p.rotor_observer_pole_rad_s = 0;
   const Outcome regressed = simulate("mnacc", &p, 100000, "single_fault", "", 3);

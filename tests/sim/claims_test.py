@@ -14,8 +14,9 @@ table by control_test) and from the baselines run on the same seeds:
   run's PM maximum below the best of the paper's 100 runs;
 - Sets 2 and 3: every run's PM maximum below the paper's worst, the average
   PM maximum and mean below the paper's averages; Set 2's samples outside
-  only at the places results.md names, Set 3's mostly (more than half) where
-  Table 2's bias ends (300 to 304 s);
+  only at the places results.md names, Set 3's at least 90 % there (the wind
+  ramp out of a lull, the end of Table 2's bias, the leak and the air
+  content; results.md leaves 2 % unexplained);
 - MNACC's average PM maximum, mean and standard deviation below the
   benchmark PI's and the gain-scheduled PI's;
 - MNACC's average true-blade pitch travel at most the PI's, and with Set 1
@@ -42,7 +43,9 @@ CELLS = [(s, c) for s in (1, 2, 3) for c in ("C1", "C2")]
 # out of a lull at 155 s (C1); the end of the bias at 300 s (both); the
 # hydraulic leak (800 to 900 s) and the high air content that follows it (C2).
 SET2_PLACES = {"C1": [(154.0, 157.0), (299.0, 302.0)], "C2": [(299.0, 302.0), (800.0, 1000.0)]}
-BIAS_END = (300.0, 304.0)  # Set 3: most samples outside are here
+# Where results.md places Set 3's: the same ramp (150 to 158 s), the end of
+# the bias, the hydraulic leak and the high air content (800 to 1000 s).
+SET3_PLACES = [(150.0, 159.0), (299.0, 306.0), (800.0, 1000.0)]
 
 failures = []
 
@@ -121,9 +124,8 @@ def check_mnacc_cell(s, c, rows, cell, runs):
                   f"{where}: samples outside at {a}-{b} s, where results.md places none")
     else:
         total = sum(int(x["constraint_violation_samples"]) for x in rows)
-        at_bias_end = sum(n for a, b, n in placed if n and BIAS_END[0] <= a and b < BIAS_END[1])
-        check(total > 0 and at_bias_end > total / 2,
-              f"{where}: {at_bias_end} of {total} samples outside where the bias ends")
+        named = sum(n for a, b, n in placed if n and any(lo <= a and b <= hi for lo, hi in SET3_PLACES))
+        check(named >= 0.9 * total, f"{where}: {named} of {total} samples outside at the places results.md names")
 
 
 def main():

@@ -124,10 +124,11 @@ struct MnaccParameters {
   bool regressed_rotor_speed = false;
   // The double pole [rad/s] of an observer of omega_r and an unknown torque d
   // on the drive train as one mass, J omega_r' = d + K beta_hat - (N_g / eta) T_g,s,
-  // with beta_hat the actuator model's noise-free pitch and K a nominal
-  // dT_a/dbeta: omega_r and its acceleration then come from it, not from the
-  // regression, and the pitch's effect on the acceleration shows at once
-  // instead of after the regression's lag. 0: none.
+  // with beta_hat the actuator observer's estimate of the blade's pitch (the
+  // actuator model's, without the observer) and K a nominal dT_a/dbeta:
+  // omega_r and its acceleration then come from it, not from the regression,
+  // and the pitch's effect on the acceleration shows at once instead of after
+  // the regression's lag. 0: none.
   double rotor_observer_pole_rad_s = 0;
   double nominal_torque_pitch_slope_nm_per_rad = 0;  // K [N m/rad], negative in full load
   GpSettings pitch_gp{20, 0.2, 0.02, 0.0035, 2};
