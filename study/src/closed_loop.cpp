@@ -65,8 +65,7 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, control::PitchLaw& law, s
     }
     const plant::TurbineTruth& truth = plant.truth();  // unchanged until plant.step() below
     const plant::MeasuredSignals m = plant.measure();
-    const control::ControllerInput in{plant.time_s(), m.rotor_speed_rad_s, m.generator_speed_rad_s, m.pitch_rad,
-                             m.generator_torque_nm, m.electrical_power_w, true, m.pitch_reference_applied_rad};
+    const control::ControllerInput in = controller_input(plant.time_s(), m);
     const control::ControllerOutput& out = guarded.step(in);
     if (guarded.answer()) plant.command(out.pitch_reference_rad);
     if (guarded.status() != control::LawStatus::ok) ++s.guarded_samples;

@@ -42,9 +42,8 @@ Takeover hand_back(const std::string& scenario_name, double late_start_s, double
   double previous = 0;
   for (std::uint64_t k = 0; k <= takeover_k; ++k) {
     const plant::MeasuredSignals& m = plant.measure();
-    const control::ControllerInput in{plant.time_s(),         m.rotor_speed_rad_s, m.generator_speed_rad_s,
-                                      m.pitch_rad,            m.generator_torque_nm, m.electrical_power_w,
-                                      echo,                   m.pitch_reference_applied_rad};
+    control::ControllerInput in = study::controller_input(plant.time_s(), m);
+    in.has_applied_reference = echo;
     if (k == 0) first.reset(in);
     if (k == late_k) late.reset(in);
     const control::ControllerOutput a = first.step(in, dt);

@@ -14,6 +14,13 @@
 
 namespace windpitch::study {
 
+// What a controller is given of the plant's sample at time_s [s]: the
+// measured signals and the pitch drives' echo of the reference they follow.
+inline control::ControllerInput controller_input(double time_s, const plant::MeasuredSignals& m) {
+  return {time_s, m.rotor_speed_rad_s, m.generator_speed_rad_s, m.pitch_rad, m.generator_torque_nm,
+          m.electrical_power_w, true, m.pitch_reference_applied_rad};
+}
+
 struct SampleRecord {
   std::uint64_t sample = 0;
   double time_s = 0;
