@@ -134,10 +134,10 @@ void advance_actuator(const MnaccPlantConstants& c, double u, double low, double
 // driven by the same input, corrected by the measured pitch's innovation,
 // held over the sample) estimates the actuator's input offset, which the
 // reference subtracts.
-void Mnacc::advance_actuator_model(double reference, double measured_pitch, bool saturated, double dt) {
+void Mnacc::advance_actuator_model(double reference, double measured_pitch, bool at_range_limit, double dt) {
   const MnaccPlantConstants& c = p_.plant;
   last_model_sample_ = {true,           model_pitch_,   model_rate_, observed_pitch_, observed_rate_,
-                        input_offset_,  measured_pitch, dt,          saturated};
+                        input_offset_,  measured_pitch, dt,          at_range_limit};
   model_input_ = reference;
   const double asked = reference + input_offset_;
   const bool observed = p_.actuator_observer_pole_rad_s > 0;
@@ -147,7 +147,7 @@ void Mnacc::advance_actuator_model(double reference, double measured_pitch, bool
   const double innovation = measured_pitch - observed_pitch_;
   advance_actuator(c, asked, c.min_pitch_rad, c.max_pitch_rad, observer_gain_[0] * innovation,
                    observer_gain_[1] * innovation, dt, observed_pitch_, observed_rate_);
-  if (saturated) return;
+  if (at_range_limit) return;  // the offset is not observable at the blade's stop
   input_offset_ = std::clamp(input_offset_ + dt * observer_gain_[2] * innovation, -p_.actuator_offset_limit_rad,
                              p_.actuator_offset_limit_rad);
 }
@@ -182,7 +182,7 @@ void Mnacc::follow_applied_reference(const ControllerInput& in) {
   observed_pitch_ = s.observed_pitch;
   observed_rate_ = s.observed_rate;
   input_offset_ = s.input_offset;
-  advance_actuator_model(applied, s.measured_pitch, s.saturated, s.dt);
+  advance_actuator_model(applied, s.measured_pitch, s.at_range_limit, s.dt);
 }
 
 // The generator's torque on the rotor's side of the gearbox [N m].
@@ -306,7 +306,8 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   model_input_ = reference;
   remember_sent(reference);
   s.output_saturated = reference != unclamped;
-  if (p_.output == MnaccOutput::model_incremental) advance_actuator_model(reference, pitch, s.output_saturated, dt);
+  const bool at_range_limit = reference <= p_.min_reference_rad || reference >= p_.max_reference_rad;
+  if (p_.output == MnaccOutput::model_incremental) advance_actuator_model(reference, pitch, at_range_limit, dt);
   out.pitch_reference_rad = {reference, reference, reference};
 
   // 6. The adaptive laws (eqs. 34, 21), integrated over the sample; theta_F's

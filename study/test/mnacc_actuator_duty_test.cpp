@@ -10,6 +10,7 @@
 #include "windpitch/control/law_config.hpp"
 #include "windpitch/study/closed_loop.hpp"
 #include "windpitch/study/montecarlo.hpp"
+#include "windpitch/turbine/aero_table.hpp"
 #include "windpitch/units.hpp"
 
 namespace {
@@ -85,6 +86,93 @@ TEST(MnaccReferenceBound, HoldsOnEverySampleOfThePapersScenarios) {
     EXPECT_EQ(outside_range, 0u) << name;
     EXPECT_GT(r.saturated_samples, 0u) << name;  // the bound acted: the test is not vacuous
   }
+}
+
+// At the actuator's own rate (8 deg/s) the rate bound keeps the rotor: the
+// true state leaves its constraints only in the seconds after Table 2's 10
+// deg bias starts (200 s) and ends (300 s), where a reference that moves no
+// faster than the blade can cancel the step only halfway (docs/mnacc.md, "The
+// reference's rate bound"), and MNACC's PM mean stays below the PI's. While
+// the bound held the actuator observer's offset estimate with the adaptation
+// (as the reference's range limits do), the estimate froze on 94 % of the
+// samples and the rotor was lost (PM mean 11 %).
+TEST(MnaccReferenceBound, AtTheActuatorsRateLeavesTheConstraintsOnlyAtTheBiasSteps) {
+  const plant::Scenario s = scenario("single_fault");
+  control::MnaccParameters p = shipped_mnacc(s);
+  p.reference_rate_limit_rad_s = deg_to_rad(8);
+  control::Mnacc mnacc(p, s.turbine.turbine.sample_time_s);
+  const study::RunSummary ours = run(s, mnacc, kWholeRun);
+  const study::RunSummary pi = run_shipped("pi", s);
+  ASSERT_EQ(ours.samples, kWholeRun);
+  EXPECT_EQ(ours.unplaced_violation_samples, 0u);
+  for (std::size_t i = 0; i < ours.violation_span_count; ++i) {
+    const study::ViolationSpan& v = ours.violation_spans[i];
+    const bool at_a_bias_step = (v.from_s >= 200 && v.to_s < 205) || (v.from_s >= 300 && v.to_s < 305);
+    EXPECT_TRUE(at_a_bias_step) << v.samples << " samples outside from " << v.from_s << " to " << v.to_s << " s";
+  }
+  EXPECT_LT(ours.pm_mean_percent, pi.pm_mean_percent);
+}
+
+// The largest excursion [rad] of a healthy blade, resting at its reference,
+// when a bias step of bias_rad enters its actuator and the reference moves
+// against it at rate_rad_s from the step's first instant (what a law that
+// knew the fault could do at best under the bound); the plant's own actuator,
+// in 1 ms steps over 3 s.
+double oracle_blade_excursion(const plant::PitchActuatorParameters& p, double bias_rad, double rate_rad_s) {
+  plant::ActuatorFaults faults;
+  faults.bias_rad = bias_rad;
+  const plant::ActuatorDynamics d = plant::actuator_dynamics(p, faults);
+  const double rest = deg_to_rad(15), h = 1e-3;
+  plant::ActuatorState x{rest, 0};
+  double largest = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const double reference = rest - std::copysign(std::min(std::abs(bias_rad), rate_rad_s * i * h), bias_rad);
+    const std::array<double, 2> dx = plant::actuator_derivative(d, faults, x, reference);
+    x = plant::apply_limits(p, {x.pitch_rad + h * dx[0], x.rate_rad_s + h * dx[1]});
+    largest = std::max(largest, std::abs(x.pitch_rad - rest));
+  }
+  return largest;
+}
+
+// Why the bound cannot be the actuator's own rate and keep the constraints
+// through Table 2's bias (docs/mnacc.md, "The reference's rate bound"): a
+// reference that moves no faster than the blade meets it halfway, so when the
+// 10 deg bias ends at 300 s the blade leaves its pitch by at least the
+// oracle's excursion, whatever the law. The rotor's acceleration that makes,
+// with dT_a/dbeta of the turbine's C_q table at the state of the shipped run
+// at 299.99 s and the whole drive train's inertia, is past e2's bound (0.05
+// rad/s^2, with e1 and so alpha_1 near 0 before the step) at 8 deg/s, and
+// inside it at the 50 deg/s at which the law keeps the run's constraints.
+TEST(MnaccReferenceBound, AtTheActuatorsRateNoLawCancelsTheBiasEndInsideE2sBound) {
+  const plant::Scenario s = scenario("single_fault");
+  control::Mnacc mnacc(shipped_mnacc(s), s.turbine.turbine.sample_time_s);
+  plant::TurbineTruth before_end;
+  run(s, mnacc, 30000, [&](const study::SampleRecord& x) { before_end = *x.truth; });
+  ASSERT_NEAR(before_end.time_s, 299.99, 0.011);
+  ASSERT_GT(before_end.faults.actuator[0].bias_rad, 0.0);  // the bias still acts
+
+  const turbine::TurbineConstants c = plant::turbine_constants(s.turbine);
+  const turbine::RotorParameters& r = c.rotor;
+  const double wr = before_end.drivetrain.rotor_speed_rad_s, db = deg_to_rad(0.5);
+  double slope_nm_per_rad = 0;  // dT_a/dbeta of the collective pitch
+  for (int i = 0; i < 3; ++i) {
+    const double beta = before_end.blades[i].pitch_rad, v = before_end.blade_wind_m_s[i];
+    slope_nm_per_rad += (turbine::blade_torque_nm(*c.aero, r.air_density_kg_m3, r.radius_m, r.blade_count, wr, v, beta + db) -
+                         turbine::blade_torque_nm(*c.aero, r.air_density_kg_m3, r.radius_m, r.blade_count, wr, v, beta - db)) /
+                        (2 * db);
+  }
+  const double inertia = c.drivetrain.rotor_inertia_kg_m2 +
+                         c.drivetrain.gear_ratio * c.drivetrain.gear_ratio * c.drivetrain.generator_inertia_kg_m2;
+  const double e2_bound = shipped_mnacc(s).e2.b_upper;
+  const double bias_end = -before_end.faults.actuator[0].bias_rad;
+  const auto acceleration = [&](double rate_deg_s) {
+    return std::abs(slope_nm_per_rad) * oracle_blade_excursion(s.turbine.turbine.actuator, bias_end, deg_to_rad(rate_deg_s)) /
+           inertia;
+  };
+  EXPECT_LT(slope_nm_per_rad, 0.0);  // full load: more pitch, less torque
+  EXPECT_GT(acceleration(8), e2_bound) << rad_to_deg(oracle_blade_excursion(s.turbine.turbine.actuator, bias_end, deg_to_rad(8)))
+                                       << " deg, " << slope_nm_per_rad * kRadPerDeg << " N m/deg";
+  EXPECT_LT(acceleration(50), e2_bound / 2);
 }
 
 // A command applied one sample late (command_delay_samples: 1), noise Set 1:

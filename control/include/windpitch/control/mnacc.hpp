@@ -105,9 +105,11 @@ struct MnaccParameters {
   // makes), which the reference then cancels. 0: no observer, the model runs
   // open loop on the references.
   double actuator_observer_pole_rad_s = 0;
-  // |input offset| at most this [rad], and frozen while the reference is
-  // saturated: an actuator whose gain has reversed (eq. 49 under Table 3)
-  // would otherwise drive the estimate, and the reference, away without end.
+  // |input offset| at most this [rad], and frozen while the reference is at
+  // its range's limit: an actuator whose gain has reversed (eq. 49 under
+  // Table 3) would otherwise drive the estimate, and the reference, away
+  // without end. Not frozen under the rate bound, where the model still
+  // follows what the actuator is given (docs/mnacc.md).
   double actuator_offset_limit_rad = deg_to_rad(40);
   double min_reference_rad = deg_to_rad(-45);
   double max_reference_rad = deg_to_rad(90);
@@ -156,7 +158,7 @@ class Mnacc final : public PitchLaw {
   template <class T>
   T sec2_of_error(T e, T delta) const;
   void start_constraints(double time_s, double e1, double acceleration);
-  void advance_actuator_model(double reference, double measured_pitch, bool saturated, double dt);
+  void advance_actuator_model(double reference, double measured_pitch, bool at_range_limit, double dt);
   void follow_applied_reference(const ControllerInput& in);
   bool sent_recently(double reference_rad) const;
   void remember_sent(double reference_rad);
@@ -189,7 +191,7 @@ class Mnacc final : public PitchLaw {
     bool valid = false;
     double model_pitch = 0, model_rate = 0, observed_pitch = 0, observed_rate = 0, input_offset = 0;
     double measured_pitch = 0, dt = 0;
-    bool saturated = false;
+    bool at_range_limit = false;
   } last_model_sample_;
   // The law's last references [rad]: an applied reference among them is the
   // law's own, applied late (a delayed or held command), which the model has
