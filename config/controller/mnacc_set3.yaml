@@ -6,9 +6,10 @@
 # generator torque.
 # `windpitch sim` and `windpitch montecarlo` take this file for --noise-set 3.
 inherits: mnacc.yaml
-kappa2: 16.0                        # the observer's estimate lags less than the regression: more gain on e2
-actuator_observer_pole_rad_s: 10.0  # slower: the pitch sensors are ten times noisier than Set 1's
-rotor_observer_pole_rad_s: 5.0      # double pole; faster passes more noise into e2, and more travel (docs/mnacc.md)
+kappa2: 12.0                        # the observer's estimate lags less than the regression: more gain on e2
+actuator_observer_pole_rad_s: 11.0  # slower: the pitch sensors are ten times noisier than Set 1's
+rotor_observer_pole_rad_s: 3.0      # triple pole; faster passes more noise into e2, and more travel (docs/mnacc.md)
+rotor_observer_torque_rate: true    # the wind's torque and its rate: a ramp of it followed without lag (docs/mnacc.md)
 nominal_torque_pitch_slope_nm_per_deg: -5.9e5  # dT_a/dbeta at 17.84 m/s, 11.2 deg (plant_test)
 pitch_gp:
   noise_std: 0.035                  # 2 deg (not used while the observer runs)

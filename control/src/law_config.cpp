@@ -77,8 +77,12 @@ MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConsta
   p.regressed_rotor_speed = top.boolean_or("regressed_rotor_speed", false);
   p.pitch_gp = read_gp(top.map("pitch_gp"));
   p.rotor_observer_pole_rad_s = top.number_or("rotor_observer_pole_rad_s", 0.0, at_least(0));
+  p.rotor_observer_torque_rate = top.boolean_or("rotor_observer_torque_rate", false);
   p.nominal_torque_pitch_slope_nm_per_rad =
       top.number_or("nominal_torque_pitch_slope_nm_per_deg", 0.0, between(-1e8, 0)) / kRadPerDeg;
+  if (p.rotor_observer_torque_rate && p.rotor_observer_pole_rad_s <= 0) {
+    top.fail("rotor_observer_torque_rate", "needs the rotor-speed observer (rotor_observer_pole_rad_s > 0)");
+  }
   if (p.rotor_observer_pole_rad_s > 0 && p.output != MnaccOutput::model_incremental) {
     top.fail("rotor_observer_pole_rad_s", "needs output: model_incremental (the observer uses its actuator model)");
   }

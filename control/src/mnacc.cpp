@@ -66,9 +66,10 @@ double Mnacc::core_function(const ControllerInput& in, double pitch, double pitc
 }
 
 bool Mnacc::state_finite() const {
-  const double states[] = {reference_,     model_pitch_,          model_rate_,     observed_pitch_,
-                           observed_rate_, input_offset_,         observed_rotor_speed_, unknown_torque_,
-                           start_s_,       zeta1_,                theta_,       model_input_};
+  const double states[] = {reference_,      model_pitch_,   model_rate_,           observed_pitch_,
+                           observed_rate_,  input_offset_,  observed_rotor_speed_, unknown_torque_,
+                           unknown_torque_rate_, start_s_,  zeta1_,                theta_,
+                           model_input_};
   for (double v : states) {
     if (!std::isfinite(v)) return false;
   }
@@ -92,7 +93,9 @@ void Mnacc::reset(const ControllerInput& first) {
   sent_count_ = sent_next_ = 0;
   observed_rotor_speed_ = first.rotor_speed_rad_s;
   unknown_torque_ = shaft_torque(first) - p_.nominal_torque_pitch_slope_nm_per_rad * model_pitch_;  // at rest
+  unknown_torque_rate_ = 0;
   warm_up_left_ = p_.warm_up_samples;
+  running_ = false;
   if (warm_up_left_ <= 0) start_constraints(first.time_s, first.rotor_speed_rad_s - p_.rotor_speed_reference_rad_s, 0.0);
 }
 
@@ -102,6 +105,21 @@ void Mnacc::start_constraints(double time_s, double e1, double acceleration) {
   start_s_ = time_s;
   e1_bound_ = TimeVaryingConstraint(p_.e1, e1);
   e2_bound_ = TimeVaryingConstraint(p_.e2, acceleration - alpha1(e1, 0.0));
+}
+
+// alpha_1 as the law applies it at error e1, acceleration e1' and time t from
+// the start: with the guard, e1 held inside chi_max of its bounds, and
+// |alpha_1| at most alpha1_limit (its derivative then 0).
+Dual Mnacc::applied_alpha1(double e1, double acceleration, double t) const {
+  if (p_.guard) e1 = std::clamp(e1, p_.chi_max * e1_bound_.lower(t), p_.chi_max * e1_bound_.upper(t));
+  const Dual a1 = alpha1(Dual(e1, acceleration), Dual(t, 1.0));
+  if (p_.guard && std::abs(a1.v) > p_.alpha1_limit_rad_s2) return Dual(std::copysign(p_.alpha1_limit_rad_s2, a1.v), 0.0);
+  return a1;
+}
+
+std::optional<double> Mnacc::virtual_control_rad_s2(double e1_rad_s, double time_s) const {
+  if (!running_) return std::nullopt;  // before the start, or holding the pitch
+  return applied_alpha1(e1_rad_s, 0.0, time_s - start_s_).v;
 }
 
 namespace {
@@ -192,11 +210,19 @@ double Mnacc::shaft_torque(const ControllerInput& in) const {
 
 // The rotor-speed observer (rotor_observer_pole_rad_s): predict with the
 // model, correct by the measured speed's innovation; its error obeys
-// s^2 + l1 s + l2 / J = (s + p)^2.
+// s^2 + l1 s + l2 / J = (s + p)^2, or, with d's rate r as a third state
+// (d' = r, r' = 0), s^3 + l1 s^2 + l2 s / J + l3 / J = (s + p)^3.
 void Mnacc::advance_rotor_observer(const ControllerInput& in, double dt) {
   const double pole = p_.rotor_observer_pole_rad_s, inertia = p_.plant.drivetrain_inertia_kg_m2;
   observed_rotor_speed_ += dt * observed_rotor_acceleration(in);
   const double innovation = in.rotor_speed_rad_s - observed_rotor_speed_;
+  if (p_.rotor_observer_torque_rate) {
+    unknown_torque_ += dt * unknown_torque_rate_;
+    observed_rotor_speed_ += dt * 3 * pole * innovation;
+    unknown_torque_ += dt * 3 * pole * pole * inertia * innovation;
+    unknown_torque_rate_ += dt * pole * pole * pole * inertia * innovation;
+    return;
+  }
   observed_rotor_speed_ += dt * 2 * pole * innovation;
   unknown_torque_ += dt * pole * pole * inertia * innovation;
 }
@@ -267,7 +293,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   // 1. Tracking error and the rotor acceleration (eq. 11).
   const Estimates x = estimate(in, pitch, dt);
   const double rotor_speed = x.rotor_speed_rad_s, acceleration = x.rotor_acceleration_rad_s2;
-  double e1 = rotor_speed - p_.rotor_speed_reference_rad_s;
+  const double e1 = rotor_speed - p_.rotor_speed_reference_rad_s;
   if (warm_up_left_ > 0) {
     s.rotor_acceleration_estimate_rad_s2 = acceleration;
     s.e1_rad_s = e1;
@@ -282,11 +308,10 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   const double t = in.time_s - start_s_;
   const double e1_upper = e1_bound_.upper(t), e1_lower = e1_bound_.lower(t);
   s.constraint_breached = e1 >= e1_upper || e1 <= e1_lower;
-  if (p_.guard) e1 = std::clamp(e1, p_.chi_max * e1_lower, p_.chi_max * e1_upper);
+  running_ = true;
 
   // 2. alpha_1 and, exactly, its time derivative along e1' = omega_r' (eq. 41).
-  Dual a1 = alpha1(Dual(e1, acceleration), Dual(t, 1.0));
-  if (p_.guard && std::abs(a1.v) > p_.alpha1_limit_rad_s2) a1 = Dual(std::copysign(p_.alpha1_limit_rad_s2, a1.v), 0.0);
+  const Dual a1 = applied_alpha1(e1, acceleration, t);
 
   // 3. e2 and its constraint (eqs. 11, 40).
   double e2 = acceleration - a1.v;

@@ -87,6 +87,25 @@ TEST(Mnacc, Alpha1DerivativeIsExact) {
   EXPECT_NEAR(d.d, fd, 1e-7);
 }
 
+// The virtual control a study evaluates at the true e1 (the theorem's e2):
+// none before the law runs; then eq. 41's alpha_1 at the time since the
+// start, and, with the guard, e1 held to chi_max of its bound and |alpha_1|
+// to its limit, as the law's own step applies it.
+TEST(Mnacc, VirtualControlIsAlpha1AsTheStepAppliesIt) {
+  MnaccParameters p = parameters();
+  Mnacc law(p, 0.01);
+  law.reset({5.0, 162.0 / 95, 162.0, {0.2, 0.2, 0.2}, 30234, 4.8e6});
+  EXPECT_FALSE(law.virtual_control_rad_s2(0.01, 5.0).has_value());
+  law.step({5.0, 162.0 / 95, 162.0, {0.2, 0.2, 0.2}, 30234, 4.8e6}, 0.01);
+  const double t = 7.0, e1 = 0.005;
+  ASSERT_TRUE(law.virtual_control_rad_s2(e1, 5.0 + t).has_value());
+  EXPECT_DOUBLE_EQ(*law.virtual_control_rad_s2(e1, 5.0 + t), law.alpha1(e1, t));
+  const double upper = law.e1_constraint().upper(t);
+  const double held = *law.virtual_control_rad_s2(2 * upper, 5.0 + t);
+  EXPECT_DOUBLE_EQ(std::abs(held), std::min(std::abs(law.alpha1(p.chi_max * upper, t)), p.alpha1_limit_rad_s2));
+  EXPECT_LT(held, 0.0);  // past the upper bound: decelerate
+}
+
 TEST(Mnacc, NoNanOrInfinityForAnyFiniteInput) {
   for (bool guard : {true, false}) {
     MnaccParameters p = parameters();

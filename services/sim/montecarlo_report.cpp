@@ -42,7 +42,7 @@ BestAverageWorst over_cell(const Cell& c, const std::vector<RunSummary>& results
 
 struct CellChecks {
   std::size_t runs_with_violations = 0, runs_not_completed = 0;
-  std::uint64_t violation_samples = 0, estimated_violation_samples = 0;
+  std::uint64_t violation_samples = 0, estimated_violation_samples = 0, with_laws_alpha1_samples = 0;
   double worst_peak_rotor_speed_rad_s = 0;
   double worst_peak_after_start_rad_s = 0;  // from the PM statistics' start on
 };
@@ -55,6 +55,7 @@ CellChecks checks_of(const Cell& c, const std::vector<RunSummary>& results, std:
     k.runs_not_completed += r.finite && r.samples == samples ? 0 : 1;
     k.violation_samples += r.constraint_violation_samples;
     k.estimated_violation_samples += r.estimated_constraint_violation_samples;
+    k.with_laws_alpha1_samples += r.violation_samples_with_laws_alpha1;
     k.worst_peak_rotor_speed_rad_s = std::max(k.worst_peak_rotor_speed_rad_s, r.peak_rotor_speed_rad_s);
     k.worst_peak_after_start_rad_s = std::max(k.worst_peak_after_start_rad_s, r.peak_rotor_speed_after_start_rad_s);
   }
@@ -100,7 +101,7 @@ std::string runs_csv(const std::vector<StudyRun>& plan, const std::vector<RunSum
   out << "noise_set,case,run,noise_seed,pm_max_percent,pm_min_percent,pm_mean_percent,pm_std_percent,"
          "constraint_violation_samples,estimated_constraint_violation_samples,peak_rotor_speed_rad_s,completed,"
          "peak_rotor_speed_after_start_rad_s,pitch_travel_deg,reference_travel_deg,reference_step_median_deg,"
-         "reference_step_p99_deg,reference_step_max_deg,samples_outside_at\n";
+         "reference_step_p99_deg,reference_step_max_deg,samples_outside_at,violation_samples_with_laws_alpha1\n";
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const RunSummary& r = results[i];
     out << plan[i].noise_set << ',' << study::to_string(plan[i].study_case) << ',' << plan[i].run << ','
@@ -111,7 +112,7 @@ std::string runs_csv(const std::vector<StudyRun>& plan, const std::vector<RunSum
         << exact(r.peak_rotor_speed_after_start_rad_s) << ',' << exact(rad_to_deg(r.pitch_travel_rad)) << ','
         << exact(rad_to_deg(r.reference_travel_rad)) << ',' << exact(rad_to_deg(r.reference_step_median_rad)) << ','
         << exact(rad_to_deg(r.reference_step_p99_rad)) << ',' << exact(rad_to_deg(r.reference_step_max_rad)) << ','
-        << violation_places(r) << '\n';
+        << violation_places(r) << ',' << r.violation_samples_with_laws_alpha1 << '\n';
   }
   return out.str();
 }
@@ -160,6 +161,7 @@ nlohmann::json table_json(const StudyDescription& d, const std::vector<StudyRun>
       cell["runs_with_constraint_violations"] = k.runs_with_violations;
       cell["constraint_violation_samples"] = k.violation_samples;
       cell["estimated_constraint_violation_samples"] = k.estimated_violation_samples;
+      cell["violation_samples_with_laws_alpha1"] = k.with_laws_alpha1_samples;
     }
     cells.push_back(cell);
   }
@@ -205,7 +207,7 @@ std::string table_markdown(const StudyDescription& d, const std::vector<StudyRun
   };
   block(PmStatistic::maximum, PmStatistic::minimum, "Max", "Min");
   block(PmStatistic::mean, PmStatistic::std_dev, "Mean", "Std");
-  out << "\n| Set | Case | runs | runs outside the constraints | samples outside, true (estimated) | runs not "
+  out << "\n| Set | Case | runs | runs outside the constraints | samples outside: true (with the law's alpha_1; estimated) | runs not "
          "completed (a signal not finite) | worst peak rotor speed [rad/s] | from " << d.pm_statistics_from_s
       << " s on [rad/s] |\n"
          "|---|---|---|---|---|---|---|---|\n";
@@ -215,7 +217,8 @@ std::string table_markdown(const StudyDescription& d, const std::vector<StudyRun
     std::snprintf(peak, sizeof peak, "%.4f | %.4f", k.worst_peak_rotor_speed_rad_s, k.worst_peak_after_start_rad_s);
     out << "| Set " << c.noise_set << " | " << study::to_string(c.study_case) << " | " << c.runs.size() << " | ";
     if (d.law_has_constraints) {
-      out << k.runs_with_violations << " | " << k.violation_samples << " (" << k.estimated_violation_samples << ")";
+      out << k.runs_with_violations << " | " << k.violation_samples << " (" << k.with_laws_alpha1_samples << "; "
+          << k.estimated_violation_samples << ")";
     } else {
       out << "- | - (no constraints in this law)";
     }

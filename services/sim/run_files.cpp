@@ -14,7 +14,7 @@ constexpr const char* kColumns =
     "pitch_reference_rad,generator_torque_nm,power_w,pm_percent,e1_rad_s,e1_upper_rad_s,e1_lower_rad_s,"
     "e2_rad_s2,e2_upper_rad_s2,e2_lower_rad_s2,alpha1_rad_s2,alpha2_rad_s3,nussbaum_argument,nussbaum_gain,"
     "theta_f_estimate,rotor_acceleration_rad_s2,rotor_acceleration_estimate_rad_s2,actuator_offset_estimate_rad,"
-    "active_faults,mode\n";
+    "active_faults,mode,alpha1_at_true_e1_rad_s2\n";
 
 }  // namespace
 
@@ -23,14 +23,14 @@ bool write_timeseries_row(std::FILE* f, const study::SampleRecord& r) {
   const control::ControllerSignals& s = r.output->signals;
   return std::fprintf(f,
                       "%.2f,%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
-                      "%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%u,%s\n",
+                      "%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%u,%s,%.6g\n",
                       r.time_s, t.hub_wind_m_s, t.drivetrain.rotor_speed_rad_s, t.drivetrain.generator_speed_rad_s,
                       t.blades[0].pitch_rad, t.blades[1].pitch_rad, t.blades[2].pitch_rad,
                       r.output->pitch_reference_rad[0], t.generator_torque_nm, t.electrical_power_w, r.pm_percent,
                       s.e1_rad_s, s.e1_upper_rad_s, s.e1_lower_rad_s, s.e2_rad_s2, s.e2_upper_rad_s2, s.e2_lower_rad_s2,
                       s.alpha1_rad_s2, s.alpha2_rad_s3, s.nussbaum_argument, s.nussbaum_gain, s.theta_f_estimate,
                       t.rotor_acceleration_rad_s2, s.rotor_acceleration_estimate_rad_s2, s.actuator_offset_estimate_rad,
-                      t.faults.active_mask, plant::to_string(r.mode)) > 0;
+                      t.faults.active_mask, plant::to_string(r.mode), r.alpha1_at_true_e1_rad_s2) > 0;
 }
 
 std::string law_file_for(const std::string& law, int noise_set, const std::string& override_file) {

@@ -88,6 +88,7 @@ int run(const SimOptions& o) {
       {"pm_mean_percent", s.pm_mean_percent}, {"pm_std_percent", s.pm_std_percent},
       {"constraint_violation_samples", s.constraint_violation_samples},
       {"estimated_constraint_violation_samples", s.estimated_constraint_violation_samples},
+      {"violation_samples_with_laws_alpha1", s.violation_samples_with_laws_alpha1},
       {"rotor_speed_limit_rad_s", o.limits.rotor_speed_limit_rad_s},
       {"pm_statistics_from_s", o.limits.pm_statistics_from_s},
       {"rotor_speed_over_limit_samples", s.rotor_speed_over_limit_samples},
@@ -103,10 +104,12 @@ int run(const SimOptions& o) {
       {"rated_power_w", scenario.turbine.turbine.generator.rated_power_w}};
   if (!o.out_dir.empty()) std::ofstream(o.out_dir + "/summary.json") << summary.dump(2) << "\n";
   std::printf(
-      "%s %s seed %llu: PM max %.3f %% mean %.3f %% std %.3f %%, constraint violations %llu (estimated %llu), "
+      "%s %s seed %llu: PM max %.3f %% mean %.3f %% std %.3f %%, constraint violations %llu (with the law's alpha_1 "
+      "%llu, estimated %llu), "
       "peak rotor speed %.4f rad/s, %.0f s in %.1f s%s\n",
       scenario.name.c_str(), o.law.c_str(), static_cast<unsigned long long>(seed), s.pm_max_percent, s.pm_mean_percent,
       s.pm_std_percent, static_cast<unsigned long long>(s.constraint_violation_samples),
+      static_cast<unsigned long long>(s.violation_samples_with_laws_alpha1),
       static_cast<unsigned long long>(s.estimated_constraint_violation_samples), s.peak_rotor_speed_rad_s,
       static_cast<double>(s.samples) * dt, wall,
       !s.finite ? " (STOPPED: a signal stopped being finite)" : s.interrupted ? " (INTERRUPTED: not complete)" : "");

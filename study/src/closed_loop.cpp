@@ -86,14 +86,20 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, control::PitchLaw& law, s
     if (wr > limits.rotor_speed_limit_rad_s) ++s.rotor_speed_over_limit_samples;
 
     const control::ControllerSignals& c = out.signals;
+    double alpha1_at_true_e1 = 0;
     if (c.has_constraints) {
       const auto outside = [&c](double e1, double e2) {
         return e1 >= c.e1_upper_rad_s || e1 <= c.e1_lower_rad_s || e2 >= c.e2_upper_rad_s2 || e2 <= c.e2_lower_rad_s2;
       };
-      if (outside(wr - speed_reference, truth.rotor_acceleration_rad_s2 - c.alpha1_rad_s2)) {
+      // The theorem's e2 takes alpha_1 at the true e1; the law's alpha_1 is
+      // at its estimate, and its noise alone can carry e2 past a bound.
+      const double e1 = wr - speed_reference;
+      alpha1_at_true_e1 = law.virtual_control_rad_s2(e1, in.time_s).value_or(c.alpha1_rad_s2);
+      if (outside(e1, truth.rotor_acceleration_rad_s2 - alpha1_at_true_e1)) {
         ++s.constraint_violation_samples;
         place_violation(s, truth.time_s);
       }
+      if (outside(e1, truth.rotor_acceleration_rad_s2 - c.alpha1_rad_s2)) ++s.violation_samples_with_laws_alpha1;
       if (outside(c.e1_rad_s, c.e2_rad_s2)) ++s.estimated_constraint_violation_samples;
     }
     if (c.output_saturated) ++s.saturated_samples;
@@ -106,7 +112,7 @@ RunSummary run_closed_loop(plant::PlantRuntime& plant, control::PitchLaw& law, s
       if (k > 0) reference_steps.push_back(std::abs(reference - last_reference));
       last_reference = reference;
     }
-    if (observe) observe({k, truth.time_s, &truth, &m, &out, plant.mode(), pm});
+    if (observe) observe({k, truth.time_s, &truth, &m, &out, plant.mode(), pm, alpha1_at_true_e1});
     plant.step();
   }
   summarise_reference_steps(reference_steps, s);

@@ -175,6 +175,25 @@ TEST(MnaccReferenceBound, AtTheActuatorsRateNoLawCancelsTheBiasEndInsideE2sBound
   EXPECT_LT(acceleration(50), e2_bound / 2);
 }
 
+// The theorem bounds e2 = omega_r' - alpha_1(e1, t) of the true state. The
+// law's own alpha_1 is taken at its estimate of e1, and counting the true
+// omega_r' against that counts the estimate's noise as the state's. On Set 2,
+// case C2, seed 38 (Table 2, mnacc_set2.yaml) the true state stays inside
+// both constraints while the mixed measure leaves e2's bound at the end of
+// the bias (docs/results.md, "Constraint violations, each explained").
+TEST(MnaccTrueState, E2TakesTheLawsAlpha1AtTheTrueE1) {
+  plant::Scenario s = scenario("single_fault");
+  s.noise_set = 2;
+  s.noise_seed = 38;
+  control::Mnacc mnacc(control::load_mnacc(WINDPITCH_CONFIG_DIR "/controller/mnacc_set2.yaml",
+                                           plant::turbine_constants(s.turbine)),
+                       s.turbine.turbine.sample_time_s);
+  const study::RunSummary r = run(s, mnacc, kWholeRun);
+  ASSERT_EQ(r.samples, kWholeRun);
+  EXPECT_EQ(r.constraint_violation_samples, 0u);
+  EXPECT_GT(r.violation_samples_with_laws_alpha1, 0u);
+}
+
 // A command applied one sample late (command_delay_samples: 1), noise Set 1:
 // MNACC still keeps e1 and e2 of the true state inside their constraints
 // through Table 2's faults, its PM maximum below the best of the paper's

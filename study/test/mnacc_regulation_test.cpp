@@ -294,7 +294,7 @@ TEST(MnaccLawFile, Eq10sBoundsHoldOnTheBenchmark) {
 }
 
 // The observer's file errors name the key: it needs the actuator model
-// (model_incremental) and a negative dT_a/dbeta.
+// (model_incremental) and a negative dT_a/dbeta; its torque rate needs it.
 TEST(MnaccLawFile, RefusesARotorObserverWithoutWhatItNeeds) {
   const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/fault_free.yaml");
   const std::string path = ::testing::TempDir() + "observer.yaml";
@@ -314,6 +314,10 @@ TEST(MnaccLawFile, RefusesARotorObserverWithoutWhatItNeeds) {
   EXPECT_NE(refusal("nominal_torque_pitch_slope_nm_per_deg: -5.9e5\noutput: incremental\n").find("model_incremental"),
             std::string::npos);
   EXPECT_EQ(refusal("nominal_torque_pitch_slope_nm_per_deg: -5.9e5\n"), "");
+  EXPECT_NE(refusal("nominal_torque_pitch_slope_nm_per_deg: -5.9e5\nrotor_observer_pole_rad_s: 0\n"
+                    "rotor_observer_torque_rate: true\n")
+                .find("rotor_observer_torque_rate"),
+            std::string::npos);
 }
 
 }  // namespace

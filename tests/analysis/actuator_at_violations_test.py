@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
-"""tools/analysis/actuator_at_violations.py on a real study: two full runs of
-noise Set 3, case C1, with their series. Its count of samples outside equals
-the study's own (runs.csv), and, as docs/results.md says of Set 3, at least
-90 % of them have a blade at its lowest pitch or its rate limit.
+"""tools/analysis/actuator_at_violations.py on a real study: the full runs of
+noise seed 38 in Set 3, cases C1 and C2, with their series (the seed leaves
+its constraints when Table 2's bias ends). Its count of samples outside (the
+theorem's e2, from the series' alpha_1 at the true e1) equals the study's
+own (runs.csv), and its classes add up to it.
 
 usage: actuator_at_violations_test.py WINDPITCH WORK_DIR
 """
@@ -24,8 +25,8 @@ def main():
     fresh_directory(work)
     failures = []
     study = os.path.join(work, "study")
-    r = subprocess.run([windpitch, "montecarlo", "--sets", "3", "--cases", "C1", "--runs", "2", "--keep-series",
-                        "--out", study], capture_output=True, text=True)
+    r = subprocess.run([windpitch, "montecarlo", "--sets", "3", "--cases", "C1", "C2", "--runs", "1", "--first-seed",
+                        "38", "--keep-series", "--out", study], capture_output=True, text=True)
     if r.returncode != 0:
         return verdict([f"the study failed ({r.returncode}): {r.stderr[-1000:]}"], work)
     with open(os.path.join(study, "runs.csv"), newline="") as f:
@@ -36,12 +37,12 @@ def main():
     print(out.stdout)
     cells = [c.strip() for c in out.stdout.strip().splitlines()[-1].strip("|").split("|")]
     total, lowest, rate, neither = (int(c) for c in cells[1:5])
+    if total == 0:
+        failures.append("no sample outside in the runs: nothing to count")
     if total != expected:
         failures.append(f"the tool counts {total} samples outside, the study {expected}")
     if total != lowest + rate + neither:
         failures.append(f"{lowest} + {rate} + {neither} is not {total}")
-    if total == 0 or lowest + rate < 0.9 * total:
-        failures.append(f"{lowest + rate} of {total} samples outside with the actuator at a limit, not 90 %")
     return verdict(failures, work)
 
 

@@ -10,13 +10,14 @@ table by control_test) and from the baselines run on the same seeds:
 
 - every run completed, and the rotor below delta_omega_r = 1.736 rad/s from
   10 s on (the paper's requirement (ii), after the start);
-- Set 1: no sample of the true state outside the constraints, and every
-  run's PM maximum below the best of the paper's 100 runs;
+- Sets 1 and 2: no sample of the true state outside the constraints (e2
+  with the law's alpha_1 at the true e1, the theorem's);
+- Set 1: every run's PM maximum below the best of the paper's 100 runs;
 - Sets 2 and 3: every run's PM maximum below the paper's worst, the average
-  PM maximum and mean below the paper's averages; Set 2's samples outside
-  only at the places results.md names, Set 3's at least 90 % there (the wind
-  ramp out of a lull, the end of Table 2's bias, the leak and the air
-  content; results.md leaves 2 % unexplained);
+  PM maximum and mean below the paper's averages;
+- Set 3: every sample outside at the places results.md names (the wind ramp
+  out of a lull, the end of Table 2's bias), and every run's PM mean below
+  the best of the paper's 100 runs;
 - MNACC's average PM maximum, mean and standard deviation below the
   benchmark PI's and the gain-scheduled PI's;
 - MNACC's average true-blade pitch travel at most the PI's, and with Set 1
@@ -39,13 +40,9 @@ from script_test import fresh_directory, verdict  # noqa: E402
 ROTOR_SPEED_LIMIT = 1.736  # delta_omega_r [rad/s]
 LAWS = ("mnacc", "pi", "gspi")
 CELLS = [(s, c) for s in (1, 2, 3) for c in ("C1", "C2")]
-# Where results.md places Set 2's samples outside, per case [s]: the wind ramp
-# out of a lull at 155 s (C1); the end of the bias at 300 s (both); the
-# hydraulic leak (800 to 900 s) and the high air content that follows it (C2).
-SET2_PLACES = {"C1": [(154.0, 157.0), (299.0, 302.0)], "C2": [(299.0, 302.0), (800.0, 1000.0)]}
-# Where results.md places Set 3's: the same ramp (150 to 158 s), the end of
-# the bias, the hydraulic leak and the high air content (800 to 1000 s).
-SET3_PLACES = [(150.0, 159.0), (299.0, 306.0), (800.0, 1000.0)]
+# Where results.md places Set 3's samples outside [s]: the wind ramp out of
+# a lull (150 to 159 s) and the end of Table 2's bias (299 to 306 s).
+SET3_PLACES = [(150.0, 159.0), (299.0, 306.0)]
 
 failures = []
 
@@ -103,9 +100,14 @@ def check_mnacc_cell(s, c, rows, cell, runs):
         check(float(x["peak_rotor_speed_after_start_rad_s"]) < ROTOR_SPEED_LIMIT,
               f"{run}: rotor at {x['peak_rotor_speed_after_start_rad_s']} rad/s after the start")
         pm_max = float(x["pm_max_percent"])
-        if s == 1:
+        if s in (1, 2):
             check(int(x["constraint_violation_samples"]) == 0,
                   f"{run}: {x['constraint_violation_samples']} samples outside ({x['samples_outside_at']})")
+        if s == 3:
+            pm_mean = float(x["pm_mean_percent"])
+            check(pm_mean < paper_mean["best"], f"{run}: PM mean {pm_mean:.3f} % not below the paper's best "
+                                                f"{paper_mean['best']} %")
+        if s == 1:
             check(pm_max < paper_max["best"], f"{run}: PM max {pm_max:.3f} % not below the paper's best "
                                               f"{paper_max['best']} %")
         else:
@@ -117,15 +119,11 @@ def check_mnacc_cell(s, c, rows, cell, runs):
         ours = average(rows, column)
         check(ours < paper["average"], f"{where}: average PM {name} {ours:.3f} % not below the paper's "
                                        f"{paper['average']} %")
-    placed = [(a, b, n) for x in rows for a, b, n in spans(x["samples_outside_at"])]
-    if s == 2:
-        for a, b, _ in placed:
-            check(any(lo <= a and b <= hi for lo, hi in SET2_PLACES[c]),
-                  f"{where}: samples outside at {a}-{b} s, where results.md places none")
-    else:
-        total = sum(int(x["constraint_violation_samples"]) for x in rows)
-        named = sum(n for a, b, n in placed if n and any(lo <= a and b <= hi for lo, hi in SET3_PLACES))
-        check(named >= 0.9 * total, f"{where}: {named} of {total} samples outside at the places results.md names")
+    if s == 3:
+        for x in rows:
+            for a, b, _ in spans(x["samples_outside_at"]):
+                check(any(lo <= a and b <= hi for lo, hi in SET3_PLACES),
+                      f"{where} seed {x['noise_seed']}: samples outside at {a}-{b} s, where results.md places none")
 
 
 def main():

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Where MNACC's samples outside its constraints meet the pitch actuator's
 limits: for each sample of the true state outside (e1 = omega_r - omega_r,d
-or e2 = omega_r' - alpha_1 on or past its bound, as `windpitch montecarlo`
-counts them), whether a blade sat at its lowest pitch, moved at its rate
+or e2 = omega_r' - alpha_1(e1, t), the law's alpha_1 at the true e1, on or
+past its bound, as `windpitch montecarlo` counts them), whether a blade sat at its lowest pitch, moved at its rate
 limit (from consecutive samples), or neither: at the first two the law had
 no authority left in that sample, whatever it asked.
 
@@ -24,7 +24,7 @@ SAMPLE_TIME_S = 0.01
 
 def outside(r):
     e1 = float(r["rotor_speed_rad_s"]) - NOMINAL_ROTOR_SPEED_RAD_S
-    e2 = float(r["rotor_acceleration_rad_s2"]) - float(r["alpha1_rad_s2"])
+    e2 = float(r["rotor_acceleration_rad_s2"]) - float(r["alpha1_at_true_e1_rad_s2"])
     return (e1 >= float(r["e1_upper_rad_s"]) or e1 <= float(r["e1_lower_rad_s"]) or
             e2 >= float(r["e2_upper_rad_s2"]) or e2 <= float(r["e2_lower_rad_s2"]))
 

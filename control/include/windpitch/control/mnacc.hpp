@@ -124,8 +124,9 @@ struct MnaccParameters {
   // amplifies the measurement noise (sec^2), and one noisy sample throws
   // alpha_1 to its limit and the reference across its range.
   bool regressed_rotor_speed = false;
-  // The double pole [rad/s] of an observer of omega_r and an unknown torque d
-  // on the drive train as one mass, J omega_r' = d + K beta_hat - (N_g / eta) T_g,s,
+  // The double (with the torque rate, triple) pole [rad/s] of an observer of
+  // omega_r and an unknown torque d on the drive train as one mass,
+  // J omega_r' = d + K beta_hat - (N_g / eta) T_g,s,
   // with beta_hat the actuator observer's estimate of the blade's pitch (the
   // actuator model's, without the observer) and K a nominal dT_a/dbeta:
   // omega_r and its acceleration then come from it, not from the regression,
@@ -133,6 +134,9 @@ struct MnaccParameters {
   // the regression's lag. 0: none.
   double rotor_observer_pole_rad_s = 0;
   double nominal_torque_pitch_slope_nm_per_rad = 0;  // K [N m/rad], negative in full load
+  // The unknown torque's rate as a third state (a triple pole), so that a
+  // ramp of the wind's torque is followed without lag.
+  bool rotor_observer_torque_rate = false;
   GpSettings pitch_gp{20, 0.2, 0.02, 0.0035, 2};
   MnaccPlantConstants plant;
 };
@@ -145,6 +149,7 @@ class Mnacc final : public PitchLaw {
   ControllerOutput step(const ControllerInput& input, double dt_s) override;
   const char* name() const override { return "mnacc"; }
   bool state_finite() const override;
+  std::optional<double> virtual_control_rad_s2(double e1_rad_s, double time_s) const override;
 
   // alpha_1 of eq. 41 at error e1 and time t (from the start of the run).
   template <class T>
@@ -158,6 +163,7 @@ class Mnacc final : public PitchLaw {
   template <class T>
   T sec2_of_error(T e, T delta) const;
   void start_constraints(double time_s, double e1, double acceleration);
+  Dual applied_alpha1(double e1, double acceleration, double t) const;
   void advance_actuator_model(double reference, double measured_pitch, bool at_range_limit, double dt);
   void follow_applied_reference(const ControllerInput& in);
   bool sent_recently(double reference_rad) const;
@@ -199,11 +205,12 @@ class Mnacc final : public PitchLaw {
   std::array<double, 16> sent_{};
   std::size_t sent_count_ = 0, sent_next_ = 0;
   // The rotor-speed observer's states [rad/s, N m].
-  double observed_rotor_speed_ = 0, unknown_torque_ = 0;
+  double observed_rotor_speed_ = 0, unknown_torque_ = 0, unknown_torque_rate_ = 0;
   TimeVaryingConstraint e1_bound_, e2_bound_;
   double start_s_ = 0;
   double zeta1_ = 0, theta_ = 0;
   int warm_up_left_ = 0;
+  bool running_ = false;  // the constraints started and the law stepped past its warm-up
 };
 
 }  // namespace windpitch::control

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 
 namespace windpitch::control {
 
@@ -56,6 +57,14 @@ class PitchLaw {
   virtual const char* name() const = 0;
   // Every state variable is finite (GuardedLaw restarts a law that is not).
   virtual bool state_finite() const = 0;
+  // A law with bounds on e1 and e2 (MNACC): its virtual control alpha_1
+  // [rad/s^2] at rotor-speed error e1 [rad/s] and time [s], as its last
+  // step applied it. A study evaluates it at the true e1 to measure the
+  // theorem's e2 = omega_r' - alpha_1(e1, t) on the true state. The law's
+  // own alpha_1 is taken at its estimated e1.
+  virtual std::optional<double> virtual_control_rad_s2(double /*e1_rad_s*/, double /*time_s*/) const {
+    return std::nullopt;
+  }
 };
 
 }  // namespace windpitch::control

@@ -29,6 +29,7 @@ struct SampleRecord {
   const control::ControllerOutput* output = nullptr;
   plant::PlantMode mode = plant::PlantMode::normal;
   double pm_percent = 0;                          // eq. 48 on the true P_g
+  double alpha1_at_true_e1_rad_s2 = 0;            // the law's alpha_1 at the true e1 (0: a law without)
 };
 
 struct RunLimits {
@@ -53,12 +54,17 @@ struct RunSummary {
   // From RunLimits::pm_statistics_from_s on (population standard deviation).
   double pm_max_percent = 0, pm_min_percent = 0, pm_mean_percent = 0, pm_std_percent = 0;
   // Laws with bounds: samples with e1 or e2 on or past its bound, of the true
-  // state (e1 = omega_r - omega_r,d, e2 = omega_r' - alpha_1: the constraint
-  // the paper proves) and as the law estimated them from the noisy
+  // state (e1 = omega_r - omega_r,d, e2 = omega_r' - alpha_1(e1, t), the
+  // law's alpha_1 at the true e1: the constraint the paper proves) and as the
+  // law estimated them from the noisy
   // measurements (the acceleration estimate's noise alone is about a sixth of
   // e2's bound; docs/mnacc.md).
   std::uint64_t constraint_violation_samples = 0;
   std::uint64_t estimated_constraint_violation_samples = 0;
+  // The true omega_r' less the law's own alpha_1, taken at its estimated
+  // e1: the measure before 2026-12-18. Its estimation noise is counted as
+  // the true state's (docs/results.md).
+  std::uint64_t violation_samples_with_laws_alpha1 = 0;
   // Where the samples outside (true state) are, in time order; the samples
   // of spans beyond kMaxViolationSpans are counted, not placed.
   std::array<ViolationSpan, kMaxViolationSpans> violation_spans{};
