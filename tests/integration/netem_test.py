@@ -138,10 +138,15 @@ def run_case(name, case, windpitch, work, net_delay, env, reference):
                   stdout=open(plant_log, "w"), stderr=subprocess.STDOUT)
     stages, truths, impaired, cut = [], [], False, None
     healed = []  # the simulation time the partition ended (nothing arrives during it: a timer ends it)
+    cut_at = {}  # the simulation and monotonic times the partition began
 
     def heal():
         partition(False)
-        healed.append(truths[-1]["sim_time_s"])
+        # The plant runs in real time: the partition ends at its start's
+        # simulation time plus the wall time it lasted. (The last truth heard
+        # is the one before the partition until the network delivers again,
+        # which on a loaded machine can take longer than removing the rule.)
+        healed.append(cut_at["sim_time_s"] + time.monotonic() - cut_at["monotonic_s"])
     try:
         for line in echo.stdout:
             t = json.loads(line)
@@ -151,6 +156,7 @@ def run_case(name, case, windpitch, work, net_delay, env, reference):
                 impaired = True
             if case.get("partition") and cut is None and t["sim_time_s"] >= PARTITION_AT_S:
                 partition(True)
+                cut_at.update(sim_time_s=t["sim_time_s"], monotonic_s=time.monotonic())
                 cut = threading.Timer(PARTITION_S, heal)
                 cut.start()
             if t["sim_time_s"] >= RUN_S - 0.02:

@@ -123,6 +123,11 @@ def main():
             sys.exit(f"windpitch_plot: cannot read the run in {args.compare}: {e}")
     written = []
 
+    def true_alpha1(r):
+        # The theorem's e2 takes the law's alpha_1 at the true e1; series
+        # written before that column existed have only the law's own.
+        return r.s.get("alpha1_at_true_e1_rad_s2", r.s["alpha1_rad_s2"])
+
     def draw(name, title, ylabel, plot):
         fig, axes = figure(title, runs, ylabel)
         for ax, run in zip(axes, runs):
@@ -136,7 +141,7 @@ def main():
                                   [w - r.summary["rotor_speed_reference_rad_s"] for w in r.s["rotor_speed_rad_s"]]))
     draw("fig5_e2.png", "Figure 5: tracking error e2", "[rad/s^2]",
          lambda ax, r: plot_error(ax, r, "e2_rad_s2", "e2_upper_rad_s2", "e2_lower_rad_s2",
-                                  [a - a1 for a, a1 in zip(r.s["rotor_acceleration_rad_s2"], r.s["alpha1_rad_s2"])]))
+                                  [a - a1 for a, a1 in zip(r.s["rotor_acceleration_rad_s2"], true_alpha1(r))]))
     draw("fig6_rotor_speed.png", "Figure 6: rotor speed", "[rad/s]",
          lambda ax, r: plot_speed(ax, r, "rotor_speed_rad_s", 1.0, 1.0))
     draw("fig7_generator_speed.png", "Figure 7: generator speed", "[rad/s]",
