@@ -145,7 +145,8 @@ double oracle_blade_excursion(const plant::PitchActuatorParameters& p, double bi
 // inside it at the 50 deg/s at which the law keeps the run's constraints.
 TEST(MnaccReferenceBound, AtTheActuatorsRateNoLawCancelsTheBiasEndInsideE2sBound) {
   const plant::Scenario s = scenario("single_fault");
-  control::Mnacc mnacc(shipped_mnacc(s), s.turbine.turbine.sample_time_s);
+  const control::MnaccParameters law = shipped_mnacc(s);
+  control::Mnacc mnacc(law, s.turbine.turbine.sample_time_s);
   plant::TurbineTruth before_end;
   run(s, mnacc, 30000, [&](const study::SampleRecord& x) { before_end = *x.truth; });
   ASSERT_NEAR(before_end.time_s, 299.99, 0.011);
@@ -161,18 +162,16 @@ TEST(MnaccReferenceBound, AtTheActuatorsRateNoLawCancelsTheBiasEndInsideE2sBound
                          turbine::blade_torque_nm(*c.aero, r.air_density_kg_m3, r.radius_m, r.blade_count, wr, v, beta - db)) /
                         (2 * db);
   }
-  const double inertia = c.drivetrain.rotor_inertia_kg_m2 +
-                         c.drivetrain.gear_ratio * c.drivetrain.gear_ratio * c.drivetrain.generator_inertia_kg_m2;
-  const double e2_bound = shipped_mnacc(s).e2.b_upper;
+  const double inertia = law.plant.drivetrain_inertia_kg_m2, e2_bound = law.e2.b_upper;
   const double bias_end = -before_end.faults.actuator[0].bias_rad;
-  const auto acceleration = [&](double rate_deg_s) {
-    return std::abs(slope_nm_per_rad) * oracle_blade_excursion(s.turbine.turbine.actuator, bias_end, deg_to_rad(rate_deg_s)) /
-           inertia;
+  const auto excursion = [&](double rate_deg_s) {
+    return oracle_blade_excursion(s.turbine.turbine.actuator, bias_end, deg_to_rad(rate_deg_s));
   };
+  const double at_8 = excursion(8), at_50 = excursion(50);
   EXPECT_LT(slope_nm_per_rad, 0.0);  // full load: more pitch, less torque
-  EXPECT_GT(acceleration(8), e2_bound) << rad_to_deg(oracle_blade_excursion(s.turbine.turbine.actuator, bias_end, deg_to_rad(8)))
-                                       << " deg, " << slope_nm_per_rad * kRadPerDeg << " N m/deg";
-  EXPECT_LT(acceleration(50), e2_bound / 2);
+  EXPECT_GT(std::abs(slope_nm_per_rad) * at_8 / inertia, e2_bound)
+      << rad_to_deg(at_8) << " deg, " << slope_nm_per_rad * kRadPerDeg << " N m/deg";
+  EXPECT_LT(std::abs(slope_nm_per_rad) * at_50 / inertia, e2_bound / 2);
 }
 
 // The theorem bounds e2 = omega_r' - alpha_1(e1, t) of the true state. The
