@@ -14,3 +14,12 @@ nominal_torque_pitch_slope_nm_per_deg: -5.9e5  # dT_a/dbeta at 17.84 m/s, 11.2 d
 pitch_gp:
   noise_std: 0.035                  # 2 deg (not used while the observer runs)
 zeta1_initial: 0.6                  # as Set 2: the dead zone holds the gain, so it starts higher (docs/mnacc.md)
+# The end of a fault that the actuator observer carries as an offset (Table
+# 2's bias at 300 s) is found by a likelihood-ratio test on the measured
+# pitch, not waited for at the observer's 11 rad/s (docs/mnacc.md, "The
+# offset-return detector").
+offset_return_threshold: 20             # log-likelihood ratio; 15 to 20 measured (docs/mnacc.md)
+offset_return_window_s: 0.4             # onsets tested: the last 0.4 s
+offset_return_pitch_noise_deg: 1.155    # the collective of three 2 deg sensors: 2 / sqrt(3)
+offset_return_min_offset_deg: 3         # smaller offsets end within the observer's own reach
+offset_return_offset_smoothing_s: 1.0   # the kept offset: the estimate over about a second

@@ -1,6 +1,8 @@
 #include "windpitch/control/law_config.hpp"
 
+#include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/control/pi_laws.hpp"
@@ -67,6 +69,22 @@ MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConsta
   p.integrating_rate_per_s = top.number_or("integrating_rate_per_s", 0.0, at_least(0));
   p.actuator_observer_pole_rad_s = top.number_or("actuator_observer_pole_rad_s", 0.0, at_least(0));
   p.actuator_offset_limit_rad = top.number_or("actuator_offset_limit_deg", 40.0, positive()) * kRadPerDeg;
+  OffsetReturnSettings& r = p.offset_return;
+  r.threshold = top.number_or("offset_return_threshold", 0.0, at_least(0));
+  r.window_samples = static_cast<int>(
+      std::lround(top.number_or("offset_return_window_s", 0.4, positive()) / turbine.sample_time_s));
+  r.pitch_noise_rad = top.number_or("offset_return_pitch_noise_deg", 0.0, at_least(0)) * kRadPerDeg;
+  r.min_offset_rad = top.number_or("offset_return_min_offset_deg", 0.0, at_least(0)) * kRadPerDeg;
+  r.offset_smoothing_s = top.number_or("offset_return_offset_smoothing_s", 1.0, at_least(0));
+  if (r.threshold > 0) {
+    if (p.actuator_observer_pole_rad_s <= 0) {
+      top.fail("offset_return_threshold", "needs the actuator observer (actuator_observer_pole_rad_s > 0)");
+    }
+    if (r.window_samples < 2 || r.window_samples > kMaxOffsetReturnWindow) {
+      top.fail("offset_return_window_s", "must be 2 to " + std::to_string(kMaxOffsetReturnWindow) + " samples");
+    }
+    if (r.pitch_noise_rad <= 0) top.fail("offset_return_pitch_noise_deg", "the test needs the pitch's noise");
+  }
   p.guard = top.boolean_or("guard", true);
   p.chi_max = top.number("chi_max", {0.0, 1.0, true});
   p.min_reference_rad = top.number("min_reference_deg", between(-180, 180)) * kRadPerDeg;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "windpitch/control/actuator_model.hpp"
 #include "windpitch/control/nussbaum.hpp"
 #include "windpitch/units.hpp"
 
@@ -27,7 +28,8 @@ MnaccPlantConstants mnacc_plant_constants(double jr, double jg, double bdt, doub
 Mnacc::Mnacc(const MnaccParameters& p, double sample_time_s)
     : p_(p),
       rotor_speed_(p.rotor_speed_gp, sample_time_s, 0),
-      rotor_acceleration_(p.rotor_speed_gp, sample_time_s, 1), pitch_acceleration_(p.pitch_gp, sample_time_s, 2) {
+      rotor_acceleration_(p.rotor_speed_gp, sample_time_s, 1), pitch_acceleration_(p.pitch_gp, sample_time_s, 2),
+      offset_return_(p.plant, p.offset_return) {
   // The observer of (beta, beta', input offset) with the measured pitch:
   // det(sI - A + LC) = s^3 + (2 z w + l1) s^2 + (w^2 + 2 z w l1 + l2) s +
   // w^2 l3, set to (s + p)^3.
@@ -66,8 +68,8 @@ double Mnacc::core_function(const ControllerInput& in, double pitch, double pitc
 }
 
 bool Mnacc::state_finite() const {
-  const double states[] = {reference_,      model_pitch_,   model_rate_,           observed_pitch_,
-                           observed_rate_,  input_offset_,  observed_rotor_speed_, unknown_torque_,
+  const double states[] = {reference_,           model_.pitch_rad, model_.rate_rad_s,     observed_.pitch_rad,
+                           observed_.rate_rad_s, input_offset_,  observed_rotor_speed_, unknown_torque_,
                            unknown_torque_rate_, start_s_,  zeta1_,                theta_,
                            model_input_};
   for (double v : states) {
@@ -83,16 +85,15 @@ void Mnacc::reset(const ControllerInput& first) {
   zeta1_ = p_.zeta1_initial;
   theta_ = p_.theta_initial;
   reference_ = collective_pitch(first.pitch_rad);  // bumpless: start from the blades' pitch
-  model_pitch_ = reference_;
-  model_rate_ = 0;
-  observed_pitch_ = model_pitch_;
-  observed_rate_ = 0;
+  model_ = {reference_, 0};
+  observed_ = model_;
+  offset_return_.clear();
   input_offset_ = 0;
   model_input_ = reference_;
   last_model_sample_.valid = false;
   sent_count_ = sent_next_ = 0;
   observed_rotor_speed_ = first.rotor_speed_rad_s;
-  unknown_torque_ = shaft_torque(first) - p_.nominal_torque_pitch_slope_nm_per_rad * model_pitch_;  // at rest
+  unknown_torque_ = shaft_torque(first) - p_.nominal_torque_pitch_slope_nm_per_rad * model_.pitch_rad;  // at rest
   unknown_torque_rate_ = 0;
   warm_up_left_ = p_.warm_up_samples;
   running_ = false;
@@ -122,29 +123,6 @@ std::optional<double> Mnacc::virtual_control_rad_s2(double e1_rad_s, double time
   return applied_alpha1(e1_rad_s, 0.0, time_s - start_s_).v;
 }
 
-namespace {
-
-// One sample of the actuator (eq. 4) from pitch b [rad] and rate v [rad/s]
-// towards input u [rad], in ten semi-implicit Euler sub-steps, with the rate
-// limit and the range [low, high]; corrections [rad/s, rad/s^2] added to the
-// derivatives, for the observer.
-void advance_actuator(const MnaccPlantConstants& c, double u, double low, double high, double pitch_correction,
-                      double rate_correction, double dt, double& b, double& v) {
-  const double wn = c.actuator_natural_frequency_rad_s, z = c.actuator_damping_ratio;
-  const double h = dt / 10;
-  for (int i = 0; i < 10; ++i) {
-    v += h * (wn * wn * (u - b) - 2 * z * wn * v + rate_correction);
-    if (c.max_pitch_rate_rad_s > 0) v = std::clamp(v, -c.max_pitch_rate_rad_s, c.max_pitch_rate_rad_s);
-    b += h * (v + pitch_correction);
-    if (b <= low || b >= high) {
-      b = std::clamp(b, low, high);
-      v = 0;
-    }
-  }
-}
-
-}  // namespace
-
 // The nominal actuator (eq. 4, healthy), driven by the pitch the law asks of
 // the blade. It is held to the reference's range, not the blade's: without
 // the observer, compensating a bias needs a reference, hence a modelled
@@ -154,17 +132,22 @@ void advance_actuator(const MnaccPlantConstants& c, double u, double low, double
 // reference subtracts.
 void Mnacc::advance_actuator_model(double reference, double measured_pitch, bool at_range_limit, double dt) {
   const MnaccPlantConstants& c = p_.plant;
-  last_model_sample_ = {true,           model_pitch_,   model_rate_, observed_pitch_, observed_rate_,
-                        input_offset_,  measured_pitch, dt,          at_range_limit};
+  last_model_sample_ = {true, model_, observed_, input_offset_, measured_pitch, dt, at_range_limit};
   model_input_ = reference;
   const double asked = reference + input_offset_;
   const bool observed = p_.actuator_observer_pole_rad_s > 0;
   advance_actuator(c, asked, observed ? c.min_pitch_rad : p_.min_reference_rad,
-                   observed ? c.max_pitch_rad : p_.max_reference_rad, 0, 0, dt, model_pitch_, model_rate_);
+                   observed ? c.max_pitch_rad : p_.max_reference_rad, 0, 0, dt, model_);
   if (!observed) return;
-  const double innovation = measured_pitch - observed_pitch_;
+  const ActuatorState predicted = observed_;
+  const double innovation = measured_pitch - predicted.pitch_rad;
   advance_actuator(c, asked, c.min_pitch_rad, c.max_pitch_rad, observer_gain_[0] * innovation,
-                   observer_gain_[1] * innovation, dt, observed_pitch_, observed_rate_);
+                   observer_gain_[1] * innovation, dt, observed_);
+  if (const auto healthy = offset_return_.step(measured_pitch, predicted, input_offset_, reference, dt)) {
+    observed_ = *healthy;  // the fault has ended: the blade as a healthy actuator moves it
+    input_offset_ = 0;
+    return;
+  }
   if (at_range_limit) return;  // the offset is not observable at the blade's stop
   input_offset_ = std::clamp(input_offset_ + dt * observer_gain_[2] * innovation, -p_.actuator_offset_limit_rad,
                              p_.actuator_offset_limit_rad);
@@ -195,10 +178,9 @@ void Mnacc::follow_applied_reference(const ControllerInput& in) {
   const double applied = collective_pitch(in.pitch_reference_applied_rad);
   if (sent_recently(applied)) return;
   const ModelSample s = last_model_sample_;
-  model_pitch_ = s.model_pitch;
-  model_rate_ = s.model_rate;
-  observed_pitch_ = s.observed_pitch;
-  observed_rate_ = s.observed_rate;
+  model_ = s.model;
+  observed_ = s.observed;
+  offset_return_.undo();
   input_offset_ = s.input_offset;
   advance_actuator_model(applied, s.measured_pitch, s.at_range_limit, s.dt);
 }
@@ -231,7 +213,7 @@ void Mnacc::advance_rotor_observer(const ControllerInput& in, double dt) {
 // the blade when it moves against the law's model (a bias that ends), not
 // the model's, which waits for the offset estimate (docs/mnacc.md).
 double Mnacc::observed_rotor_acceleration(const ControllerInput& in) const {
-  const double pitch = p_.actuator_observer_pole_rad_s > 0 ? observed_pitch_ : model_pitch_;
+  const double pitch = p_.actuator_observer_pole_rad_s > 0 ? observed_.pitch_rad : model_.pitch_rad;
   return (unknown_torque_ + p_.nominal_torque_pitch_slope_nm_per_rad * pitch - shaft_torque(in)) /
          p_.plant.drivetrain_inertia_kg_m2;
 }
@@ -244,8 +226,9 @@ Mnacc::Estimates Mnacc::estimate(const ControllerInput& in, double measured_pitc
     advance_rotor_observer(in, dt);
     const MnaccPlantConstants& c = p_.plant;
     const double wn = c.actuator_natural_frequency_rad_s, z = c.actuator_damping_ratio;
-    const double model_acceleration = wn * wn * (model_input_ + input_offset_ - model_pitch_) - 2 * z * wn * model_rate_;
-    return {observed_rotor_speed_, observed_rotor_acceleration(in), model_pitch_, model_acceleration};
+    const double model_acceleration =
+        wn * wn * (model_input_ + input_offset_ - model_.pitch_rad) - 2 * z * wn * model_.rate_rad_s;
+    return {observed_rotor_speed_, observed_rotor_acceleration(in), model_.pitch_rad, model_acceleration};
   }
   const double acceleration = rotor_acceleration_.update(in.rotor_speed_rad_s);
   const double regressed_speed = rotor_speed_.update(in.rotor_speed_rad_s);
@@ -269,7 +252,7 @@ double Mnacc::unclamped_reference(double measured_pitch, double u, double dt) co
       return reference_ + dt * rate * u;
     }
     case MnaccOutput::model_incremental:
-      return model_pitch_ + u - input_offset_;
+      return model_.pitch_rad + u - input_offset_;
   }
   return u;
 }

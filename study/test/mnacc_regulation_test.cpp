@@ -226,6 +226,60 @@ TEST(MnaccOnTheBenchmark, RegulatesNoiseSet3WithTheRotorSpeedObserver) {
   EXPECT_GT(regressed.peak_rotor_speed_after_start, kRotorSpeedLimit);
 }
 
+// Noise Set 3, Table 2's faults, C2 seeds 38 and 83: without the
+// offset-return detector the true state leaves its constraints where the
+// bias ends (the actuator observer, at 11 rad/s under 2 deg of pitch noise,
+// learns the offset's return late; 66 and 47 samples in 300.4 to 301.2 s);
+// with it, as mnacc_set3.yaml ships it, not once (docs/mnacc.md, "The
+// offset-return detector").
+TEST(MnaccOffsetReturn, KeepsSet3InsideItsConstraintsWhereTheBiasEnds) {
+  for (std::uint64_t seed : {38u, 83u}) {
+    plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/single_fault.yaml");
+    s.noise_set = 3;
+    s.noise_seed = seed;
+    const auto run = [&s](const control::MnaccParameters& p) {
+      plant::PlantRuntime plant(s, plant::make_wind(s, 0.01), s.noise_seed);
+      control::Mnacc law(p, 0.01);
+      return study::run_closed_loop(plant, law, 100000, {kRotorSpeedLimit, kPmFromS});
+    };
+    control::MnaccParameters p = shipped("mnacc_set3.yaml");
+    ASSERT_GT(p.offset_return.threshold, 0.0);
+    const study::RunSummary with = run(p);
+    ASSERT_EQ(with.samples, 100000u);
+    EXPECT_EQ(with.constraint_violation_samples, 0u) << "seed " << seed;
+
+    p.offset_return.threshold = 0;
+    const study::RunSummary without = run(p);
+    EXPECT_GT(without.constraint_violation_samples, 0u) << "seed " << seed;
+    for (std::size_t i = 0; i < without.violation_span_count; ++i) {
+      EXPECT_GE(without.violation_spans[i].from_s, 300.0) << "seed " << seed;
+      EXPECT_LT(without.violation_spans[i].to_s, 303.0) << "seed " << seed;
+    }
+  }
+}
+
+// The law file refuses the detector without the actuator observer it
+// corrects, without the pitch's noise, or with a window it cannot hold.
+TEST(MnaccLawFile, RefusesAnOffsetReturnDetectorWithoutWhatItNeeds) {
+  const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/fault_free.yaml");
+  const std::string path = ::testing::TempDir() + "offset_return.yaml";
+  const auto refusal = [&](const std::string& extra) -> std::string {
+    std::ofstream(path) << "inherits: " WINDPITCH_CONFIG_DIR "/controller/mnacc_set3.yaml\n" << extra;
+    try {
+      control::load_mnacc(path, plant::turbine_constants(s.turbine));
+    } catch (const config::ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(refusal(""), "");
+  const std::string no_observers =
+      "actuator_observer_pole_rad_s: 0\nrotor_observer_pole_rad_s: 0\nrotor_observer_torque_rate: false\n";
+  EXPECT_NE(refusal(no_observers).find("offset_return_threshold"), std::string::npos);
+  EXPECT_NE(refusal("offset_return_pitch_noise_deg: 0\n").find("offset_return_pitch_noise_deg"), std::string::npos);
+  EXPECT_NE(refusal("offset_return_window_s: 5\n").find("offset_return_window_s"), std::string::npos);
+}
+
 // The law exactly as the paper prints it (config/controller/mnacc_as_printed.yaml:
 // eq. 18's output, zeta_1(0) = 0, a = e(0), no guard) fails the way
 // mnacc-notes items 1 and 4 predict, from the paper's x(0) with noise Set 1:

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """tools/analysis/actuator_at_violations.py on a real study: the full runs of
-noise seed 38 in Set 3, cases C1 and C2, with their series (the seed leaves
-its constraints when Table 2's bias ends). Its count of samples outside (the
+noise seed 60 in Set 3, case C1, with its series (the run leaves its
+constraints at the wind ramp out of a lull at 155 s; seed 38, which left
+them where Table 2's bias ends, no longer does since the offset-return
+detector). Its count of samples outside (the
 theorem's e2, from the series' alpha_1 at the true e1) equals the study's
 own (runs.csv), and its classes add up to it.
 
@@ -25,8 +27,8 @@ def main():
     fresh_directory(work)
     failures = []
     study = os.path.join(work, "study")
-    r = subprocess.run([windpitch, "montecarlo", "--sets", "3", "--cases", "C1", "C2", "--runs", "1", "--first-seed",
-                        "38", "--keep-series", "--out", study], capture_output=True, text=True)
+    r = subprocess.run([windpitch, "montecarlo", "--sets", "3", "--cases", "C1", "--runs", "1", "--first-seed",
+                        "60", "--keep-series", "--out", study], capture_output=True, text=True)
     if r.returncode != 0:
         return verdict([f"the study failed ({r.returncode}): {r.stderr[-1000:]}"], work)
     with open(os.path.join(study, "runs.csv"), newline="") as f:

@@ -10,14 +10,14 @@ table by control_test) and from the baselines run on the same seeds:
 
 - every run completed, and the rotor below delta_omega_r = 1.736 rad/s from
   10 s on (the paper's requirement (ii), after the start);
-- Sets 1 and 2: no sample of the true state outside the constraints (e2
-  with the law's alpha_1 at the true e1, the theorem's);
+- Sets 1 and 2, and Set 3 C2: no sample of the true state outside the
+  constraints (e2 with the law's alpha_1 at the true e1, the theorem's);
 - Set 1: every run's PM maximum below the best of the paper's 100 runs;
 - Sets 2 and 3: every run's PM maximum below the paper's worst, the average
   PM maximum and mean below the paper's averages;
-- Set 3: every sample outside at the places results.md names (the wind ramp
-  out of a lull, the end of Table 2's bias), and every run's PM mean below
-  the best of the paper's 100 runs;
+- Set 3: every sample outside at the one place results.md names (the wind
+  ramp out of a lull, C1), and every run's PM mean below the best of the
+  paper's 100 runs;
 - MNACC's average PM maximum, mean and standard deviation below the
   benchmark PI's and the gain-scheduled PI's;
 - MNACC's average true-blade pitch travel at most the PI's, and with Set 1
@@ -41,8 +41,11 @@ ROTOR_SPEED_LIMIT = 1.736  # delta_omega_r [rad/s]
 LAWS = ("mnacc", "pi", "gspi")
 CELLS = [(s, c) for s in (1, 2, 3) for c in ("C1", "C2")]
 # Where results.md places Set 3's samples outside [s]: the wind ramp out of
-# a lull (150 to 159 s) and the end of Table 2's bias (299 to 306 s).
-SET3_PLACES = [(150.0, 159.0), (299.0, 306.0)]
+# a lull (150 to 159 s). The end of Table 2's bias (299 to 306 s) had them
+# until the offset-return detector (docs/mnacc.md).
+SET3_PLACES = [(150.0, 159.0)]
+# The cells in which no run may leave the constraints.
+CELLS_INSIDE = [(1, "C1"), (1, "C2"), (2, "C1"), (2, "C2"), (3, "C2")]
 
 failures = []
 
@@ -100,7 +103,7 @@ def check_mnacc_cell(s, c, rows, cell, runs):
         check(float(x["peak_rotor_speed_after_start_rad_s"]) < ROTOR_SPEED_LIMIT,
               f"{run}: rotor at {x['peak_rotor_speed_after_start_rad_s']} rad/s after the start")
         pm_max = float(x["pm_max_percent"])
-        if s in (1, 2):
+        if (s, c) in CELLS_INSIDE:
             check(int(x["constraint_violation_samples"]) == 0,
                   f"{run}: {x['constraint_violation_samples']} samples outside ({x['samples_outside_at']})")
         if s == 3:

@@ -40,31 +40,12 @@
 
 #include "windpitch/control/constraints.hpp"
 #include "windpitch/control/gp_derivative.hpp"
+#include "windpitch/control/mnacc_plant.hpp"
+#include "windpitch/control/offset_return_detector.hpp"
 #include "windpitch/control/pitch_law.hpp"
 #include "windpitch/units.hpp"
 
 namespace windpitch::control {
-
-// The plant constants of eq. 3 and eq. 10, from the turbine's parameters.
-struct MnaccPlantConstants {
-  double c1 = 0, c2 = 0, c3 = 0, c4 = 0, a3 = 0;
-  double drivetrain_inertia_kg_m2 = 0;       // J_r + N_g^2 J_g: the drive train as one mass, rotor side
-  double torque_pitch_bound_nm_per_rad = 0;  // L: |T_a,beta| <= L
-  double actuator_natural_frequency_rad_s = 11.11;
-  double actuator_damping_ratio = 0.6;
-  double gear_ratio = 95;
-  double drivetrain_efficiency = 0.97;
-  double max_generator_torque_nm = 0;
-  double max_pitch_rate_rad_s = deg_to_rad(8);  // <= 0: none
-  double min_pitch_rad = deg_to_rad(-2), max_pitch_rad = deg_to_rad(90);  // the blade's range
-};
-
-// c1..c4 and a3 from the drive train's parameters (the paper's definitions
-// below eq. 3).
-MnaccPlantConstants mnacc_plant_constants(double rotor_inertia_kg_m2, double generator_inertia_kg_m2,
-                                          double torsion_damping_nm_s_per_rad, double rotor_friction_nm_s_per_rad,
-                                          double generator_friction_nm_s_per_rad, double gear_ratio,
-                                          double drivetrain_efficiency);
 
 enum class MnaccOutput { incremental, as_printed, integrating, model_incremental };
 
@@ -111,6 +92,10 @@ struct MnaccParameters {
   // without end. Not frozen under the rate bound, where the model still
   // follows what the actuator is given (docs/mnacc.md).
   double actuator_offset_limit_rad = deg_to_rad(40);
+  // With the observer: the test that the offset has gone back to 0 (a fault
+  // that ends), which then takes the observer there at once
+  // (offset_return_detector.hpp). Off unless its threshold is set.
+  OffsetReturnSettings offset_return;
   double min_reference_rad = deg_to_rad(-45);
   double max_reference_rad = deg_to_rad(90);
   // The published reference moves at most this fast [rad/s] (<= 0: no bound).
@@ -182,12 +167,13 @@ class Mnacc final : public PitchLaw {
   GpDerivative rotor_speed_, rotor_acceleration_;
   GpDerivative pitch_acceleration_;
   double reference_ = 0;  // the integrating reading's state [rad]
-  double model_pitch_ = 0, model_rate_ = 0;  // model_incremental: the nominal actuator [rad, rad/s]
-  // The observer: the blade's pitch and rate as measured [rad, rad/s], and the
-  // actuator's input offset [rad]; its gains on pitch [1/s], rate [1/s^2],
-  // offset [1/s].
-  double observed_pitch_ = 0, observed_rate_ = 0, input_offset_ = 0;
+  ActuatorState model_;  // model_incremental: the nominal actuator
+  // The observer: the blade's pitch and rate as measured, and the actuator's
+  // input offset [rad]; its gains on pitch [1/s], rate [1/s^2], offset [1/s].
+  ActuatorState observed_;
+  double input_offset_ = 0;
   double observer_gain_[3] = {0, 0, 0};
+  OffsetReturnDetector offset_return_;
   // The reference the actuator model last ran on [rad]: the law's own, or the
   // one the plant reports it applied instead.
   double model_input_ = 0;
@@ -195,7 +181,8 @@ class Mnacc final : public PitchLaw {
   // sample's inputs, to run it again on the reference the actuator followed.
   struct ModelSample {
     bool valid = false;
-    double model_pitch = 0, model_rate = 0, observed_pitch = 0, observed_rate = 0, input_offset = 0;
+    ActuatorState model, observed;
+    double input_offset = 0;
     double measured_pitch = 0, dt = 0;
     bool at_range_limit = false;
   } last_model_sample_;
