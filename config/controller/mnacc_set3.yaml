@@ -14,6 +14,11 @@ nominal_torque_pitch_slope_nm_per_deg: -5.9e5  # dT_a/dbeta at 17.84 m/s, 11.2 d
 pitch_gp:
   noise_std: 0.035                  # 2 deg (not used while the observer runs)
 zeta1_initial: 0.6                  # as Set 2: the dead zone holds the gain, so it starts higher (docs/mnacc.md)
+# |alpha_1| at most this near e1's bound, below e2's 0.05: with the rotor
+# observer's lag under Set 3's speed noise, e1 can near its bound in a gust,
+# and at 0.07 e2 then asked a deceleration no blade gives in time
+# (docs/mnacc.md, "The guard"; 0.025 to 0.04 measured, the middle taken).
+rotor_acceleration_limit_rad_s2: 0.035
 # The end of a fault that the actuator observer carries as an offset (Table
 # 2's bias at 300 s) is found by a likelihood-ratio test on the measured
 # pitch, not waited for at the observer's 11 rad/s (docs/mnacc.md, "The

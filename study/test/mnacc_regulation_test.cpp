@@ -199,13 +199,12 @@ TEST(MnaccOnTheBenchmark, StartingWithTheWrongSignOfTheGainStillRegulates) {
 // with the rotor-speed observer of mnacc_set3.yaml the law regulates, the
 // rotor below its limit after the start, the power inside the band the limit
 // implies and its PM mean below the paper's average for Set 3 (Table 5, C2);
-// it leaves its constraints only where Table 2's bias ends (300 to 303 s,
-// docs/results.md), and there its acceleration estimate stays within e2's
-// bound (0.05 rad/s^2) of the truth: the rotor observer sees the blade move
-// through the actuator observer's pitch (0.032 rad/s^2 at most; with the
-// actuator model's pitch 0.051, and samples outside from 201.5 s;
-// docs/mnacc.md). The same law with the rotor speed
-// regressed instead loses the rotor.
+// no sample leaves its constraints, and where Table 2's bias ends its
+// acceleration estimate stays within e2's bound (0.05 rad/s^2) of the
+// truth: the rotor observer sees the blade move through the actuator
+// observer's pitch (with the actuator model's pitch the error was 0.051,
+// and samples outside from 201.5 s; docs/mnacc.md). The same law with the
+// rotor speed regressed instead loses the rotor.
 TEST(MnaccOnTheBenchmark, RegulatesNoiseSet3WithTheRotorSpeedObserver) {
   control::MnaccParameters p = shipped("mnacc_set3.yaml");
   ASSERT_GT(p.rotor_observer_pole_rad_s, 0.0);
@@ -214,11 +213,7 @@ TEST(MnaccOnTheBenchmark, RegulatesNoiseSet3WithTheRotorSpeedObserver) {
   EXPECT_LT(observed.peak_rotor_speed_after_start, kRotorSpeedLimit);
   EXPECT_LT(observed.summary.pm_max_percent, kPowerBandPercent);
   EXPECT_LT(observed.summary.pm_mean_percent, paper_average(3, study::PmStatistic::mean));
-  for (std::size_t i = 0; i < observed.summary.violation_span_count; ++i) {
-    EXPECT_GE(observed.summary.violation_spans[i].from_s, 300.0);
-    EXPECT_LT(observed.summary.violation_spans[i].to_s, 303.0);
-  }
-  EXPECT_EQ(observed.summary.unplaced_violation_samples, 0u);
+  EXPECT_EQ(observed.summary.constraint_violation_samples, 0u);
   EXPECT_LT(observed.acceleration_error_at_bias_end_rad_s2, 0.05);
 
   p.rotor_observer_pole_rad_s = 0;
@@ -254,6 +249,40 @@ TEST(MnaccOffsetReturn, KeepsSet3InsideItsConstraintsWhereTheBiasEnds) {
     for (std::size_t i = 0; i < without.violation_span_count; ++i) {
       EXPECT_GE(without.violation_spans[i].from_s, 300.0) << "seed " << seed;
       EXPECT_LT(without.violation_spans[i].to_s, 303.0) << "seed " << seed;
+    }
+  }
+}
+
+// Noise Set 3, Table 2's faults, C1 seeds 60 and 90: at the wind ramp out
+// of a lull near 155 s the rotor observer's estimate lags, e1 nears its
+// bound and the barrier drives alpha_1 to the guard's limit. At the
+// paper's 0.07 rad/s^2 e2 = omega_r' - alpha_1 then asks the rotor to
+// decelerate at 0.015 rad/s^2 within a sample, and both runs leave e2's
+// bound there (53 and 29 samples in 155.5 to 156.1 s). At mnacc_set3.yaml's
+// 0.035 they stay inside, e1 included (docs/mnacc.md, "The guard").
+TEST(MnaccLullRamp, KeepsSet3InsideItsConstraintsWithAlpha1BelowE2sBound) {
+  for (std::uint64_t seed : {60u, 90u}) {
+    plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/single_fault.yaml");
+    study::apply_study_case(s, study::StudyCase::c1);
+    s.noise_set = 3;
+    s.noise_seed = seed;
+    const auto run = [&s](const control::MnaccParameters& p) {
+      plant::PlantRuntime plant(s, plant::make_wind(s, 0.01), s.noise_seed);
+      control::Mnacc law(p, 0.01);
+      return study::run_closed_loop(plant, law, 100000, {kRotorSpeedLimit, kPmFromS});
+    };
+    control::MnaccParameters p = shipped("mnacc_set3.yaml");
+    ASSERT_LT(p.alpha1_limit_rad_s2, p.e2.b_upper);
+    const study::RunSummary shipped_limit = run(p);
+    ASSERT_EQ(shipped_limit.samples, 100000u);
+    EXPECT_EQ(shipped_limit.constraint_violation_samples, 0u) << "seed " << seed;
+
+    p.alpha1_limit_rad_s2 = 0.07;
+    const study::RunSummary papers_limit = run(p);
+    EXPECT_GT(papers_limit.constraint_violation_samples, 0u) << "seed " << seed;
+    for (std::size_t i = 0; i < papers_limit.violation_span_count; ++i) {
+      EXPECT_GE(papers_limit.violation_spans[i].from_s, 150.0) << "seed " << seed;
+      EXPECT_LT(papers_limit.violation_spans[i].to_s, 159.0) << "seed " << seed;
     }
   }
 }

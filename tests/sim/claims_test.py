@@ -10,14 +10,13 @@ table by control_test) and from the baselines run on the same seeds:
 
 - every run completed, and the rotor below delta_omega_r = 1.736 rad/s from
   10 s on (the paper's requirement (ii), after the start);
-- Sets 1 and 2, and Set 3 C2: no sample of the true state outside the
-  constraints (e2 with the law's alpha_1 at the true e1, the theorem's);
+- every cell: no sample of the true state outside the constraints (e2
+  with the law's alpha_1 at the true e1, the theorem's);
 - Set 1: every run's PM maximum below the best of the paper's 100 runs;
-- Sets 2 and 3: every run's PM maximum below the paper's worst, the average
-  PM maximum and mean below the paper's averages;
-- Set 3: every sample outside at the one place results.md names (the wind
-  ramp out of a lull, C1), and every run's PM mean below the best of the
-  paper's 100 runs;
+- Sets 2 and 3: every run's PM maximum below the paper's worst;
+- every cell: the best, average and worst run's PM maximum and mean at or
+  below the paper's best, average and worst;
+- Set 3: every run's PM mean below the best of the paper's 100 runs;
 - MNACC's average PM maximum, mean and standard deviation below the
   benchmark PI's and the gain-scheduled PI's;
 - MNACC's average true-blade pitch travel at most the PI's, and with Set 1
@@ -40,12 +39,6 @@ from script_test import fresh_directory, verdict  # noqa: E402
 ROTOR_SPEED_LIMIT = 1.736  # delta_omega_r [rad/s]
 LAWS = ("mnacc", "pi", "gspi")
 CELLS = [(s, c) for s in (1, 2, 3) for c in ("C1", "C2")]
-# Where results.md places Set 3's samples outside [s]: the wind ramp out of
-# a lull (150 to 159 s). The end of Table 2's bias (299 to 306 s) had them
-# until the offset-return detector (docs/mnacc.md).
-SET3_PLACES = [(150.0, 159.0)]
-# The cells in which no run may leave the constraints.
-CELLS_INSIDE = [(1, "C1"), (1, "C2"), (2, "C1"), (2, "C2"), (3, "C2")]
 
 failures = []
 
@@ -54,21 +47,6 @@ def check(condition, message):
     if not condition:
         failures.append(message)
     return condition
-
-
-def spans(text):
-    """runs.csv's samples_outside_at: "FROM-TO:SAMPLES ..." -> [(from, to, samples)]."""
-    out = []
-    for part in text.split():
-        if part.startswith("+"):  # "+N unplaced": beyond the kept spans
-            out.append((float("inf"), float("inf"), None))
-            continue
-        if part == "unplaced":
-            continue
-        interval, samples = part.split(":")
-        start, end = interval.split("-")
-        out.append((float(start), float(end), int(samples)))
-    return out
 
 
 def run_study(windpitch, work, law, runs):
@@ -103,8 +81,7 @@ def check_mnacc_cell(s, c, rows, cell, runs):
         check(float(x["peak_rotor_speed_after_start_rad_s"]) < ROTOR_SPEED_LIMIT,
               f"{run}: rotor at {x['peak_rotor_speed_after_start_rad_s']} rad/s after the start")
         pm_max = float(x["pm_max_percent"])
-        if (s, c) in CELLS_INSIDE:
-            check(int(x["constraint_violation_samples"]) == 0,
+        check(int(x["constraint_violation_samples"]) == 0,
                   f"{run}: {x['constraint_violation_samples']} samples outside ({x['samples_outside_at']})")
         if s == 3:
             pm_mean = float(x["pm_mean_percent"])
@@ -116,17 +93,15 @@ def check_mnacc_cell(s, c, rows, cell, runs):
         else:
             check(pm_max < paper_max["worst"], f"{run}: PM max {pm_max:.3f} % not below the paper's worst "
                                                f"{paper_max['worst']} %")
-    if s == 1:
-        return
+    # The PM maximum and mean at or below the paper's in every cell: our
+    # best, average and worst run against the paper's (from runs.csv, not
+    # from the table under test).
     for column, paper, name in (("pm_max_percent", paper_max, "maximum"), ("pm_mean_percent", paper_mean, "mean")):
-        ours = average(rows, column)
-        check(ours < paper["average"], f"{where}: average PM {name} {ours:.3f} % not below the paper's "
-                                       f"{paper['average']} %")
-    if s == 3:
-        for x in rows:
-            for a, b, _ in spans(x["samples_outside_at"]):
-                check(any(lo <= a and b <= hi for lo, hi in SET3_PLACES),
-                      f"{where} seed {x['noise_seed']}: samples outside at {a}-{b} s, where results.md places none")
+        values = [float(x[column]) for x in rows]
+        for statistic, ours in (("best", min(values)), ("average", sum(values) / len(values)),
+                                ("worst", max(values))):
+            check(ours <= paper[statistic], f"{where}: PM {name}, {statistic} run {ours:.3f} % above the paper's "
+                                            f"{paper[statistic]} %")
 
 
 def main():
