@@ -5,6 +5,7 @@
 #include <string>
 
 #include "windpitch/config/yaml_reader.hpp"
+#include "windpitch/control/filtered_law.hpp"
 #include "windpitch/control/pi_laws.hpp"
 #include "windpitch/units.hpp"
 
@@ -34,6 +35,35 @@ GpSettings read_gp(const YamlMap& m) {
   return g;
 }
 
+// The optional `speed_filter` map (speed_filter.hpp), checked at sample
+// time dt [s]; all zero without it.
+SpeedFilterSettings read_speed_filter(const YamlMap& top, double dt) {
+  SpeedFilterSettings f;
+  if (!top.has("speed_filter")) return f;
+  const YamlMap m = top.map("speed_filter");
+  f.low_pass_corner_rad_s = m.number_or("low_pass_corner_rad_s", 0.0, at_least(0));
+  f.low_pass_damping = m.number_or("low_pass_damping", 0.0, at_least(0));
+  f.notch_frequency_rad_s = m.number_or("notch_frequency_rad_s", 0.0, at_least(0));
+  f.notch_beta_num = m.number_or("notch_beta_num", 0.0, at_least(0));
+  f.notch_beta_den = m.number_or("notch_beta_den", 0.0, at_least(0));
+  m.finish();
+  try {
+    const SpeedFilter check(f, dt);
+  } catch (const std::invalid_argument& e) {
+    top.fail("speed_filter", e.what());
+  }
+  return f;
+}
+
+// The law, behind the speed filter its file asks for.
+template <class MakeLaw>
+LawFactory filtered(MakeLaw make, const SpeedFilterSettings& filter, double dt) {
+  if (!filter.any()) return make;
+  return [make, filter, dt]() -> std::unique_ptr<PitchLaw> {
+    return std::make_unique<FilteredLaw>(make(), filter, dt);
+  };
+}
+
 void check_law(const YamlMap& top, const std::string& expected) {
   const std::string law = top.text("law");
   if (law != expected) top.fail("law", "this file is for '" + law + "', not '" + expected + "'");
@@ -43,9 +73,16 @@ void check_law(const YamlMap& top, const std::string& expected) {
 
 std::string default_law_file(const std::string& law) { return "controller/" + law + ".yaml"; }
 
-MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConstants& turbine, const std::string& law) {
+MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConstants& turbine, const std::string& law,
+                           SpeedFilterSettings* speed_filter) {
   const YamlMap top = YamlMap::load_file(path);
   check_law(top, law);
+  const SpeedFilterSettings filter = read_speed_filter(top, turbine.sample_time_s);
+  if (speed_filter) {
+    *speed_filter = filter;
+  } else if (filter.any()) {
+    top.fail("speed_filter", "is applied by the law factory (windpitch sim, montecarlo, controller), not here");
+  }
   MnaccParameters p;
   p.kappa1 = top.number("kappa1", positive());
   p.kappa2 = top.number("kappa2", positive());
@@ -130,7 +167,9 @@ LawFactory law_factory(const std::string& law, const std::string& path, const tu
   }
   const double dt = t.sample_time_s;
   if (law == "mnacc" || law == "mnacc_as_printed") {
-    return [p = load_mnacc(path, t, law), dt] { return std::make_unique<Mnacc>(p, dt); };
+    SpeedFilterSettings filter;
+    const MnaccParameters p = load_mnacc(path, t, law, &filter);
+    return filtered([p, dt]() -> std::unique_ptr<PitchLaw> { return std::make_unique<Mnacc>(p, dt); }, filter, dt);
   }
   const YamlMap top = YamlMap::load_file(path);
   check_law(top, law);
@@ -141,8 +180,9 @@ LawFactory law_factory(const std::string& law, const std::string& path, const tu
     p.min_pitch_deg = top.number("min_pitch_deg", between(-90, 90));
     p.max_pitch_deg = top.number("max_pitch_deg", between(-90, 90));
     p.nominal_generator_speed_rad_s = t.generator.nominal_speed_rad_s;
+    const SpeedFilterSettings filter = read_speed_filter(top, dt);
     top.finish();
-    return [p] { return std::make_unique<BenchmarkPi>(p); };
+    return filtered([p]() -> std::unique_ptr<PitchLaw> { return std::make_unique<BenchmarkPi>(p); }, filter, dt);
   }
   if (law == "gspi") {
     if (!t.aero) throw std::invalid_argument("the gain-scheduled PI needs the turbine's C_q table");
@@ -161,9 +201,10 @@ LawFactory law_factory(const std::string& law, const std::string& path, const tu
     p.min_pitch_rad = top.number("min_pitch_deg", between(-90, 90)) * kRadPerDeg;
     p.max_pitch_rad = top.number("max_pitch_deg", between(-90, 90)) * kRadPerDeg;
     p.nominal_generator_speed_rad_s = c.generator.nominal_speed_rad_s;
+    const SpeedFilterSettings filter = read_speed_filter(top, dt);
     top.finish();
     p.schedule = gain_schedule(*t.aero, ts, w, zeta, from, to);
-    return [p] { return std::make_unique<GainScheduledPi>(p); };
+    return filtered([p]() -> std::unique_ptr<PitchLaw> { return std::make_unique<GainScheduledPi>(p); }, filter, dt);
   }
   throw config::ConfigError("unknown law '" + law + "': use mnacc, mnacc_as_printed, pi or gspi");
 }

@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <memory>
 #include <string>
 
+#include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/control/law_config.hpp"
 #include "windpitch/study/closed_loop.hpp"
 #include "windpitch/study/montecarlo.hpp"
@@ -231,6 +233,66 @@ TEST(MnaccLongRun, TheNoiseDoesNotTurnTheNussbaumGainInAnHour) {
     EXPECT_LT(r.peak_rotor_speed_after_start_rad_s, kLimits.rotor_speed_limit_rad_s) << "Set " << noise_set;
     EXPECT_EQ(r.constraint_violation_samples, 0u) << "Set " << noise_set;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// MNACC (mnacc.yaml) behind a speed filter given as a law file's
+// `speed_filter` lines, through the law factory as the services make it.
+study::RunSummary run_filtered(const plant::Scenario& s, const std::string& filter_lines) {
+  const std::string path = ::testing::TempDir() + "speed_filter.yaml";
+  std::ofstream(path) << "inherits: " WINDPITCH_CONFIG_DIR "/controller/mnacc.yaml\nspeed_filter:\n" << filter_lines;
+  auto law = control::make_law("mnacc", path, plant::turbine_constants(s.turbine));
+  return run(s, *law, kWholeRun);
+}
+
+// A turbine controller's filters on the measured speeds (ROSCO's practice),
+// in front of MNACC on the single-fault run. A notch at the drive train's
+// torsional mode (sqrt(K_dt (1/J_r + 1/(N^2 J_g))) = 28.57 rad/s) keeps every
+// constraint and takes blade travel off; a low-pass at 3 rad/s is lag that
+// the law's estimators do not know, and the rotor is lost (PM past the
+// 1.80 % band the speed limit implies; docs/mnacc.md, "Filters on the
+// measured speeds").
+TEST(MnaccSpeedFilter, TheDriveTrainNotchKeepsTheConstraintsALowPassLosesThem) {
+  const plant::Scenario s = scenario("single_fault");
+  control::Mnacc plain(shipped_mnacc(s), s.turbine.turbine.sample_time_s);
+  const study::RunSummary unfiltered = run(s, plain, kWholeRun);
+  const std::string notch = "  notch_frequency_rad_s: 28.57\n  notch_beta_num: 0.0\n  notch_beta_den: 0.25\n";
+  const study::RunSummary notched = run_filtered(s, notch);
+  ASSERT_EQ(notched.samples, kWholeRun);
+  EXPECT_EQ(notched.constraint_violation_samples, 0u);
+  EXPECT_LT(notched.pitch_travel_rad, unfiltered.pitch_travel_rad);
+  const study::RunSummary low_passed =
+      run_filtered(s, notch + "  low_pass_corner_rad_s: 3.0\n  low_pass_damping: 0.7\n");
+  EXPECT_GT(low_passed.pm_max_percent, 1.80);
+  EXPECT_GT(low_passed.constraint_violation_samples, 0u);
+}
+
+// A filter no filter can be is refused by its key, and so is one given to a
+// caller that would drop it (load_mnacc alone makes no FilteredLaw).
+TEST(MnaccSpeedFilter, RefusesAFilterItCannotBeOrWouldLose) {
+  const plant::Scenario s = scenario("single_fault");
+  const std::string path = ::testing::TempDir() + "speed_filter_refused.yaml";
+  const auto refusal = [&](const std::string& filter, bool through_the_factory) -> std::string {
+    std::ofstream(path) << "inherits: " WINDPITCH_CONFIG_DIR "/controller/mnacc.yaml\nspeed_filter:\n" << filter;
+    try {
+      if (through_the_factory) {
+        control::make_law("mnacc", path, plant::turbine_constants(s.turbine));
+      } else {
+        control::load_mnacc(path, plant::turbine_constants(s.turbine));
+      }
+    } catch (const config::ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string notch = "  notch_frequency_rad_s: 28.57\n  notch_beta_num: 0.3\n  notch_beta_den: 0.25\n";
+  EXPECT_NE(refusal(notch, true).find("beta_num"), std::string::npos);
+  EXPECT_NE(refusal("  low_pass_corner_rad_s: 400\n", true).find("Nyquist"), std::string::npos);
+  EXPECT_NE(refusal("  low_pass_corner_rad_s: 3\n", false).find("speed_filter"), std::string::npos);
+  EXPECT_EQ(refusal("  low_pass_corner_rad_s: 3\n", true), "");
 }
 
 }  // namespace

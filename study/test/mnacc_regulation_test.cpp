@@ -221,35 +221,40 @@ TEST(MnaccOnTheBenchmark, RegulatesNoiseSet3WithTheRotorSpeedObserver) {
   EXPECT_GT(regressed.peak_rotor_speed_after_start, kRotorSpeedLimit);
 }
 
+// A whole single-fault run with noise Set 3, case c, noise seed `seed`.
+study::RunSummary run_set3(const control::MnaccParameters& p, study::StudyCase c, std::uint64_t seed) {
+  plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/single_fault.yaml");
+  study::apply_study_case(s, c);
+  s.noise_set = 3;
+  s.noise_seed = seed;
+  plant::PlantRuntime plant(s, plant::make_wind(s, 0.01), s.noise_seed);
+  control::Mnacc law(p, 0.01);
+  return study::run_closed_loop(plant, law, 100000, {kRotorSpeedLimit, kPmFromS});
+}
+
+// The run's samples outside all in [from_s, to_s), and some.
+void expect_outside_only_in(const study::RunSummary& r, double from_s, double to_s, std::uint64_t seed) {
+  EXPECT_GT(r.constraint_violation_samples, 0u) << "seed " << seed;
+  for (std::size_t i = 0; i < r.violation_span_count; ++i) {
+    EXPECT_GE(r.violation_spans[i].from_s, from_s) << "seed " << seed;
+    EXPECT_LT(r.violation_spans[i].to_s, to_s) << "seed " << seed;
+  }
+}
+
 // Noise Set 3, Table 2's faults, C2 seeds 38 and 83: without the
 // offset-return detector the true state leaves its constraints where the
 // bias ends (the actuator observer, at 11 rad/s under 2 deg of pitch noise,
-// learns the offset's return late; 66 and 47 samples in 300.4 to 301.2 s);
-// with it, as mnacc_set3.yaml ships it, not once (docs/mnacc.md, "The
-// offset-return detector").
+// learns the offset's return late); with it, as mnacc_set3.yaml ships it,
+// not once (docs/mnacc.md, "The offset-return detector").
 TEST(MnaccOffsetReturn, KeepsSet3InsideItsConstraintsWhereTheBiasEnds) {
   for (std::uint64_t seed : {38u, 83u}) {
-    plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/single_fault.yaml");
-    s.noise_set = 3;
-    s.noise_seed = seed;
-    const auto run = [&s](const control::MnaccParameters& p) {
-      plant::PlantRuntime plant(s, plant::make_wind(s, 0.01), s.noise_seed);
-      control::Mnacc law(p, 0.01);
-      return study::run_closed_loop(plant, law, 100000, {kRotorSpeedLimit, kPmFromS});
-    };
     control::MnaccParameters p = shipped("mnacc_set3.yaml");
     ASSERT_GT(p.offset_return.threshold, 0.0);
-    const study::RunSummary with = run(p);
+    const study::RunSummary with = run_set3(p, study::StudyCase::c2, seed);
     ASSERT_EQ(with.samples, 100000u);
     EXPECT_EQ(with.constraint_violation_samples, 0u) << "seed " << seed;
-
     p.offset_return.threshold = 0;
-    const study::RunSummary without = run(p);
-    EXPECT_GT(without.constraint_violation_samples, 0u) << "seed " << seed;
-    for (std::size_t i = 0; i < without.violation_span_count; ++i) {
-      EXPECT_GE(without.violation_spans[i].from_s, 300.0) << "seed " << seed;
-      EXPECT_LT(without.violation_spans[i].to_s, 303.0) << "seed " << seed;
-    }
+    expect_outside_only_in(run_set3(p, study::StudyCase::c2, seed), 300.0, 303.0, seed);
   }
 }
 
@@ -257,33 +262,18 @@ TEST(MnaccOffsetReturn, KeepsSet3InsideItsConstraintsWhereTheBiasEnds) {
 // of a lull near 155 s the rotor observer's estimate lags, e1 nears its
 // bound and the barrier drives alpha_1 to the guard's limit. At the
 // paper's 0.07 rad/s^2 e2 = omega_r' - alpha_1 then asks the rotor to
-// decelerate at 0.015 rad/s^2 within a sample, and both runs leave e2's
-// bound there (53 and 29 samples in 155.5 to 156.1 s). At mnacc_set3.yaml's
+// decelerate at 0.015 rad/s^2 at once, and both runs leave e2's bound
+// there (53 and 29 samples in 155.5 to 156.1 s). At mnacc_set3.yaml's
 // 0.035 they stay inside, e1 included (docs/mnacc.md, "The guard").
 TEST(MnaccLullRamp, KeepsSet3InsideItsConstraintsWithAlpha1BelowE2sBound) {
   for (std::uint64_t seed : {60u, 90u}) {
-    plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/single_fault.yaml");
-    study::apply_study_case(s, study::StudyCase::c1);
-    s.noise_set = 3;
-    s.noise_seed = seed;
-    const auto run = [&s](const control::MnaccParameters& p) {
-      plant::PlantRuntime plant(s, plant::make_wind(s, 0.01), s.noise_seed);
-      control::Mnacc law(p, 0.01);
-      return study::run_closed_loop(plant, law, 100000, {kRotorSpeedLimit, kPmFromS});
-    };
     control::MnaccParameters p = shipped("mnacc_set3.yaml");
     ASSERT_LT(p.alpha1_limit_rad_s2, p.e2.b_upper);
-    const study::RunSummary shipped_limit = run(p);
+    const study::RunSummary shipped_limit = run_set3(p, study::StudyCase::c1, seed);
     ASSERT_EQ(shipped_limit.samples, 100000u);
     EXPECT_EQ(shipped_limit.constraint_violation_samples, 0u) << "seed " << seed;
-
     p.alpha1_limit_rad_s2 = 0.07;
-    const study::RunSummary papers_limit = run(p);
-    EXPECT_GT(papers_limit.constraint_violation_samples, 0u) << "seed " << seed;
-    for (std::size_t i = 0; i < papers_limit.violation_span_count; ++i) {
-      EXPECT_GE(papers_limit.violation_spans[i].from_s, 150.0) << "seed " << seed;
-      EXPECT_LT(papers_limit.violation_spans[i].to_s, 159.0) << "seed " << seed;
-    }
+    expect_outside_only_in(run_set3(p, study::StudyCase::c1, seed), 150.0, 159.0, seed);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "windpitch/control/mnacc.hpp"
+#include "windpitch/control/speed_filter.hpp"
 #include "windpitch/control/pitch_law.hpp"
 #include "windpitch/turbine/parameters.hpp"
 
@@ -36,7 +37,10 @@ LawFactory law_factory(const std::string& law, const std::string& config_file,
 std::string default_law_file(const std::string& law);
 
 // An MNACC parameter file whose `law:` is `law` (mnacc or mnacc_as_printed).
+// Its `speed_filter`, if any, goes to *speed_filter; without that pointer
+// a file with one is refused (the filter would be lost: law_factory
+// applies it).
 MnaccParameters load_mnacc(const std::string& config_file, const turbine::TurbineConstants& turbine,
-                           const std::string& law = "mnacc");
+                           const std::string& law = "mnacc", SpeedFilterSettings* speed_filter = nullptr);
 
 }  // namespace windpitch::control
