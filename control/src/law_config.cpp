@@ -1,5 +1,6 @@
 #include "windpitch/control/law_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -108,8 +109,7 @@ MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConsta
   p.actuator_offset_limit_rad = top.number_or("actuator_offset_limit_deg", 40.0, positive()) * kRadPerDeg;
   OffsetReturnSettings& r = p.offset_return;
   r.threshold = top.number_or("offset_return_threshold", 0.0, at_least(0));
-  r.window_samples = static_cast<int>(
-      std::lround(top.number_or("offset_return_window_s", 0.4, positive()) / turbine.sample_time_s));
+  const double window_s = top.number_or("offset_return_window_s", 0.4, positive());
   r.pitch_noise_rad = top.number_or("offset_return_pitch_noise_deg", 0.0, at_least(0)) * kRadPerDeg;
   r.min_offset_rad = top.number_or("offset_return_min_offset_deg", 0.0, at_least(0)) * kRadPerDeg;
   r.offset_smoothing_s = top.number_or("offset_return_offset_smoothing_s", 1.0, at_least(0));
@@ -117,6 +117,8 @@ MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConsta
     if (p.actuator_observer_pole_rad_s <= 0) {
       top.fail("offset_return_threshold", "needs the actuator observer (actuator_observer_pole_rad_s > 0)");
     }
+    const double samples = window_s / turbine.sample_time_s;
+    r.window_samples = std::isfinite(samples) ? static_cast<int>(std::lround(std::min(samples, 1e6))) : 0;
     if (r.window_samples < 2 || r.window_samples > kMaxOffsetReturnWindow) {
       top.fail("offset_return_window_s", "must be 2 to " + std::to_string(kMaxOffsetReturnWindow) + " samples");
     }
