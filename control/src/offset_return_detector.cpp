@@ -48,7 +48,9 @@ std::optional<ActuatorState> OffsetReturnDetector::step(double measured, const A
   smoothed_offset_rad_ += share * (offset - smoothed_offset_rad_);
 
   // The newest onset, between this sample and the next: both hypotheses
-  // start from the prediction, which this sample's pitch does not tell apart.
+  // start from the prediction, which this sample's pitch does not tell
+  // apart. Each older one adds this sample's pitch to its ratio. Then every
+  // hypothesis runs on to the next sample.
   to.onsets[to.count++] = {predicted, predicted, smoothed_offset_rad_, 0.0};
   const double weight = 1 / (2 * settings_.pitch_noise_rad * settings_.pitch_noise_rad);
   for (int i = 0; i < from.count && to.count < settings_.window_samples; ++i) {
