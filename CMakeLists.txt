@@ -4,6 +4,8 @@ project(windpitch VERSION 0.1.0 DESCRIPTION "Fault-tolerant wind turbine pitch c
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# The static libraries also go into libwindpitch_discon.so.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
@@ -65,6 +67,7 @@ if(WINDPITCH_LIBRARIES_ONLY)
   add_subdirectory(tests/sanitize)  # the services' parts without DDS, their tests, the fuzz targets
 else()
   add_subdirectory(bench)     # micro-benchmarks, the raw DDS ping-pong
+  add_subdirectory(discon)    # the Bladed-style DISCON interface: our laws for OpenFAST, any DISCON law on our plant
   add_subdirectory(services)  # the `windpitch` executable and its subcommands
   if(WINDPITCH_BUILD_TESTS)
     add_subdirectory(tests)

@@ -44,7 +44,7 @@ add_executable(windpitch
   sim/tune_command.cpp
   topics/topics.cpp
   up/up_command.cpp)
-target_link_libraries(windpitch PRIVATE windpitch_services_common windpitch_plant windpitch_control windpitch_study windpitch_monitor
+target_link_libraries(windpitch PRIVATE windpitch_services_common windpitch_plant windpitch_control windpitch_study windpitch_monitor windpitch_discon_host
                                         windpitch_warnings)
 # The plotting tool `windpitch sim --plot` runs (WINDPITCH_PLOT_TOOL overrides),
 # with Debian's python3, where apt puts python3-matplotlib.

@@ -181,3 +181,8 @@ endforeach()
 windpitch_script_test(security_across_vendors security/across_vendors_test.py
                       ARGS ${PROJECT_SOURCE_DIR} $<TARGET_FILE:json_publisher> 188
                       PROPERTIES LABELS "multiprocess" TIMEOUT 300)
+# A DISCON library as the law of `windpitch sim` and `montecarlo`: the
+# project's own equals the built-in law's run (docs/discon.md).
+windpitch_script_test(sim_with_a_discon_library_equals_the_built_in_law discon/discon_sim_test.py
+                      ARGS $<TARGET_FILE:windpitch_discon> ${PROJECT_SOURCE_DIR}/config
+                      PROPERTIES LABELS "unit" TIMEOUT 300)

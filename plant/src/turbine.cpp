@@ -122,21 +122,26 @@ void Turbine::hold_limits(Vector& x) const {
   }
 }
 
-double Turbine::torque_reference_nm() {
-  const turbine::GeneratorParameters& g = config_.generator;
-  const RegionSwitch& r = config_.region_switch;
-  const double wg = x_[kWg];
+double generator_torque_reference_nm(const TurbineConfig& config, double generator_speed_rad_s,
+                                     double electrical_power_w, bool& partial_load) {
+  const turbine::GeneratorParameters& g = config.generator;
+  const RegionSwitch& r = config.region_switch;
+  const double wg = generator_speed_rad_s;
   if (r.enabled) {
-    if (truth_.partial_load && (wg >= g.nominal_speed_rad_s || truth_.electrical_power_w >= g.rated_power_w)) {
-      truth_.partial_load = false;
-    } else if (!truth_.partial_load && wg < g.nominal_speed_rad_s - r.hysteresis_rad_s) {
-      truth_.partial_load = true;
+    if (partial_load && (wg >= g.nominal_speed_rad_s || electrical_power_w >= g.rated_power_w)) {
+      partial_load = false;
+    } else if (!partial_load && wg < g.nominal_speed_rad_s - r.hysteresis_rad_s) {
+      partial_load = true;
     }
-    if (truth_.partial_load) return r.k_opt_nm_s2 * wg * std::abs(wg);
+    if (partial_load) return r.k_opt_nm_s2 * wg * std::abs(wg);
   }
-  return config_.torque_mode == GeneratorTorqueMode::constant_nominal
+  return config.torque_mode == GeneratorTorqueMode::constant_nominal
              ? turbine::nominal_generator_torque_nm(g)
              : g.rated_power_w / (g.efficiency * std::max(wg, 1.0));
+}
+
+double Turbine::torque_reference_nm() {
+  return generator_torque_reference_nm(config_, x_[kWg], truth_.electrical_power_w, truth_.partial_load);
 }
 
 void Turbine::update_truth(const std::array<double, 3>& reference) {

@@ -201,7 +201,7 @@ class ControllerService {
     const auto started = Clock::now();
     if (check.ok()) {
       in->guard.step({m.sim_time_s, m.rotor_speed_rad_s, m.generator_speed_rad_s, m.pitch_rad, m.generator_torque_nm,
-                      m.electrical_power_w, true, m.pitch_reference_applied_rad});
+                      m.electrical_power_w, true, m.pitch_reference_applied_rad, m.wind_speed_m_s});
     } else {
       refuse(*in, "", check);
       in->guard.reject(in->last_rejection, m.sim_time_s);

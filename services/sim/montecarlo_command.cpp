@@ -25,8 +25,7 @@ namespace windpitch::services {
 namespace {
 
 struct MonteCarloOptions {
-  std::string law = "mnacc";
-  std::string law_config;  // one file for every set; default: law_file_for
+  LawChoice law;  // its law_config is one file for every set; default: law_file_for
   std::string scenario = "scenarios/single_fault.yaml";
   std::string actuator_fault_model;
   int command_delay_samples = -1;  // < 0: the scenario's
@@ -43,10 +42,13 @@ struct MonteCarloOptions {
   study::RunLimits limits{1.736, 10.0};
 };
 
-std::string series_path(const std::string& dir, const study::StudyRun& r) {
+std::string run_name(const std::string& prefix, const study::StudyRun& r) {
   char name[64];
-  std::snprintf(name, sizeof name, "set%d_%s_run%03d.csv", r.noise_set, study::to_string(r.study_case), r.run);
-  return dir + "/series/" + name;
+  std::snprintf(name, sizeof name, "set%d_%s_run%03d", r.noise_set, study::to_string(r.study_case), r.run);
+  return prefix + name;
+}
+std::string series_path(const std::string& dir, const study::StudyRun& r) {
+  return run_name(dir + "/series/", r) + ".csv";
 }
 
 // One run of the study: the closed loop of `windpitch sim`, optionally with
@@ -58,7 +60,7 @@ study::RunSummary run_one(const MonteCarloOptions& o, const plant::Scenario& bas
   s.noise_set = r.noise_set;
   study::apply_study_case(s, r.study_case);
   plant::PlantRuntime plant(s, wind, r.noise_seed);
-  auto law = control::make_law(o.law, law_file, plant::turbine_constants(s.turbine));
+  auto law = make_run_law(o.law, law_file, plant::turbine_constants(s.turbine), run_name(o.out_dir + "/discon/", r));
   std::FILE* csv = nullptr;
   if (o.keep_series) {
     csv = std::fopen(series_path(o.out_dir, r).c_str(), "w");
@@ -97,8 +99,8 @@ int run(const MonteCarloOptions& o) {
   // Every law file is read once here, so a mistake stops the study before it starts.
   std::map<int, std::string> law_files;
   for (int set : o.sets) {
-    law_files[set] = law_file_for(o.law, set, o.law_config);
-    control::make_law(o.law, law_files[set], plant::turbine_constants(base.turbine));
+    law_files[set] = o.law.discon() ? o.law.discon_infile : law_file_for(o.law.law, set, o.law.law_config);
+    make_run_law(o.law, law_files[set], plant::turbine_constants(base.turbine), o.out_dir + "/discon/check");
   }
   const double dt = base.turbine.turbine.sample_time_s;
   const double duration = o.duration_s > 0 ? o.duration_s : base.duration_s;
@@ -107,11 +109,12 @@ int run(const MonteCarloOptions& o) {
   const std::vector<study::StudyRun> plan = study::plan_study(o.sets, cases, o.runs, o.first_seed);
 
   std::filesystem::create_directories(o.out_dir);
+  if (o.law.discon()) std::filesystem::create_directories(o.out_dir + "/discon");
   if (o.keep_series) std::filesystem::create_directories(o.out_dir + "/series");
   std::vector<study::RunSummary> results(plan.size());
   const auto started = std::chrono::steady_clock::now();
   // Runs never started (Ctrl-C) are written as not completed, with 0 samples.
-  Progress progress("montecarlo " + o.law, plan.size(), "runs");
+  Progress progress("montecarlo " + o.law.label(), plan.size(), "runs");
   const unsigned jobs = std::max(1u, std::min<unsigned>(o.jobs ? o.jobs : std::thread::hardware_concurrency(),
                                                         static_cast<unsigned>(plan.size())));
   study::ParallelRuns runs;
@@ -128,10 +131,10 @@ int run(const MonteCarloOptions& o) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   StudyDescription d;
-  d.law = o.law;
+  d.law = o.law.label();
   d.scenario_file = o.scenario;
   d.scenario_name = base.name;
-  d.law_has_constraints = o.law.rfind("mnacc", 0) == 0;
+  d.law_has_constraints = !o.law.discon() && o.law.law.rfind("mnacc", 0) == 0;
   d.runs_per_cell = o.runs;
   d.first_seed = o.first_seed;
   d.duration_s = duration;
@@ -170,10 +173,7 @@ void add_montecarlo_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<MonteCarloOptions>();
   CLI::App* cmd = app.add_subcommand(
       "montecarlo", "The paper's Table 5: runs of a scenario with their own noise seeds, per noise set and case");
-  cmd->add_option("--law", o->law, "Pitch law")->check(CLI::IsMember(control::law_names()))->capture_default_str();
-  cmd->add_option("--law-config", o->law_config,
-                  "One parameter file for every set (default: controller/LAW_setN.yaml if there is one, else "
-                  "controller/LAW.yaml)");
+  add_law_options(*cmd, o->law);
   cmd->add_option("--scenario", o->scenario, "Scenario file (a path, or relative to config/)")->capture_default_str();
   cmd->add_option("--actuator-fault-model", o->actuator_fault_model, "paper or benchmark (default: the scenario's)")
       ->check(CLI::IsMember({"paper", "benchmark"}));

@@ -24,8 +24,7 @@ namespace {
 
 struct SimOptions {
   std::string scenario = "scenarios/single_fault.yaml";
-  std::string law = "mnacc";
-  std::string law_config;  // default: controller/<law>.yaml
+  LawChoice law;
   std::int64_t seed = -1;
   int noise_set = -1;
   std::string actuator_fault_model;  // empty: the scenario's
@@ -54,8 +53,10 @@ int run(const SimOptions& o) {
   if (!o.actuator_fault_model.empty()) plant::set_actuator_fault_model(scenario, o.actuator_fault_model);
   if (o.command_delay_samples >= 0) scenario.command_delay_samples = o.command_delay_samples;
   const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.noise_seed;
-  const std::string law_file = law_file_for(o.law, scenario.noise_set, o.law_config);
-  auto law = control::make_law(o.law, law_file, plant::turbine_constants(scenario.turbine));
+  const std::string law_file = o.law.discon() ? "" : law_file_for(o.law.law, scenario.noise_set, o.law.law_config);
+  if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
+  auto law = make_run_law(o.law, law_file, plant::turbine_constants(scenario.turbine),
+                          o.out_dir.empty() ? "windpitch-sim" : o.out_dir + "/discon");
   const double dt = scenario.turbine.turbine.sample_time_s;
   const double duration = o.duration_s > 0 ? o.duration_s : scenario.duration_s;
   const auto samples = static_cast<std::uint64_t>(std::llround(duration / dt));
@@ -68,7 +69,7 @@ int run(const SimOptions& o) {
     if (csv == nullptr) throw std::runtime_error("cannot write " + o.out_dir + "/timeseries.csv");
     write_timeseries_header(csv);
   }
-  Progress progress("sim " + scenario.name + " " + o.law, samples);
+  Progress progress("sim " + scenario.name + " " + o.law.label(), samples);
   const auto started = std::chrono::steady_clock::now();
   const study::RunSummary s = study::run_closed_loop(
       plant, *law, samples, o.limits, [&](const study::SampleRecord& r) {
@@ -82,7 +83,7 @@ int run(const SimOptions& o) {
   if (csv != nullptr) std::fclose(csv);
 
   const nlohmann::json summary = {
-      {"scenario", scenario.name}, {"law", o.law}, {"noise_set", scenario.noise_set}, {"noise_seed", seed},
+      {"scenario", scenario.name}, {"law", o.law.label()}, {"single_precision", o.law.single_precision}, {"noise_set", scenario.noise_set}, {"noise_seed", seed},
       {"duration_s", static_cast<double>(s.samples) * dt}, {"samples", s.samples},
       {"pm_max_percent", s.pm_max_percent}, {"pm_min_percent", s.pm_min_percent},
       {"pm_mean_percent", s.pm_mean_percent}, {"pm_std_percent", s.pm_std_percent},
@@ -107,7 +108,7 @@ int run(const SimOptions& o) {
       "%s %s seed %llu: PM max %.3f %% mean %.3f %% std %.3f %%, constraint violations %llu (with the law's alpha_1 "
       "%llu, estimated %llu), "
       "peak rotor speed %.4f rad/s, %.0f s in %.1f s%s\n",
-      scenario.name.c_str(), o.law.c_str(), static_cast<unsigned long long>(seed), s.pm_max_percent, s.pm_mean_percent,
+      scenario.name.c_str(), o.law.label().c_str(), static_cast<unsigned long long>(seed), s.pm_max_percent, s.pm_mean_percent,
       s.pm_std_percent, static_cast<unsigned long long>(s.constraint_violation_samples),
       static_cast<unsigned long long>(s.violation_samples_with_laws_alpha1),
       static_cast<unsigned long long>(s.estimated_constraint_violation_samples), s.peak_rotor_speed_rad_s,
@@ -124,10 +125,7 @@ void add_sim_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<SimOptions>();
   CLI::App* cmd = app.add_subcommand("sim", "Plant and pitch law in one process, no DDS: time series and summary");
   cmd->add_option("--scenario", o->scenario, "Scenario file (a path, or relative to config/)")->capture_default_str();
-  cmd->add_option("--law", o->law, "Pitch law")->check(CLI::IsMember(control::law_names()))->capture_default_str();
-  cmd->add_option("--law-config", o->law_config,
-                  "The law's parameter file (default: controller/LAW_setN.yaml for noise set N if there is one, else "
-                  "controller/LAW.yaml)");
+  add_law_options(*cmd, o->law);
   cmd->add_option("--seed", o->seed, "Noise seed (default: the scenario's)");
   cmd->add_option("--noise-set", o->noise_set, "Table 4 noise set 0-3 (default: the scenario's)")
       ->check(CLI::Range(0, 3));

@@ -23,6 +23,7 @@ struct ControllerInput {
   // delayed command's, is not the law's own last output.
   bool has_applied_reference = false;
   std::array<double, 3> pitch_reference_applied_rad{};
+  double hub_wind_speed_m_s = 0;     // the anemometer; no law here uses it (a DISCON controller may)
 };
 
 // The law's internal signals; fields a law does not have stay 0.

@@ -46,6 +46,13 @@ struct TurbineConfig {
   int substeps_at_limits = 5;   // finer steps for a sub-step in which a blade reaches or leaves a limit
 };
 
+// The generator's torque reference [N m] at generator speed [rad/s] and
+// electrical power [W], as the turbine's converter sets it (torque mode and
+// region switch); `partial_load` is the switch's state, updated. The DISCON
+// library demands the same torque of a host that asks it (VSContrl = 5).
+double generator_torque_reference_nm(const TurbineConfig& config, double generator_speed_rad_s,
+                                     double electrical_power_w, bool& partial_load);
+
 // The paper's x(0) = [omega_r, omega_g, beta, T_g] (Section 8.1).
 struct InitialCondition {
   double rotor_speed_rad_s = 1.7355;

@@ -18,7 +18,7 @@ namespace windpitch::study {
 // measured signals and the pitch drives' echo of the reference they follow.
 inline control::ControllerInput controller_input(double time_s, const plant::MeasuredSignals& m) {
   return {time_s, m.rotor_speed_rad_s, m.generator_speed_rad_s, m.pitch_rad, m.generator_torque_nm,
-          m.electrical_power_w, true, m.pitch_reference_applied_rad};
+          m.electrical_power_w, true, m.pitch_reference_applied_rad, m.wind_speed_m_s};
 }
 
 struct SampleRecord {
