@@ -17,7 +17,8 @@ target_link_libraries(windpitch_core PUBLIC yaml-cpp PRIVATE windpitch_warnings)
 
 if(WINDPITCH_BUILD_TESTS)
   add_executable(core_test test/aero_table_test.cpp test/latency_histogram_test.cpp test/power_metric_test.cpp test/sample_check_test.cpp)
-  target_compile_definitions(core_test PRIVATE WINDPITCH_CQ_TABLE="${PROJECT_SOURCE_DIR}/config/turbine/cq_table.csv")
+  target_compile_definitions(core_test PRIVATE WINDPITCH_CQ_TABLE="${PROJECT_SOURCE_DIR}/config/turbine/cq_table.csv"
+                                              WINDPITCH_NREL5MW_TABLE="${PROJECT_SOURCE_DIR}/config/turbine/Cp_Ct_Cq.NREL5MW.txt")
   target_link_libraries(core_test PRIVATE windpitch_core GTest::gtest_main windpitch_warnings)
   gtest_discover_tests(core_test PROPERTIES LABELS "unit")
 endif()

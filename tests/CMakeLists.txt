@@ -186,3 +186,7 @@ windpitch_script_test(security_across_vendors security/across_vendors_test.py
 windpitch_script_test(sim_with_a_discon_library_equals_the_built_in_law discon/discon_sim_test.py
                       ARGS $<TARGET_FILE:windpitch_discon> ${PROJECT_SOURCE_DIR}/config
                       PROPERTIES LABELS "unit" TIMEOUT 300)
+# NREL's 5 MW turbine file against its published rated point, with each law.
+windpitch_script_test(nrel_5mw_turbine_holds_its_rated_point discon/nrel_5mw_rated_test.py
+                      ARGS $<TARGET_FILE:windpitch_discon> ${PROJECT_SOURCE_DIR}/config
+                      PROPERTIES LABELS "unit" TIMEOUT 120)

@@ -10,7 +10,7 @@ kappa2: 12.0                        # the observer's estimate lags less than the
 actuator_observer_pole_rad_s: 11.0  # slower: the pitch sensors are ten times noisier than Set 1's
 rotor_observer_pole_rad_s: 3.0      # triple pole; faster passes more noise into e2, and more travel (docs/mnacc.md)
 rotor_observer_torque_rate: true    # the wind's torque and its rate: a ramp of it followed without lag (docs/mnacc.md)
-nominal_torque_pitch_slope_nm_per_deg: -5.9e5  # dT_a/dbeta at 17.84 m/s, 11.2 deg (plant_test)
+nominal_torque_pitch_slope_at_wind_m_s: 17.84  # K = dT_a/dbeta at the full-load point of the mean wind, from the C_q table (-5.86e5 N m/deg at 11.2 deg)
 pitch_gp:
   noise_std: 0.035                  # 2 deg (not used while the observer runs)
 zeta1_initial: 0.6                  # as Set 2: the dead zone holds the gain, so it starts higher (docs/mnacc.md)

@@ -65,6 +65,41 @@ LawFactory filtered(MakeLaw make, const SpeedFilterSettings& filter, double dt) 
   };
 }
 
+// A turbine-specific constant: either `key` as a number, or derived from the
+// turbine's constants by `derive` from the number at `derived_key` (one of
+// the two, not both).
+template <class Derive>
+double number_or_derived(const YamlMap& top, const std::string& key, const std::string& derived_key, Derive derive) {
+  if (top.has(key) && top.has(derived_key)) top.fail(derived_key, "give " + key + " or " + derived_key + ", not both");
+  if (!top.has(derived_key)) return top.number(key, positive());
+  const double value = derive(top.number(derived_key, positive()));
+  if (!std::isfinite(value)) top.fail(derived_key, "derives a value that is not finite");
+  return value;
+}
+
+FullLoadPoint full_load(const YamlMap& top, const turbine::TurbineConstants& t, const std::string& key, double wind_m_s) {
+  if (!t.aero) top.fail(key, "needs the turbine's C_q table");
+  const std::optional<FullLoadPoint> point = full_load_point(*t.aero, turbine_for_schedule(t), wind_m_s);
+  if (!point) top.fail(key, "the turbine is below rated at " + std::to_string(wind_m_s) + " m/s");
+  return *point;
+}
+
+// L of eq. 10: the largest |dT_a/dbeta| of the full-load operating points
+// from rated wind to `to_wind_m_s`, in steps of 0.5 m/s.
+double torque_pitch_bound(const YamlMap& top, const turbine::TurbineConstants& t, const std::string& key,
+                          double to_wind_m_s) {
+  if (!t.aero) top.fail(key, "needs the turbine's C_q table");
+  const TurbineForSchedule ts = turbine_for_schedule(t);
+  double bound = 0;
+  for (double v = 0.5; v <= to_wind_m_s + 1e-9; v += 0.5) {
+    if (const auto point = full_load_point(*t.aero, ts, v)) {
+      bound = std::max(bound, std::abs(point->torque_pitch_slope_nm_per_rad));
+    }
+  }
+  if (bound == 0) top.fail(key, "no full-load operating point up to " + std::to_string(to_wind_m_s) + " m/s");
+  return bound;
+}
+
 void check_law(const YamlMap& top, const std::string& expected) {
   const std::string law = top.text("law");
   if (law != expected) top.fail("law", "this file is for '" + law + "', not '" + expected + "'");
@@ -91,7 +126,9 @@ MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConsta
   p.sigma_f2 = top.number("sigma_f2", positive());
   p.e1 = read_constraint(top.map("e1_constraint"));
   p.e2 = read_constraint(top.map("e2_constraint"));
-  p.rotor_speed_limit_rad_s = top.number("rotor_speed_limit_rad_s", positive());
+  const double nominal_rotor_speed = turbine::nominal_rotor_speed_rad_s(turbine.drivetrain, turbine.generator);
+  p.rotor_speed_limit_rad_s = number_or_derived(top, "rotor_speed_limit_rad_s", "rotor_speed_limit_per_nominal",
+                                                [&](double ratio) { return ratio * nominal_rotor_speed; });
   p.alpha1_limit_rad_s2 = top.number("rotor_acceleration_limit_rad_s2", positive());
   p.zeta1_initial = top.number("zeta1_initial");
   p.warm_up_samples = static_cast<int>(top.integer("warm_up_samples", between(0, 100000)));
@@ -135,8 +172,15 @@ MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConsta
   p.pitch_gp = read_gp(top.map("pitch_gp"));
   p.rotor_observer_pole_rad_s = top.number_or("rotor_observer_pole_rad_s", 0.0, at_least(0));
   p.rotor_observer_torque_rate = top.boolean_or("rotor_observer_torque_rate", false);
+  // K: a number, or dT_a/dbeta at the full-load point of a wind [m/s] from the turbine's C_q table.
   p.nominal_torque_pitch_slope_nm_per_rad =
-      top.number_or("nominal_torque_pitch_slope_nm_per_deg", 0.0, between(-1e8, 0)) / kRadPerDeg;
+      top.has("nominal_torque_pitch_slope_at_wind_m_s")
+          ? number_or_derived(top, "nominal_torque_pitch_slope_nm_per_deg", "nominal_torque_pitch_slope_at_wind_m_s",
+                              [&](double wind) {
+                                return full_load(top, turbine, "nominal_torque_pitch_slope_at_wind_m_s", wind)
+                                    .torque_pitch_slope_nm_per_rad;
+                              })
+          : top.number_or("nominal_torque_pitch_slope_nm_per_deg", 0.0, between(-1e8, 0)) / kRadPerDeg;
   if (p.rotor_observer_torque_rate && p.rotor_observer_pole_rad_s <= 0) {
     top.fail("rotor_observer_torque_rate", "needs the rotor-speed observer (rotor_observer_pole_rad_s > 0)");
   }
@@ -150,8 +194,14 @@ MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConsta
   p.plant = mnacc_plant_constants(d.rotor_inertia_kg_m2, d.generator_inertia_kg_m2, d.torsion_damping_nm_s_per_rad,
                                   d.rotor_friction_nm_s_per_rad, d.generator_friction_nm_s_per_rad, d.gear_ratio,
                                   d.efficiency);
-  p.plant.torque_pitch_bound_nm_per_rad = top.number("torque_pitch_bound_nm_per_rad", positive());
-  p.plant.max_generator_torque_nm = top.number("max_generator_torque_nm", positive());
+  p.plant.torque_pitch_bound_nm_per_rad =
+      number_or_derived(top, "torque_pitch_bound_nm_per_rad", "torque_pitch_bound_to_wind_m_s", [&](double to) {
+        return torque_pitch_bound(top, turbine, "torque_pitch_bound_to_wind_m_s", to);
+      });
+  p.plant.max_generator_torque_nm =
+      number_or_derived(top, "max_generator_torque_nm", "max_generator_torque_per_nominal", [&](double ratio) {
+        return ratio * turbine::nominal_generator_torque_nm(turbine.generator);
+      });
   p.plant.actuator_natural_frequency_rad_s = turbine.actuator_natural_frequency_rad_s;
   p.plant.actuator_damping_ratio = turbine.actuator_damping_ratio;
   p.plant.max_pitch_rate_rad_s = turbine.max_pitch_rate_rad_s;
@@ -179,30 +229,26 @@ LawFactory law_factory(const std::string& law, const std::string& path, const tu
     BenchmarkPiParameters p;
     p.kp_deg_per_rad_s = top.number("kp_deg_per_rad_s", positive());
     p.ki_deg_per_rad = top.number("ki_deg_per_rad", at_least(0));
-    p.min_pitch_deg = top.number("min_pitch_deg", between(-90, 90));
-    p.max_pitch_deg = top.number("max_pitch_deg", between(-90, 90));
+    p.min_pitch_deg = top.number_or("min_pitch_deg", rad_to_deg(t.min_pitch_rad), between(-90, 90));
+    p.max_pitch_deg = top.number_or("max_pitch_deg", rad_to_deg(t.max_pitch_rad), between(-90, 90));
     p.nominal_generator_speed_rad_s = t.generator.nominal_speed_rad_s;
+    p.gear_ratio = t.drivetrain.gear_ratio;
     const SpeedFilterSettings filter = read_speed_filter(top, dt);
     top.finish();
     return filtered([p]() -> std::unique_ptr<PitchLaw> { return std::make_unique<BenchmarkPi>(p); }, filter, dt);
   }
   if (law == "gspi") {
     if (!t.aero) throw std::invalid_argument("the gain-scheduled PI needs the turbine's C_q table");
-    const turbine::TurbineConstants& c = t;
-    const double wr = turbine::nominal_rotor_speed_rad_s(c.drivetrain, c.generator);
-    const auto eq = turbine::steady_drivetrain(c.drivetrain, c.drivetrain.efficiency, wr,
-                                               turbine::nominal_generator_torque_nm(c.generator));
-    TurbineForSchedule ts{c.rotor.radius_m, c.rotor.air_density_kg_m3, c.drivetrain.gear_ratio,
-                          c.drivetrain.rotor_inertia_kg_m2, c.drivetrain.generator_inertia_kg_m2, wr,
-                          eq.aerodynamic_torque_nm};
+    const TurbineForSchedule ts = turbine_for_schedule(t);
     GainScheduledPiParameters p;
     const double w = top.number("closed_loop_frequency_rad_s", positive());
     const double zeta = top.number("closed_loop_damping", positive());
     const double from = top.number("schedule_from_wind_m_s", positive());
     const double to = top.number("schedule_to_wind_m_s", positive());
-    p.min_pitch_rad = top.number("min_pitch_deg", between(-90, 90)) * kRadPerDeg;
-    p.max_pitch_rad = top.number("max_pitch_deg", between(-90, 90)) * kRadPerDeg;
-    p.nominal_generator_speed_rad_s = c.generator.nominal_speed_rad_s;
+    p.min_pitch_rad = top.number_or("min_pitch_deg", rad_to_deg(t.min_pitch_rad), between(-90, 90)) * kRadPerDeg;
+    p.max_pitch_rad = top.number_or("max_pitch_deg", rad_to_deg(t.max_pitch_rad), between(-90, 90)) * kRadPerDeg;
+    p.nominal_generator_speed_rad_s = t.generator.nominal_speed_rad_s;
+    p.gear_ratio = t.drivetrain.gear_ratio;
     const SpeedFilterSettings filter = read_speed_filter(top, dt);
     top.finish();
     p.schedule = gain_schedule(*t.aero, ts, w, zeta, from, to);

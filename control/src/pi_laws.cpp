@@ -23,33 +23,52 @@ ControllerOutput BenchmarkPi::step(const ControllerInput& in, double dt) {
   const double deg = std::clamp(unclamped, p_.min_pitch_deg, p_.max_pitch_deg);
   ControllerOutput out;
   out.pitch_reference_rad = {deg * kRadPerDeg, deg * kRadPerDeg, deg * kRadPerDeg};
-  out.signals.e1_rad_s = in.rotor_speed_rad_s - p_.nominal_generator_speed_rad_s / 95.0;
+  out.signals.e1_rad_s = in.rotor_speed_rad_s - p_.nominal_generator_speed_rad_s / p_.gear_ratio;
   out.signals.integrator_state = integral_deg_ * kRadPerDeg;
   out.signals.output_saturated = deg != unclamped;
   return out;
 }
 
+TurbineForSchedule turbine_for_schedule(const turbine::TurbineConstants& c) {
+  const double wr = turbine::nominal_rotor_speed_rad_s(c.drivetrain, c.generator);
+  const auto eq = turbine::steady_drivetrain(c.drivetrain, c.drivetrain.efficiency, wr,
+                                             turbine::nominal_generator_torque_nm(c.generator));
+  return {c.rotor.radius_m, c.rotor.air_density_kg_m3, c.drivetrain.gear_ratio, c.drivetrain.rotor_inertia_kg_m2,
+          c.drivetrain.generator_inertia_kg_m2, wr, eq.aerodynamic_torque_nm};
+}
+
+std::optional<FullLoadPoint> full_load_point(const turbine::AeroTable& table, const TurbineForSchedule& t, double v) {
+  auto torque = [&](double speed, double pitch) {
+    return 3 * turbine::blade_torque_nm(table, t.air_density_kg_m3, t.rotor_radius_m, 3, speed, v, pitch);
+  };
+  // The pitch that gives the nominal torque (T_a falls with pitch here).
+  const double wr = t.nominal_rotor_speed_rad_s;
+  double lo = -2 * kRadPerDeg, hi = 45 * kRadPerDeg;
+  if (torque(wr, lo) < t.nominal_aerodynamic_torque_nm) return std::nullopt;  // below rated
+  for (int i = 0; i < 80; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (torque(wr, mid) > t.nominal_aerodynamic_torque_nm ? lo : hi) = mid;
+  }
+  const double beta = 0.5 * (lo + hi);
+  FullLoadPoint p;
+  p.pitch_rad = beta;
+  p.torque_speed_slope_nm_s_per_rad = (torque(wr + 1e-3, beta) - torque(wr - 1e-3, beta)) / 2e-3;
+  p.torque_pitch_slope_nm_per_rad =
+      (torque(wr, beta + 0.1 * kRadPerDeg) - torque(wr, beta - 0.1 * kRadPerDeg)) / (0.2 * kRadPerDeg);
+  return p;
+}
+
 std::vector<GainPoint> gain_schedule(const turbine::AeroTable& table, const TurbineForSchedule& t, double w,
                                      double zeta, double from, double to) {
   const double j = t.rotor_inertia_kg_m2 + t.gear_ratio * t.gear_ratio * t.generator_inertia_kg_m2;
-  auto torque = [&](double speed, double wind, double pitch) {
-    return 3 * turbine::blade_torque_nm(table, t.air_density_kg_m3, t.rotor_radius_m, 3, speed, wind, pitch);
-  };
   std::vector<GainPoint> out;
   for (double v = from; v <= to + 1e-9; v += 1.0) {
-    // The pitch that gives the nominal torque (T_a falls with pitch here).
-    double lo = -2 * kRadPerDeg, hi = 45 * kRadPerDeg;
-    if (torque(t.nominal_rotor_speed_rad_s, v, lo) < t.nominal_aerodynamic_torque_nm) continue;  // below rated
-    for (int i = 0; i < 80; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      (torque(t.nominal_rotor_speed_rad_s, v, mid) > t.nominal_aerodynamic_torque_nm ? lo : hi) = mid;
-    }
-    const double beta = 0.5 * (lo + hi), wr = t.nominal_rotor_speed_rad_s;
-    const double a = (torque(wr + 1e-3, v, beta) - torque(wr - 1e-3, v, beta)) / 2e-3 / j;
-    const double b = (torque(wr, v, beta + 0.1 * kRadPerDeg) - torque(wr, v, beta - 0.1 * kRadPerDeg)) / (0.2 * kRadPerDeg) / j;
+    const std::optional<FullLoadPoint> point = full_load_point(table, t, v);
+    if (!point) continue;
+    const double a = point->torque_speed_slope_nm_s_per_rad / j, b = point->torque_pitch_slope_nm_per_rad / j;
     // Per rad/s of rotor speed, then per rad/s of generator speed.
     const double kp = -(2 * zeta * w + a) / b, ki = -w * w / b;
-    out.push_back({v, beta, kp / t.gear_ratio, ki / t.gear_ratio});
+    out.push_back({v, point->pitch_rad, kp / t.gear_ratio, ki / t.gear_ratio});
   }
   if (out.size() < 2) throw std::invalid_argument("gain schedule: fewer than two above-rated operating points");
   return out;
@@ -88,7 +107,7 @@ ControllerOutput GainScheduledPi::step(const ControllerInput& in, double dt) {
   const double reference = std::clamp(unclamped, p_.min_pitch_rad, p_.max_pitch_rad);
   ControllerOutput out;
   out.pitch_reference_rad = {reference, reference, reference};
-  out.signals.e1_rad_s = in.rotor_speed_rad_s - p_.nominal_generator_speed_rad_s / 95.0;
+  out.signals.e1_rad_s = in.rotor_speed_rad_s - p_.nominal_generator_speed_rad_s / p_.gear_ratio;
   out.signals.integrator_state = integral_rad_;
   out.signals.output_saturated = reference != unclamped;
   return out;

@@ -27,6 +27,23 @@ std::vector<double> parse_numbers(const std::string& line, const std::string& wh
   return numbers;
 }
 
+// Whitespace-separated numbers (ROSCO's tables).
+std::vector<double> parse_spaced_numbers(const std::string& line, const std::string& where) {
+  std::vector<double> numbers;
+  std::istringstream cells(line);
+  std::string cell;
+  while (cells >> cell) {
+    try {
+      std::size_t used = 0;
+      numbers.push_back(std::stod(cell, &used));
+      if (used != cell.size()) throw std::invalid_argument(cell);
+    } catch (const std::exception&) {
+      throw std::runtime_error(where + ": '" + cell + "' is not a number");
+    }
+  }
+  return numbers;
+}
+
 void require_increasing(const std::vector<double>& v, const std::string& what) {
   for (std::size_t i = 1; i < v.size(); ++i) {
     if (!(v[i] > v[i - 1])) throw std::runtime_error(what + " must increase strictly");
@@ -94,6 +111,58 @@ AeroTable AeroTable::load_csv(const std::string& path) {
     }
     lambda.push_back(row[0]);
     values.insert(values.end(), row.begin() + 1, row.end());
+  }
+  try {
+    return AeroTable(std::move(lambda), std::move(pitch_rad), std::move(values));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+AeroTable AeroTable::load_rosco(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the rotor performance table");
+  // Sections, each a '#' title and its numbers: the pitch vector [deg], the
+  // TSR vector, the wind speeds, then the C_p, C_t and C_q matrices (a row
+  // per TSR, a column per pitch).
+  enum class Section { none, pitch, tsr, other, torque } section = Section::none;
+  std::vector<double> pitch_rad, lambda, values;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos) continue;
+    if (line[first] == '#') {
+      const auto has = [&line](const char* words) { return line.find(words) != std::string::npos; };
+      section = has("Pitch angle vector") ? Section::pitch
+                : has("TSR vector")        ? Section::tsr
+                : has("Torque coef")       ? Section::torque
+                                           : Section::other;
+      continue;
+    }
+    const std::string where = path + ":" + std::to_string(number);
+    const std::vector<double> row = parse_spaced_numbers(line, where);
+    switch (section) {
+      case Section::pitch:
+        for (double deg : row) pitch_rad.push_back(deg * kRadPerDeg);
+        break;
+      case Section::tsr: lambda.insert(lambda.end(), row.begin(), row.end()); break;
+      case Section::torque:
+        if (row.size() != pitch_rad.size()) {
+          throw std::runtime_error(where + ": " + std::to_string(row.size()) + " torque coefficients for " +
+                                   std::to_string(pitch_rad.size()) + " pitch angles");
+        }
+        values.insert(values.end(), row.begin(), row.end());
+        break;
+      case Section::none: throw std::runtime_error(where + ": numbers before the first '#' section title");
+      case Section::other: break;
+    }
+  }
+  if (values.empty()) throw std::runtime_error(path + ": no '# Torque coefficient' section");
+  if (values.size() != lambda.size() * pitch_rad.size()) {
+    throw std::runtime_error(path + ": the torque coefficient matrix has " + std::to_string(values.size() / std::max<std::size_t>(pitch_rad.size(), 1)) +
+                             " rows for " + std::to_string(lambda.size()) + " tip-speed ratios");
   }
   try {
     return AeroTable(std::move(lambda), std::move(pitch_rad), std::move(values));

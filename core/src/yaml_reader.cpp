@@ -68,7 +68,10 @@ void YamlMap::fail_at(const std::string& key, const std::string& problem, int li
   throw ConfigError(file_ + at + ": " + where + ": " + problem);
 }
 
-bool YamlMap::has(const std::string& key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }
+bool YamlMap::has(const std::string& key) const {
+  read_.insert(key);  // a key asked about is a known one, even when null (a child file unsetting its parent's)
+  return node_[key].IsDefined() && !node_[key].IsNull();
+}
 
 YAML::Node YamlMap::get(const std::string& key) const {
   read_.insert(key);

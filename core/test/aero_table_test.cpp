@@ -58,6 +58,35 @@ TEST(AeroTable, ABadFileIsRefusedWithFileAndLine) {
   EXPECT_THROW(AeroTable::load_csv(path + ".missing"), std::runtime_error);
 }
 
+// ROSCO's rotor performance file: its C_q matrix, by the section titles; a
+// C_p at the same point is lambda C_q, as the toolbox writes both.
+TEST(AeroTable, RoscosPerformanceFileGivesItsTorqueCoefficients) {
+  const AeroTable t = AeroTable::load_rosco(WINDPITCH_NREL5MW_TABLE);
+  ASSERT_EQ(t.pitches_rad().size(), 36u);  // -5 to 30 deg
+  ASSERT_EQ(t.tip_speed_ratios().size(), 26u);  // 2 to 14.5
+  EXPECT_NEAR(t.pitches_rad().front(), -5.0 * kDeg, 1e-12);
+  EXPECT_DOUBLE_EQ(t.tip_speed_ratios().back(), 14.5);
+  EXPECT_DOUBLE_EQ(t.coefficient(2.0, -5.0 * kDeg), 0.003340);  // the matrix's first value
+  // The NREL 5 MW's C_p,max is about 0.48 near lambda 7.5, beta 0 (Jonkman et al. 2009).
+  EXPECT_NEAR(7.5 * t.coefficient(7.5, 0.0), 0.48, 0.02);
+}
+
+TEST(AeroTable, ABadRoscoFileIsRefusedWithFileAndLine) {
+  const std::string path = ::testing::TempDir() + "/bad_cp_ct_cq.txt";
+  const std::string head = "# Pitch angle vector (deg)\n0 10\n# TSR vector\n4 8\n# Torque coefficient\n";
+  std::ofstream(path) << head << "0.01 0.02\n0.03\n";
+  try {
+    AeroTable::load_rosco(path);
+    FAIL() << "accepted a short row";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad_cp_ct_cq.txt:7"), std::string::npos) << e.what();
+  }
+  std::ofstream(path) << head << "0.01 0.02\n";
+  EXPECT_THROW(AeroTable::load_rosco(path), std::runtime_error);  // a row missing
+  std::ofstream(path) << "# Pitch angle vector (deg)\n0 10\n# TSR vector\n4 8\n# Power coefficient\n0 0\n0 0\n";
+  EXPECT_THROW(AeroTable::load_rosco(path), std::runtime_error);  // no C_q at all
+}
+
 // The indexed grid finds the segment a binary search finds, on the grid's
 // points, between them, just beside them and beyond both ends.
 TEST(IndexedGrid, FindsTheSegmentABinarySearchFinds) {

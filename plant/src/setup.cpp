@@ -114,8 +114,11 @@ void read_turbine_body(const YamlMap& top, TurbineSetup& s) {
     m.finish();
   }
   const std::string table = top.path("aero_table");
+  // csv: lambda rows, pitch columns (cq_table.csv); rosco: ROSCO's Cp_Ct_Cq.*.txt.
+  const bool rosco = top.choice_or("aero_table_format", "csv", {"csv", "rosco"}) == "rosco";
   try {
-    s.aero = std::make_shared<const turbine::AeroTable>(turbine::AeroTable::load_csv(table));
+    s.aero = std::make_shared<const turbine::AeroTable>(rosco ? turbine::AeroTable::load_rosco(table)
+                                                              : turbine::AeroTable::load_csv(table));
   } catch (const std::runtime_error& e) {
     top.fail("aero_table", e.what());
   }

@@ -366,6 +366,34 @@ TEST(MnaccLawFile, Eq10sBoundsHoldOnTheBenchmark) {
   EXPECT_GE(p.plant.max_generator_torque_nm, tg);
 }
 
+// The keys that derive a turbine's constants from its file (the NREL 5 MW's
+// law file has them) give, on the benchmark turbine, the numbers the paper
+// and the benchmark's files write: the derivation is the same turbine
+// property, not a new tuning. Both forms of one constant are refused.
+TEST(MnaccLawFile, ConstantsDerivedFromTheTurbineFileReproduceTheBenchmarksNumbers) {
+  const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/single_fault.yaml");
+  const auto benchmark = plant::turbine_constants(s.turbine);
+  const control::MnaccParameters written = shipped();
+  const control::MnaccParameters derived =
+      control::load_mnacc(WINDPITCH_CONFIG_DIR "/controller/nrel_5mw/mnacc.yaml", benchmark);
+  EXPECT_NEAR(derived.rotor_speed_limit_rad_s / written.rotor_speed_limit_rad_s, 1.0, 5e-4);  // 1.736 rad/s
+  EXPECT_NEAR(derived.plant.torque_pitch_bound_nm_per_rad / written.plant.torque_pitch_bound_nm_per_rad, 1.0, 0.01);
+  EXPECT_NEAR(derived.plant.max_generator_torque_nm / written.plant.max_generator_torque_nm, 1.0, 0.01);
+  // Set 3's observer slope, now derived, is the -5.9e5 N m/deg measured at 17.84 m/s before.
+  const control::MnaccParameters set3 =
+      control::load_mnacc(WINDPITCH_CONFIG_DIR "/controller/mnacc_set3.yaml", benchmark);
+  EXPECT_NEAR(set3.nominal_torque_pitch_slope_nm_per_rad * kRadPerDeg, -5.9e5, 0.01 * 5.9e5);
+
+  const std::string path = ::testing::TempDir() + "both.yaml";
+  std::ofstream(path) << "inherits: " WINDPITCH_CONFIG_DIR "/controller/mnacc.yaml\nrotor_speed_limit_per_nominal: 1.02\n";
+  try {
+    control::load_mnacc(path, benchmark);
+    FAIL() << "accepted the limit as a number and as a ratio";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("rotor_speed_limit_per_nominal"), std::string::npos) << e.what();
+  }
+}
+
 // The observer's file errors name the key: it needs the actuator model
 // (model_incremental) and a negative dT_a/dbeta; its torque rate needs it.
 TEST(MnaccLawFile, RefusesARotorObserverWithoutWhatItNeeds) {

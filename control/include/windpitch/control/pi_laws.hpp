@@ -15,10 +15,12 @@
 // Saturation and integrator clamping as the benchmark's.
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "windpitch/control/pitch_law.hpp"
 #include "windpitch/turbine/aero_table.hpp"
+#include "windpitch/turbine/parameters.hpp"
 #include "windpitch/units.hpp"
 
 namespace windpitch::control {
@@ -27,6 +29,7 @@ struct BenchmarkPiParameters {
   double kp_deg_per_rad_s = 4.0;
   double ki_deg_per_rad = 1.0;
   double nominal_generator_speed_rad_s = 162.0;
+  double gear_ratio = 95.0;  // for e1 of the signals
   double min_pitch_deg = -2.0, max_pitch_deg = 90.0;
 };
 
@@ -56,6 +59,20 @@ struct TurbineForSchedule {
   double nominal_aerodynamic_torque_nm;  // what holds nominal speed with T_g,N
 };
 
+// What the laws are told of a turbine for its linearisation.
+TurbineForSchedule turbine_for_schedule(const turbine::TurbineConstants& turbine);
+
+// The full-load operating point at steady wind [m/s]: the pitch that holds
+// nominal rotor speed at nominal generator torque, and the aerodynamic
+// torque's slopes there, from the C_q table. None below rated wind.
+struct FullLoadPoint {
+  double pitch_rad = 0;
+  double torque_speed_slope_nm_s_per_rad = 0;  // dT_a/domega_r
+  double torque_pitch_slope_nm_per_rad = 0;    // dT_a/dbeta, negative
+};
+std::optional<FullLoadPoint> full_load_point(const turbine::AeroTable& table, const TurbineForSchedule& turbine,
+                                             double wind_m_s);
+
 // The schedule at wind speeds from `from` to `to` m/s (steps of 1 m/s).
 std::vector<GainPoint> gain_schedule(const turbine::AeroTable& table, const TurbineForSchedule& turbine,
                                      double natural_frequency_rad_s, double damping_ratio, double from_m_s = 13,
@@ -64,6 +81,7 @@ std::vector<GainPoint> gain_schedule(const turbine::AeroTable& table, const Turb
 struct GainScheduledPiParameters {
   std::vector<GainPoint> schedule;  // ordered by pitch
   double nominal_generator_speed_rad_s = 162.0;
+  double gear_ratio = 95.0;  // for e1 of the signals
   double min_pitch_rad = deg_to_rad(-2), max_pitch_rad = deg_to_rad(90);
 };
 

@@ -44,6 +44,9 @@ class AeroTable {
   // pitch in degrees, then one row per tip-speed ratio. Throws
   // std::runtime_error naming the file, the line and what is wrong.
   static AeroTable load_csv(const std::string& path);
+  // Reads ROSCO's rotor performance file (Cp_Ct_Cq.*.txt, as the ROSCO
+  // toolbox writes it): its C_q matrix. Throws as load_csv.
+  static AeroTable load_rosco(const std::string& path);
   AeroTable(std::vector<double> tip_speed_ratios, std::vector<double> pitches_rad, std::vector<double> values);
 
   // C_q [-] at tip-speed ratio lambda [-] and pitch [rad]. Allocates nothing.
