@@ -3,9 +3,10 @@
 #                            library (OpenFAST's ServoDyn PCMode = 5)
 #   windpitch_discon_host    any DISCON library as a windpitch pitch law, for
 #                            `windpitch sim --discon` and the study
-add_library(windpitch_discon_controller STATIC src/discon_settings.cpp src/discon_controller.cpp)
+add_library(windpitch_discon_controller STATIC src/discon_settings.cpp src/discon_controller.cpp src/bus_bridge.cpp)
 target_include_directories(windpitch_discon_controller PUBLIC include)
-target_link_libraries(windpitch_discon_controller PUBLIC windpitch_control windpitch_plant PRIVATE windpitch_warnings)
+target_link_libraries(windpitch_discon_controller PUBLIC windpitch_control windpitch_plant windpitch_bus
+                                                  PRIVATE windpitch_warnings)
 
 add_library(windpitch_discon SHARED src/discon_entry.cpp)
 target_link_libraries(windpitch_discon PRIVATE windpitch_discon_controller windpitch_warnings)

@@ -39,6 +39,7 @@ add_executable(windpitch
   plant/plant_service.cpp
   sim/montecarlo_command.cpp
   sim/montecarlo_report.cpp
+  sim/openfast_output.cpp
   sim/run_files.cpp
   sim/sim_command.cpp
   sim/tune_command.cpp

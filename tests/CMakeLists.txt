@@ -58,6 +58,7 @@ windpitch_script_test(tune_writes_a_file_the_controller_accepts sim/tune_test.py
 windpitch_script_test(controller_makes_the_laws_of_its_turbines_at_start controller/prepared_laws_test.py ARGS 61
                       PROPERTIES LABELS "multiprocess" TIMEOUT 60)
 windpitch_script_test(sim_plot_draws_the_papers_figures sim/plot_test.py PROPERTIES LABELS "unit")
+windpitch_script_test(sim_writes_openfasts_text_output sim/openfast_out_test.py PROPERTIES LABELS "unit")
 windpitch_script_test(up_starts_and_stops_the_system up/up_test.py ARGS 87 18487
                       PROPERTIES LABELS "multiprocess" TIMEOUT 120)
 
@@ -190,3 +191,11 @@ windpitch_script_test(sim_with_a_discon_library_equals_the_built_in_law discon/d
 windpitch_script_test(nrel_5mw_turbine_holds_its_rated_point discon/nrel_5mw_rated_test.py
                       ARGS $<TARGET_FILE:windpitch_discon> ${PROJECT_SOURCE_DIR}/config
                       PROPERTIES LABELS "unit" TIMEOUT 120)
+# The DISCON library's bridge mode: the loop closed with the controller
+# service over DDS, across vendors, and the monitor watching the turbine.
+windpitch_script_test(discon_bridge_fastdds_to_cyclonedds_controller discon/discon_bridge_test.py
+                      ARGS $<TARGET_FILE:windpitch_discon> ${PROJECT_SOURCE_DIR}/config 136 fastdds cyclonedds
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 180 RUN_SERIAL TRUE)
+windpitch_script_test(discon_bridge_cyclonedds_to_fastdds_controller discon/discon_bridge_test.py
+                      ARGS $<TARGET_FILE:windpitch_discon> ${PROJECT_SOURCE_DIR}/config 137 cyclonedds fastdds
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 180 RUN_SERIAL TRUE)

@@ -1,5 +1,7 @@
 #include "windpitch/config_path.hpp"
 
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
@@ -13,6 +15,14 @@ std::vector<std::string> config_dirs() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) dirs.push_back((exe.parent_path() / ".." / "share" / "windpitch" / "config").lexically_normal().string());
+  // The same beside the shared library this code is in (libwindpitch_discon.so in a host such as OpenFAST).
+  Dl_info self{};
+  if (dladdr(reinterpret_cast<void*>(&config_dirs), &self) != 0 && self.dli_fname != nullptr) {
+    const fs::path library = fs::absolute(self.dli_fname, ec);
+    if (!ec && library != exe) {
+      dirs.push_back((library.parent_path() / ".." / "share" / "windpitch" / "config").lexically_normal().string());
+    }
+  }
 #ifdef WINDPITCH_SOURCE_CONFIG_DIR
   dirs.emplace_back(WINDPITCH_SOURCE_CONFIG_DIR);
 #endif

@@ -28,8 +28,11 @@ DisconController::DisconController(const std::string& infile, const std::string&
   turbine::TurbineConstants constants = plant::turbine_constants(setup);
   if (settings_.sample_time_s > 0) constants.sample_time_s = settings_.sample_time_s;
   sample_time_s_ = constants.sample_time_s;
-  law_ = control::make_law(settings_.law, settings_.law_file, constants);
-  guard_ = std::make_unique<control::GuardedLaw>(*law_, turbine::physical_ranges(constants), sample_time_s_);
+  reference_limits_ = setup.reference_limits;
+  if (!settings_.bridge.enabled) {
+    law_ = control::make_law(settings_.law, settings_.law_file, constants);
+    guard_ = std::make_unique<control::GuardedLaw>(*law_, turbine::physical_ranges(constants), sample_time_s_);
+  }
   if (settings_.signals_csv) {
     const std::string path = outname + ".windpitch.csv";
     signals_ = std::fopen(path.c_str(), "w");
@@ -77,9 +80,9 @@ int DisconController::step(float* swap, char* message, std::size_t capacity) {
   in.hub_wind_speed_m_s = at(swap, record::hub_wind_speed_m_s);
   in.has_applied_reference = false;  // the host applies what this library demanded
 
-  const control::ControllerOutput& out = guard_->step(in);
-  // Nothing valid yet (or held too long): the blades stay where they are.
-  const std::array<double, 3> demand = guard_->answer() ? out.pitch_reference_rad : in.pitch_rad;
+  std::array<double, 3> demand{};
+  const int result = settings_.bridge.enabled ? bridge_demand(in, demand, message, capacity)
+                                              : law_demand(in, demand, message, capacity);
   for (int blade = 0; blade < 3; ++blade) at(swap, record::blade1_pitch_demand_rad + blade) = static_cast<float>(demand[blade]);
   at(swap, record::collective_pitch_demand_rad) = static_cast<float>(demand[0]);
   at(swap, record::pitch_rate_demand_rad_s) = 0.0f;
@@ -93,8 +96,16 @@ int DisconController::step(float* swap, char* message, std::size_t capacity) {
   at(swap, record::pitch_override) = 0.0f;
   at(swap, record::torque_override) = 0.0f;
   at(swap, record::logging_channels) = 0.0f;
-  write_signals(swap, out);
+  write_signals(swap, settings_.bridge.enabled ? to_string(reported_exchange_) : control::to_string(guard_->status()),
+                guard_ ? guard_->output() : control::ControllerOutput{});
+  return result;
+}
 
+int DisconController::law_demand(const control::ControllerInput& in, std::array<double, 3>& demand, char* message,
+                                 std::size_t capacity) {
+  const control::ControllerOutput& out = guard_->step(in);
+  // Nothing valid yet (or held too long): the blades stay where they are.
+  demand = guard_->answer() ? out.pitch_reference_rad : in.pitch_rad;
   // A held or restarted sample is worth a warning, once per change.
   const control::LawStatus status = guard_->status();
   if (status == reported_) return kCallOk;
@@ -105,12 +116,33 @@ int DisconController::step(float* swap, char* message, std::size_t capacity) {
   return kCallWarning;
 }
 
-void DisconController::write_signals(const float* swap, const control::ControllerOutput& out) {
+int DisconController::bridge_demand(const control::ControllerInput& in, std::array<double, 3>& demand, char* message,
+                                    std::size_t capacity) {
+  if (!bridge_) bridge_ = std::make_unique<BusBridge>(settings_.bridge, reference_limits_, in.pitch_rad);
+  const Exchange exchange = bridge_->exchange(in);
+  demand = bridge_->demand_rad();
+  // Held samples are worth a warning when they begin and when they end.
+  if (exchange == reported_exchange_) return kCallOk;
+  const Exchange before = reported_exchange_;
+  reported_exchange_ = exchange;
+  if (exchange == Exchange::answered) {
+    std::snprintf(message, capacity, "windpitch DISCON bridge: commands again at t = %.3f s after %llu held sample(s)",
+                  in.time_s, static_cast<unsigned long long>(bridge_->held() - held_since_));
+    return kCallWarning;
+  }
+  if (before == Exchange::answered) held_since_ = bridge_->held() - 1;
+  std::snprintf(message, capacity, "windpitch DISCON bridge: %s at t = %.3f s: the last demand is held",
+                exchange == Exchange::held_late ? "no command within the timeout" : "a command that is not a usable reference",
+                in.time_s);
+  return kCallWarning;
+}
+
+void DisconController::write_signals(const float* swap, const char* status, const control::ControllerOutput& out) {
   if (signals_ == nullptr) return;
   const control::ControllerSignals& s = out.signals;
   std::fprintf(signals_, "%.6f,%ld,%s,%.6f,%.6f,%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6f,%.9g,%d\n",
                static_cast<double>(at(swap, record::time_s)), std::lround(at(swap, record::status)),
-               control::to_string(guard_->status()), rad_to_deg(at(swap, record::blade1_pitch_demand_rad)),
+               status, rad_to_deg(at(swap, record::blade1_pitch_demand_rad)),
                rad_to_deg(at(swap, record::blade1_pitch_demand_rad + 1)),
                rad_to_deg(at(swap, record::blade1_pitch_demand_rad + 2)),
                static_cast<double>(at(swap, record::generator_torque_demand_nm)), s.e1_rad_s, s.e1_upper_rad_s,

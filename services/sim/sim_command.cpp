@@ -13,10 +13,12 @@
 #include "../common/shutdown.hpp"
 #include "../common/run_program.hpp"
 #include "../common/subcommands.hpp"
+#include "openfast_output.hpp"
 #include "run_files.hpp"
 #include "windpitch/config_path.hpp"
 #include "windpitch/study/closed_loop.hpp"
 #include "windpitch/control/law_config.hpp"
+#include "windpitch/discon/discon_law.hpp"
 #include "windpitch/units.hpp"
 
 namespace windpitch::services {
@@ -33,6 +35,7 @@ struct SimOptions {
   std::string out_dir;
   int every = 1;
   bool plot = false;
+  bool openfast_out = false;
   std::string compare_dir;
   study::RunLimits limits;
 };
@@ -69,11 +72,20 @@ int run(const SimOptions& o) {
     if (csv == nullptr) throw std::runtime_error("cannot write " + o.out_dir + "/timeseries.csv");
     write_timeseries_header(csv);
   }
+  std::FILE* out = nullptr;  // OpenFAST's text layout, with --openfast-out
+  if (o.openfast_out) {
+    out = std::fopen((o.out_dir + "/timeseries.out").c_str(), "w");
+    if (out == nullptr) throw std::runtime_error("cannot write " + o.out_dir + "/timeseries.out");
+    write_openfast_header(out, scenario.name + ", " + o.law.label() + ", noise seed " + std::to_string(seed));
+  }
   Progress progress("sim " + scenario.name + " " + o.law.label(), samples);
   const auto started = std::chrono::steady_clock::now();
   const study::RunSummary s = study::run_closed_loop(
       plant, *law, samples, o.limits, [&](const study::SampleRecord& r) {
-        if (csv != nullptr && r.sample % static_cast<std::uint64_t>(o.every) == 0) write_timeseries_row(csv, r);
+        if (r.sample % static_cast<std::uint64_t>(o.every) == 0) {
+          if (csv != nullptr) write_timeseries_row(csv, r);
+          if (out != nullptr) write_openfast_row(out, r);
+        }
         if (r.sample % 1000 == 0) progress.update(r.sample);
       },
       [] { return stop_requested(); });
@@ -81,6 +93,7 @@ int run(const SimOptions& o) {
   progress.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (csv != nullptr) std::fclose(csv);
+  if (out != nullptr) std::fclose(out);
 
   const nlohmann::json summary = {
       {"scenario", scenario.name}, {"law", o.law.label()}, {"single_precision", o.law.single_precision}, {"noise_set", scenario.noise_set}, {"noise_seed", seed},
@@ -103,7 +116,17 @@ int run(const SimOptions& o) {
                                                                       scenario.turbine.turbine.generator)},
       {"gear_ratio", scenario.turbine.turbine.drivetrain.gear_ratio},
       {"rated_power_w", scenario.turbine.turbine.generator.rated_power_w}};
-  if (!o.out_dir.empty()) std::ofstream(o.out_dir + "/summary.json") << summary.dump(2) << "\n";
+  nlohmann::json with_discon = summary;
+  if (const auto* d = dynamic_cast<const discon::DisconLaw*>(law.get())) {
+    // What the library said along the way (a held sample, a bridge's late command).
+    with_discon["discon_warnings"] = d->warnings();
+    with_discon["discon_last_message"] = d->last_message();
+    if (d->warnings() > 0) {
+      std::fprintf(stderr, "windpitch sim: the DISCON library warned %llu time(s); the last: %s\n",
+                   static_cast<unsigned long long>(d->warnings()), d->last_message());
+    }
+  }
+  if (!o.out_dir.empty()) std::ofstream(o.out_dir + "/summary.json") << with_discon.dump(2) << "\n";
   std::printf(
       "%s %s seed %llu: PM max %.3f %% mean %.3f %% std %.3f %%, constraint violations %llu (with the law's alpha_1 "
       "%llu, estimated %llu), "
@@ -135,6 +158,10 @@ void add_sim_command(CLI::App& app, int& exit_code) {
   add_command_delay_option(*cmd, o->command_delay_samples);
   cmd->add_option("--duration", o->duration_s, "Simulated seconds (default: the scenario's)");
   CLI::Option* out = cmd->add_option("--out", o->out_dir, "Write DIR/timeseries.csv and DIR/summary.json");
+  cmd->add_flag("--openfast-out", o->openfast_out,
+                "Also write DIR/timeseries.out in OpenFAST's text output layout (Time, Wind1VelX, RotSpeed, GenSpeed, "
+                "BldPitch1-3, GenPwr, GenTq in OpenFAST's units), for tools that read OpenFAST's runs")
+      ->needs(out);
   cmd->add_option("--pm-from", o->limits.pm_statistics_from_s,
                   "PM statistics of the summary from this time on [s] (default: the whole run)")
       ->check(CLI::NonNegativeNumber);

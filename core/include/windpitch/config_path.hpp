@@ -1,6 +1,8 @@
 #pragma once
 // Where the shipped config/ directory is: $WINDPITCH_CONFIG_DIR, an installed
-// share/windpitch/config beside the executable, or the source tree's.
+// share/windpitch/config beside the executable (or beside the shared library
+// this code is linked into: the DISCON library in OpenFAST), or the source
+// tree's.
 
 #include <string>
 #include <vector>

@@ -13,6 +13,7 @@
 
 #include "windpitch/control/guarded_law.hpp"
 #include "windpitch/control/pitch_law.hpp"
+#include "windpitch/discon/bus_bridge.hpp"
 #include "windpitch/discon/discon_settings.hpp"
 #include "windpitch/discon/swap_array.hpp"
 #include "windpitch/plant/turbine.hpp"
@@ -36,12 +37,22 @@ class DisconController {
 
  private:
   int check_host(const float* swap, char* message, std::size_t capacity) const;
-  void write_signals(const float* swap, const control::ControllerOutput& out);
+  // The demands of the law here, or of the controller service (bridge);
+  // returns aviFAIL.
+  int law_demand(const control::ControllerInput& in, std::array<double, 3>& demand, char* message,
+                 std::size_t capacity);
+  int bridge_demand(const control::ControllerInput& in, std::array<double, 3>& demand, char* message,
+                    std::size_t capacity);
+  void write_signals(const float* swap, const char* status, const control::ControllerOutput& out);
 
   DisconSettings settings_;
   plant::TurbineConfig turbine_;
   std::unique_ptr<control::PitchLaw> law_;
   std::unique_ptr<control::GuardedLaw> guard_;
+  plant::ReferenceLimits reference_limits_;
+  std::unique_ptr<BusBridge> bridge_;     // made at the first call, from its pitch
+  Exchange reported_exchange_ = Exchange::answered;  // the last exchange a warning named
+  std::uint64_t held_since_ = 0;          // samples held when the current run of them began
   double sample_time_s_ = 0;
   bool partial_load_ = false;             // the converter's region switch (torque demand)
   control::LawStatus reported_ = control::LawStatus::ok;  // the last status a warning named
