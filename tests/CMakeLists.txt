@@ -73,6 +73,11 @@ foreach(case "fastdds;208;18408" "cyclonedds;209;18409")
                         ARGS $<TARGET_FILE:count_allocations> ${vendor} ${domain} ${port}
                         PROPERTIES LABELS "multiprocess" TIMEOUT 120)
 endforeach()
+# The same for the DISCON library, called by `windpitch sim --discon`: in
+# law mode and in bridge mode (Fast DDS bridge, Cyclone controller).
+windpitch_script_test(no_allocation_per_discon_call alloc/discon_allocation_test.py
+                      ARGS $<TARGET_FILE:count_allocations> $<TARGET_FILE:windpitch_discon> ${PROJECT_SOURCE_DIR}/config 138
+                      PROPERTIES LABELS "multiprocess" TIMEOUT 180)
 
 # scripts/bench, briefly: every part runs and writes what docs/benchmarks.md
 # is made of (its timings mean nothing here); Debian's python3, which has

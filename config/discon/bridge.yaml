@@ -10,4 +10,5 @@ bridge:
   turbine_id: 1
   timeout_s: 0.05             # a sample's command; past it the last demand is held, and the call warns
   connect_timeout_s: 10       # the controller's first appearance; past it the first call fails
+  truth_readers: 0            # monitors to wait for before the first sample (1: one judges every sample)
   # secure: ../security/...   # DDS Security: a directory as scripts/make-security writes (docs/security.md)

@@ -1,5 +1,6 @@
 #include "windpitch/discon/bus_bridge.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -28,6 +29,10 @@ BusBridge::BusBridge(const BridgeSettings& s, const plant::ReferenceLimits& limi
                              " domain " + std::to_string(s.participant.domain_id) + " within " +
                              std::to_string(s.connect_timeout_s) + " s (start `windpitch controller` first)");
   }
+  if (s.truth_readers > 0 && !truths_.wait_for_readers(s.truth_readers, wait)) {
+    throw std::runtime_error("bridge: fewer than " + std::to_string(s.truth_readers) + " PlantTruth reader(s) within " +
+                             std::to_string(s.connect_timeout_s) + " s (truth_readers)");
+  }
   truth_.drivetrain_efficiency = 1.0;
   truth_.aero_torque_scale = 1.0;
   truth_.pitch_effectiveness = {1.0, 1.0, 1.0};
@@ -53,8 +58,13 @@ Exchange BusBridge::exchange(const control::ControllerInput& in) {
   measurements_.write(measurement_);
   publish_truth(in);
 
-  // The command for this sample; older answers (late ones) are dropped.
-  const auto deadline = sent + from_seconds(settings_.timeout_s);
+  // The command for this sample; older answers (late ones) are dropped. The
+  // first sample waits as long as the connection may take, sent again every
+  // timeout: the controller's writer may match this reader after its first
+  // answer (discovery is not symmetric), and it answers a repeat again.
+  const bool first = sequence_ == 0;
+  const auto deadline = sent + from_seconds(first ? settings_.connect_timeout_s : settings_.timeout_s);
+  auto resend = sent + from_seconds(settings_.timeout_s);
   Exchange result = Exchange::held_late;
   while (result == Exchange::held_late) {
     bool found = false;
@@ -75,7 +85,18 @@ Exchange BusBridge::exchange(const control::ControllerInput& in) {
       break;
     }
     const auto now = Clock::now();
-    if (now >= deadline || !commands_.wait(deadline - now)) break;
+    if (now >= deadline) break;
+    if (first && now >= resend) {
+      measurements_.write(measurement_);
+      resend = now + from_seconds(settings_.timeout_s);
+    }
+    commands_.wait(std::min(deadline, first ? resend : deadline) - now);
+  }
+  // Paced to the truth's readers as the lockstep plant is: a monitor a
+  // history (1000 samples) behind would lose samples. Every 250 samples,
+  // wait (1 s at most) until they have them.
+  if (sequence_ % 250 == 249 && truths_.status().matched_readers > 0) {
+    truths_.wait_for_acknowledgments(std::chrono::seconds(1));
   }
   if (result != Exchange::answered) ++held_;
   if (result == Exchange::held_late) ++late_;

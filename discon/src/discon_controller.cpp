@@ -51,7 +51,8 @@ int DisconController::check_host(const float* swap, char* message, std::size_t c
     std::snprintf(message, capacity,
                   "windpitch DISCON: the communication interval avrSWAP(3) (ServoDyn's DLL_DT) is %.6g s, but the %s law "
                   "of %s is designed for %.6g s: set DLL_DT to %.6g in ServoDyn, or sample_time_s in %s",
-                  interval, settings_.law.c_str(), settings_.file.c_str(), sample_time_s_, sample_time_s_,
+                  interval, settings_.bridge.enabled ? "controller service's" : settings_.law.c_str(),
+                  settings_.file.c_str(), sample_time_s_, sample_time_s_,
                   settings_.file.c_str());
     return kCallFailed;
   }

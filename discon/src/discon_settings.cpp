@@ -31,6 +31,7 @@ BridgeSettings read_bridge(const config::YamlMap& m) {
   b.turbine_id = static_cast<std::uint32_t>(m.integer_or("turbine_id", 1, config::between(0, 4294967295.0)));
   b.timeout_s = m.number_or("timeout_s", 0.05, {0.0, 10.0, true});
   b.connect_timeout_s = m.number_or("connect_timeout_s", 10.0, {0.0, 600.0, true});
+  b.truth_readers = static_cast<int>(m.integer_or("truth_readers", 0, config::between(0, 100)));
   m.finish();
   return b;
 }

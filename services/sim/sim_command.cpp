@@ -9,6 +9,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "../common/allocation_watch.hpp"
 #include "../common/progress.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/run_program.hpp"
@@ -80,8 +81,10 @@ int run(const SimOptions& o) {
   }
   Progress progress("sim " + scenario.name + " " + o.law.label(), samples);
   const auto started = std::chrono::steady_clock::now();
+  AllocationWatch allocations;  // from the 200th sample on: none (tests/alloc; a DISCON library's too)
   const study::RunSummary s = study::run_closed_loop(
       plant, *law, samples, o.limits, [&](const study::SampleRecord& r) {
+        if (r.sample == 200) allocations.start(r.sample);
         if (r.sample % static_cast<std::uint64_t>(o.every) == 0) {
           if (csv != nullptr) write_timeseries_row(csv, r);
           if (out != nullptr) write_openfast_row(out, r);
@@ -89,6 +92,7 @@ int run(const SimOptions& o) {
         if (r.sample % 1000 == 0) progress.update(r.sample);
       },
       [] { return stop_requested(); });
+  allocations.report("windpitch sim", s.samples);
   progress.update(s.samples);
   progress.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

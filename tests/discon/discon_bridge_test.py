@@ -39,12 +39,12 @@ def main():
     log = open(os.path.join(work, "services.log"), "w")
     dds = ["--domain", domain]
 
-    def infile(name, timeout_s, connect_timeout_s=10):
+    def infile(name, timeout_s, connect_timeout_s=10, truth_readers=0):
         path = os.path.join(work, name)
         with open(path, "w") as f:
             f.write(f"turbine: {config}/turbine/benchmark_4p8mw.yaml\n"
                     f"bridge: {{dds: {bridge_vendor}, domain_id: {domain}, turbine_id: 1, timeout_s: {timeout_s},\n"
-                    f"         connect_timeout_s: {connect_timeout_s}}}\n")
+                    f"         connect_timeout_s: {connect_timeout_s}, truth_readers: {truth_readers}}}\n")
         return path
 
     def sim(name, bridge, duration_s):
@@ -58,11 +58,16 @@ def main():
     if r.returncode == 0 or "no windpitch controller" not in err:
         failures.append(f"without a controller: exit {r.returncode}, {err[-300:]!r}")
 
+    # As a lockstep run a monitor watches (README): the monitor reads once it has
+    # matched the controller, which offers commands once the monitor reads its
+    # states, and the bridge starts once the monitor reads its truths.
     monitor = subprocess.Popen([windpitch, "monitor", "--journal", f"{work}/alarms.jsonl", "--report",
-                                f"{work}/report.json", "--dds", "fastdds"] + dds, stdout=log, stderr=log)
-    controller = subprocess.Popen([windpitch, "controller", "--dds", controller_vendor] + dds, stdout=log, stderr=log)
+                                f"{work}/report.json", "--wait-for-state-writers", "1", "--dds", "fastdds"] + dds,
+                               stdout=log, stderr=log)
+    controller = subprocess.Popen([windpitch, "controller", "--wait-for-state-readers", "1", "--dds",
+                                   controller_vendor] + dds, stdout=log, stderr=log)
     time.sleep(1.5)  # discovery
-    bridged = sim("bridged", infile("bridge.yaml", 0.5), DURATION_S)
+    bridged = sim("bridged", infile("bridge.yaml", 0.5, truth_readers=1), DURATION_S)
     out, err = bridged.communicate(timeout=120)
     if bridged.returncode != 0:
         failures.append(f"the bridged run failed ({bridged.returncode}): {err[-400:]}")

@@ -28,6 +28,10 @@ struct BridgeSettings {
   std::uint32_t turbine_id = 1;
   double timeout_s = 0.05;              // a sample's command [s]
   double connect_timeout_s = 10.0;      // the controller's first appearance [s]
+  // Readers of PlantTruth (monitors) to wait for, as long, before the first
+  // sample, as the lockstep plant's --wait-for-truth-readers: so that a
+  // monitor judges every sample, the first ones included.
+  int truth_readers = 0;
 };
 
 enum class Exchange : std::uint8_t { answered, held_late, held_rejected };
