@@ -22,10 +22,12 @@ target_include_directories(windpitch_discon_host PUBLIC include)
 target_link_libraries(windpitch_discon_host PUBLIC windpitch_control ${CMAKE_DL_LIBS} PRIVATE windpitch_warnings)
 
 if(WINDPITCH_BUILD_TESTS)
+  add_library(fake_discon SHARED test/fake_discon.cpp)  # a third party's library, for DisconLaw
   add_executable(discon_test test/discon_test.cpp)
   target_compile_definitions(discon_test PRIVATE WINDPITCH_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
-                                                 WINDPITCH_DISCON_LIBRARY="$<TARGET_FILE:windpitch_discon>")
+                                                 WINDPITCH_DISCON_LIBRARY="$<TARGET_FILE:windpitch_discon>"
+                                                 WINDPITCH_FAKE_DISCON="$<TARGET_FILE:fake_discon>")
   target_link_libraries(discon_test PRIVATE windpitch_discon_host windpitch_study GTest::gtest_main windpitch_warnings)
-  add_dependencies(discon_test windpitch_discon)
+  add_dependencies(discon_test windpitch_discon fake_discon)
   gtest_discover_tests(discon_test PROPERTIES LABELS "unit")
 endif()

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -76,6 +77,10 @@ void DisconLaw::call(int status) {
   message_[0] = '\0';
   discon_(s, &fail, infile_.c_str(), outname_.c_str(), message_.data());
   message_.back() = '\0';  // whatever the library wrote
+  // Fortran libraries pad the message with blanks (ROSCO): a blank one says nothing.
+  for (std::size_t n = std::strlen(message_.data()); n > 0 && std::isspace(static_cast<unsigned char>(message_[n - 1]));) {
+    message_[--n] = '\0';
+  }
   if (status == kStatusLastCall) return;
   if (fail < 0) throw DisconError(std::string("DISCON failed (aviFAIL ") + std::to_string(fail) + "): " + message_.data());
   if (fail > 0 || message_[0] != '\0') {

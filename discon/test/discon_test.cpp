@@ -6,6 +6,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -219,6 +220,41 @@ TEST(DisconLaw, AFileThatIsNoDisconLibraryIsRefusedClearly) {
     FAIL() << "loaded";
   } catch (const discon::DisconError& e) {
     EXPECT_NE(std::string(e.what()).find(not_a_library.string()), std::string::npos) << e.what();
+  }
+}
+
+// A third party's library: its demands are applied as it makes them, a
+// message of blanks is no warning, a warning is counted with its text, and
+// a failure ends the run with the library's message.
+TEST(DisconLaw, AppliesAThirdPartysDemandsAndPassesOnItsWarningsAndFailures) {
+  {
+    discon::DisconLaw law({WINDPITCH_FAKE_DISCON, "quiet", scratch("fake").string()}, benchmark());
+    plant::Scenario s = plant::load_scenario(kConfig + "/scenarios/single_fault.yaml");
+    plant::PlantRuntime plant(s, plant::make_wind(s, 0.01), s.noise_seed);
+    double worst = 0;
+    int samples = 0;
+    study::run_closed_loop(plant, law, 200, {}, [&](const study::SampleRecord& r) {
+      for (int blade = 0; blade < 3; ++blade) {
+        worst = std::max(worst, std::abs(r.output->pitch_reference_rad[blade] - r.measured->pitch_rad[blade] - 0.01));
+      }
+      ++samples;
+    });
+    EXPECT_EQ(law.warnings(), 0u) << law.last_message();
+    EXPECT_EQ(samples, 200);
+    EXPECT_LT(worst, 1e-6);  // each blade's measured pitch plus 0.01 rad, in single precision
+  }
+  {
+    discon::DisconLaw law({WINDPITCH_FAKE_DISCON, "warn", scratch("fake").string()}, benchmark());
+    run(law, "single_fault", 2.0);
+    EXPECT_EQ(law.warnings(), 99u);  // the samples after 1 s
+    EXPECT_STREQ(law.last_message(), "fake warning");
+  }
+  discon::DisconLaw law({WINDPITCH_FAKE_DISCON, "fail", scratch("fake").string()}, benchmark());
+  try {
+    run(law, "single_fault", 2.0);
+    FAIL() << "a failed call did not end the run";
+  } catch (const discon::DisconError& e) {
+    EXPECT_NE(std::string(e.what()).find("fake failure"), std::string::npos) << e.what();
   }
 }
 
