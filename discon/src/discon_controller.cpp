@@ -1,5 +1,6 @@
 #include "windpitch/discon/discon_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -29,6 +30,7 @@ DisconController::DisconController(const std::string& infile, const std::string&
   if (settings_.sample_time_s > 0) constants.sample_time_s = settings_.sample_time_s;
   sample_time_s_ = constants.sample_time_s;
   reference_limits_ = setup.reference_limits;
+  supervision_ = setup.supervision;
   if (!settings_.bridge.enabled) {
     law_ = control::make_law(settings_.law, settings_.law_file, constants);
     guard_ = std::make_unique<control::GuardedLaw>(*law_, turbine::physical_ranges(constants), sample_time_s_);
@@ -105,8 +107,24 @@ int DisconController::step(float* swap, char* message, std::size_t capacity) {
 int DisconController::law_demand(const control::ControllerInput& in, std::array<double, 3>& demand, char* message,
                                  std::size_t capacity) {
   const control::ControllerOutput& out = guard_->step(in);
-  // Nothing valid yet (or held too long): the blades stay where they are.
-  demand = guard_->answer() ? out.pitch_reference_rad : in.pitch_rad;
+  if (guard_->answer()) {
+    last_demand_ = out.pitch_reference_rad;
+  } else if (!has_demand_) {
+    // Nothing valid yet: the blades where they are, inside their range.
+    for (int b = 0; b < 3; ++b) {
+      const double pitch = in.pitch_rad[b];
+      last_demand_[b] = std::isfinite(pitch) ? std::clamp(pitch, turbine_.actuator.min_pitch_rad,
+                                                          turbine_.actuator.max_pitch_rad)
+                                             : turbine_.actuator.max_pitch_rad;
+    }
+  } else if (guard_->status() == control::LawStatus::silent) {
+    // Held too long: as the plant's supervision does when commands stop,
+    // towards feather at the turbine file's rate (the host has no such guard).
+    const double step = supervision_.feather_rate_rad_s * sample_time_s_;
+    for (double& d : last_demand_) d = std::min(d + step, std::max(d, supervision_.feather_pitch_rad));
+  }
+  has_demand_ = true;
+  demand = last_demand_;
   // A held or restarted sample is worth a warning, once per change.
   const control::LawStatus status = guard_->status();
   if (status == reported_) return kCallOk;

@@ -17,6 +17,7 @@
 #include "windpitch/discon/discon_law.hpp"
 #include "windpitch/discon/swap_array.hpp"
 #include "windpitch/study/closed_loop.hpp"
+#include "windpitch/units.hpp"
 
 namespace {
 
@@ -210,6 +211,17 @@ TEST(DisconLibrary, AHostileSampleIsHeldAndWarnedOfNotApplied) {
   EXPECT_EQ(host.call(discon::kStatusStep, "", 0.01), discon::kCallWarning);
   EXPECT_NE(host.text().find("rotor_speed"), std::string::npos) << host.text();
   EXPECT_EQ(discon::at(host.swap.data(), discon::record::blade1_pitch_demand_rad), demand);
+  // Held too long (GuardedLaw's 10 samples): towards feather at the turbine
+  // file's 5 deg/s, as the plant does when commands stop.
+  bool said_silent = false;
+  for (int k = 2; k <= 30; ++k) {
+    host.call(discon::kStatusStep, "", 0.01 * k);
+    said_silent = said_silent || host.text().find("silent") != std::string::npos;
+  }
+  const double feathered_deg = (discon::at(host.swap.data(), discon::record::blade1_pitch_demand_rad) - demand) / kRadPerDeg;
+  EXPECT_GT(feathered_deg, 0.5);
+  EXPECT_LE(feathered_deg, 29 * 0.05 + 1e-3);  // at most 5 deg/s for the 29 samples
+  EXPECT_TRUE(said_silent);
 }
 
 TEST(DisconLaw, AFileThatIsNoDisconLibraryIsRefusedClearly) {

@@ -42,6 +42,8 @@ def main():
         "gspi": ["--law", "gspi"],
         "mnacc": ["--law", "mnacc", "--law-config", "controller/nrel_5mw/mnacc.yaml"],
         "mnacc_discon": ["--discon", library, "--discon-infile", f"{config}/discon/nrel_5mw_mnacc.yaml"],
+        "gspi_rosco_tuning": ["--law", "gspi", "--law-config", "controller/nrel_5mw/gspi.yaml"],
+        "gspi_rosco_tuning_discon": ["--discon", library, "--discon-infile", f"{config}/discon/nrel_5mw_gspi.yaml"],
     }
     for name, law in runs.items():
         out = os.path.join(work, name)

@@ -16,6 +16,7 @@
 #include "windpitch/discon/bus_bridge.hpp"
 #include "windpitch/discon/discon_settings.hpp"
 #include "windpitch/discon/swap_array.hpp"
+#include "windpitch/plant/setup.hpp"
 #include "windpitch/plant/turbine.hpp"
 
 namespace windpitch::discon {
@@ -50,6 +51,9 @@ class DisconController {
   std::unique_ptr<control::PitchLaw> law_;
   std::unique_ptr<control::GuardedLaw> guard_;
   plant::ReferenceLimits reference_limits_;
+  plant::SupervisionSettings supervision_;
+  std::array<double, 3> last_demand_{};   // what the host was last told [rad]
+  bool has_demand_ = false;
   std::unique_ptr<BusBridge> bridge_;     // made at the first call, from its pitch
   Exchange reported_exchange_ = Exchange::answered;  // the last exchange a warning named
   std::uint64_t held_since_ = 0;          // samples held when the current run of them began
