@@ -19,7 +19,8 @@ std::vector<std::string> config_dirs() {
   Dl_info self{};
   if (dladdr(reinterpret_cast<void*>(&config_dirs), &self) != 0 && self.dli_fname != nullptr) {
     const fs::path library = fs::absolute(self.dli_fname, ec);
-    if (!ec && library != exe) {
+    // (Not a private copy that is gone: windpitch sim --discon unlinks its copies once loaded.)
+    if (!ec && library != exe && fs::is_regular_file(library, ec)) {
       dirs.push_back((library.parent_path() / ".." / "share" / "windpitch" / "config").lexically_normal().string());
     }
   }
