@@ -54,6 +54,19 @@ DisconLaw::DisconLaw(const DisconLawSettings& settings, const turbine::TurbineCo
       outname_(settings.outname),
       turbine_(turbine) {
   infile_.reserve(infile_.size() + 1);  // c_str() below allocates nothing
+  // The turbine's constants, as ServoDyn's Fill_avrSWAP gives them: once.
+  float* sw = swap_.data();
+  at(sw, record::min_pitch_rad) = static_cast<float>(turbine_.min_pitch_rad);
+  at(sw, record::max_pitch_rad) = static_cast<float>(turbine_.max_pitch_rad);
+  at(sw, record::min_pitch_rate_rad_s) = static_cast<float>(-turbine_.max_pitch_rate_rad_s);
+  at(sw, record::max_pitch_rate_rad_s) = static_cast<float>(turbine_.max_pitch_rate_rad_s);
+  at(sw, record::pitch_actuator_type) = 0.0f;
+  at(sw, record::demanded_power_w) = static_cast<float>(turbine_.generator.rated_power_w);
+  at(sw, record::demanded_generator_speed_rad_s) = static_cast<float>(turbine_.generator.nominal_speed_rad_s);
+  at(sw, record::demanded_generator_torque_nm) =
+      static_cast<float>(turbine::nominal_generator_torque_nm(turbine_.generator));
+  at(sw, record::pitch_control_type) = 1.0f;  // individual: the demands are records 42 to 44
+  at(sw, record::blade_count) = 3.0f;
 }
 
 DisconLaw::~DisconLaw() {
@@ -90,29 +103,20 @@ void DisconLaw::call(int status) {
 }
 
 control::ControllerOutput DisconLaw::step(const control::ControllerInput& in, double dt_s) {
-  // What ServoDyn's Fill_avrSWAP gives a controller, as far as this plant has it.
+  // The sample's measurements, as ServoDyn's Fill_avrSWAP gives them (the
+  // constants are in from the constructor).
   float* s = swap_.data();
   at(s, record::time_s) = static_cast<float>(in.time_s);
   at(s, record::communication_interval_s) = static_cast<float>(dt_s);
   at(s, record::blade1_pitch_rad) = static_cast<float>(in.pitch_rad[0]);
   at(s, record::blade2_pitch_rad) = static_cast<float>(in.pitch_rad[1]);
   at(s, record::blade3_pitch_rad) = static_cast<float>(in.pitch_rad[2]);
-  at(s, record::min_pitch_rad) = static_cast<float>(turbine_.min_pitch_rad);
-  at(s, record::max_pitch_rad) = static_cast<float>(turbine_.max_pitch_rad);
-  at(s, 8) = static_cast<float>(-turbine_.max_pitch_rate_rad_s);  // ServoDyn's PtchRate_Min
-  at(s, 9) = static_cast<float>(turbine_.max_pitch_rate_rad_s);   // PtchRate_Max
-  at(s, record::pitch_actuator_type) = 0.0f;
-  at(s, 13) = static_cast<float>(turbine_.generator.rated_power_w);       // demanded power
   at(s, record::measured_shaft_power_w) = static_cast<float>(in.generator_torque_nm * in.generator_speed_rad_s);
   at(s, record::measured_electrical_power_w) = static_cast<float>(in.electrical_power_w);
-  at(s, 19) = static_cast<float>(turbine_.generator.nominal_speed_rad_s);  // demanded generator speed above rated
   at(s, record::generator_speed_rad_s) = static_cast<float>(in.generator_speed_rad_s);
   at(s, record::rotor_speed_rad_s) = static_cast<float>(in.rotor_speed_rad_s);
-  at(s, 22) = static_cast<float>(turbine::nominal_generator_torque_nm(turbine_.generator));  // torque above rated
   at(s, record::measured_generator_torque_nm) = static_cast<float>(in.generator_torque_nm);
   at(s, record::hub_wind_speed_m_s) = static_cast<float>(in.hub_wind_speed_m_s);
-  at(s, record::pitch_control_type) = 1.0f;  // individual: the demands are records 42 to 44
-  at(s, record::blade_count) = 3.0f;
   call(first_call_pending_ ? kStatusFirstCall : kStatusStep);
   running_ = true;
   first_call_pending_ = false;
@@ -121,7 +125,7 @@ control::ControllerOutput DisconLaw::step(const control::ControllerInput& in, do
   for (int blade = 0; blade < 3; ++blade) {
     out.pitch_reference_rad[blade] = at(s, record::blade1_pitch_demand_rad + blade);
   }
-  at(s, 11) = at(s, record::blade1_pitch_demand_rad);  // ServoDyn: the last demand of blade 1
+  at(s, record::last_pitch_demand_rad) = at(s, record::blade1_pitch_demand_rad);
   return out;
 }
 

@@ -99,7 +99,7 @@ int run(const SimOptions& o) {
   if (csv != nullptr) std::fclose(csv);
   if (out != nullptr) std::fclose(out);
 
-  const nlohmann::json summary = {
+  nlohmann::json summary = {
       {"scenario", scenario.name}, {"law", o.law.label()}, {"single_precision", o.law.single_precision}, {"noise_set", scenario.noise_set}, {"noise_seed", seed},
       {"duration_s", static_cast<double>(s.samples) * dt}, {"samples", s.samples},
       {"pm_max_percent", s.pm_max_percent}, {"pm_min_percent", s.pm_min_percent},
@@ -120,17 +120,16 @@ int run(const SimOptions& o) {
                                                                       scenario.turbine.turbine.generator)},
       {"gear_ratio", scenario.turbine.turbine.drivetrain.gear_ratio},
       {"rated_power_w", scenario.turbine.turbine.generator.rated_power_w}};
-  nlohmann::json with_discon = summary;
   if (const auto* d = dynamic_cast<const discon::DisconLaw*>(law.get())) {
     // What the library said along the way (a held sample, a bridge's late command).
-    with_discon["discon_warnings"] = d->warnings();
-    with_discon["discon_last_message"] = d->last_message();
+    summary["discon_warnings"] = d->warnings();
+    summary["discon_last_message"] = d->last_message();
     if (d->warnings() > 0) {
       std::fprintf(stderr, "windpitch sim: the DISCON library warned %llu time(s); the last: %s\n",
                    static_cast<unsigned long long>(d->warnings()), d->last_message());
     }
   }
-  if (!o.out_dir.empty()) std::ofstream(o.out_dir + "/summary.json") << with_discon.dump(2) << "\n";
+  if (!o.out_dir.empty()) std::ofstream(o.out_dir + "/summary.json") << summary.dump(2) << "\n";
   std::printf(
       "%s %s seed %llu: PM max %.3f %% mean %.3f %% std %.3f %%, constraint violations %llu (with the law's alpha_1 "
       "%llu, estimated %llu), "
