@@ -135,6 +135,11 @@ TEST(DisconLibrary, AMissingInfileFailsTheCallNamingTheFile) {
   // Nothing was set up: a step after it fails too, and says why.
   EXPECT_LT(host.call(discon::kStatusStep, missing, 0.01), 0);
   EXPECT_NE(host.text().find("before a first call"), std::string::npos) << host.text();
+  // Nor does a controller set up before: a failed first call leaves none.
+  ASSERT_EQ(host.call(discon::kStatusFirstCall, kConfig + "/discon/pi.yaml"), 0) << host.text();
+  EXPECT_LT(host.call(discon::kStatusFirstCall, missing), 0);
+  EXPECT_LT(host.call(discon::kStatusStep, missing, 0.01), 0);
+  EXPECT_NE(host.text().find("before a first call"), std::string::npos) << host.text();
 }
 
 TEST(DisconLibrary, ABadKeyFailsTheCallNamingTheFileAndTheKey) {
