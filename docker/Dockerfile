@@ -9,6 +9,7 @@ RUN apt-get update \
       build-essential cmake pkg-config python3 file \
       libfastrtps-dev libfastcdr-dev fastddsgen cyclonedds-dev cyclonedds-tools \
       libcli11-dev nlohmann-json3-dev libeigen3-dev libyaml-cpp-dev libcpp-httplib-dev libtinyxml2-dev libspdlog-dev \
+      libjs-chart.js \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY . .

@@ -67,6 +67,10 @@ pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(OpenSSL REQUIRED)  # the console's token and password hash (libssl-dev)
 target_link_libraries(windpitch PRIVATE PkgConfig::CPP_HTTPLIB OpenSSL::Crypto)
 target_compile_definitions(windpitch PRIVATE WINDPITCH_CONSOLE_WEB="${CMAKE_CURRENT_SOURCE_DIR}/console/web")
+# The console's charts: Debian's Chart.js (libjs-chart.js, a Depends of the
+# .deb), served by the console itself (WINDPITCH_CHART_JS overrides).
+find_file(WINDPITCH_CHART_JS chart.min.js PATHS /usr/share/javascript/chart.js NO_DEFAULT_PATH REQUIRED)
+target_compile_definitions(windpitch PRIVATE WINDPITCH_CHART_JS="${WINDPITCH_CHART_JS}")
 target_compile_definitions(windpitch PRIVATE WINDPITCH_PLOT_TOOL="${PROJECT_SOURCE_DIR}/tools/plot/windpitch_plot.py"
                                              WINDPITCH_PLOT_PYTHON="${WINDPITCH_PLOT_PYTHON}")
 # `windpitch bench loop` runs the raw DDS ping-pong of bench/ (WINDPITCH_RAW_PINGPONG overrides).

@@ -32,7 +32,7 @@ const char* message_format(AlarmKind k) {
     case AlarmKind::e2_constraint: return "e2 %.4g rad/s^2 outside its constraint %.4g rad/s^2 (eq. 40)";
     case AlarmKind::rotor_speed_limit: return "rotor speed %.4f rad/s above its limit %.4f rad/s";
     case AlarmKind::rotor_acceleration_limit: return "rotor acceleration %.4g rad/s^2 beyond its limit %.4g rad/s^2";
-    case AlarmKind::power_band: return "generated power %.0f W outside its band, limit %.0f W";
+    case AlarmKind::power_band: return "generated power %.4f MW outside its band, limit %.4f MW";
     case AlarmKind::measurement_stale: return "no Measurement within its deadline";
     case AlarmKind::command_stale: return "no PitchCommand within its deadline";
     case AlarmKind::plant_lost: return "the plant is gone (liveliness lost)";
@@ -49,7 +49,8 @@ const char* message_format(AlarmKind k) {
 }  // namespace
 
 void format_alarm_message(AlarmKind k, double value, double limit, char* out, std::size_t size) {
-  std::snprintf(out, size, message_format(k), value, limit);
+  const double to_shown = k == AlarmKind::power_band ? 1e-6 : 1.0;  // power for people in MW, as the console's charts
+  std::snprintf(out, size, message_format(k), value * to_shown, limit * to_shown);
 }
 
 const char* to_string(Severity s) {

@@ -110,4 +110,13 @@ TEST(Alarm, ANotANumberIsABreach) {
   EXPECT_TRUE(r.tracker.active());
 }
 
+// Power reads in MW, as on the console's charts; the other checks in their SI unit.
+TEST(AlarmMessage, GivesEachValueInItsUnit) {
+  char text[128];
+  format_alarm_message(AlarmKind::power_band, 4.8842e6, 4.8837e6, text, sizeof text);
+  EXPECT_STREQ(text, "generated power 4.8842 MW outside its band, limit 4.8837 MW");
+  format_alarm_message(AlarmKind::rotor_speed_limit, 1.7352, 1.736, text, sizeof text);
+  EXPECT_STREQ(text, "rotor speed 1.7352 rad/s above its limit 1.7360 rad/s");
+}
+
 }  // namespace

@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -34,6 +35,7 @@
 #include "console_requests.hpp"
 #include "console_state.hpp"
 #include "windpitch/config_path.hpp"
+#include "windpitch/monitor/monitor_config.hpp"
 
 namespace windpitch::services {
 namespace {
@@ -46,6 +48,7 @@ struct ConsoleOptions {
   std::string address = "127.0.0.1";
   int port = 8080;
   std::string name = "console";
+  std::string monitor_config = "monitor/monitor.yaml";  // the limits the page draws: the monitor's own file
   double duration_s = 0;
   std::vector<std::string> allowed_hosts;  // names it answers to besides loopback and its address
   std::string password_file;               // the operator's password hash (required off loopback)
@@ -90,6 +93,20 @@ std::string web_dir() {
   return dir != nullptr ? dir : installed_data("console", WINDPITCH_CONSOLE_WEB);
 }
 
+// Chart.js, as Debian's libjs-chart.js installs it (the page loads it from
+// this console, never from the internet).
+std::string read_chart_library() {
+  const char* path = std::getenv("WINDPITCH_CHART_JS");
+  const std::string file = path != nullptr ? path : WINDPITCH_CHART_JS;
+  std::ifstream in(file, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.empty()) {
+    throw std::runtime_error("the console's chart library is not in " + file +
+                             " (apt-get install libjs-chart.js, or set WINDPITCH_CHART_JS)");
+  }
+  return text;
+}
+
 class ConsoleService {
  public:
   explicit ConsoleService(const ConsoleOptions& o)
@@ -104,7 +121,11 @@ class ConsoleService {
         acks_(participant_->create_writer<msg::AlarmAck>()),
         status_(*participant_, o.name, msg::ServiceRole::ROLE_CONSOLE, msg::ControlLaw::LAW_NONE),
         hosts_(services::allowed_hosts(o.address, o.port, o.allowed_hosts)),
-        token_(make_session_token()) {
+        token_(make_session_token()),
+        limits_(limits_json(monitor::load_monitor_config(config_file(o.monitor_config)).limits,
+                            config_file(o.monitor_config))
+                    .dump()),
+        chart_library_(read_chart_library()) {
     if (!o.password_file.empty()) password_hash_ = read_password_hash(o.password_file);
     if (!std::filesystem::exists(web_dir() + "/index.html")) {
       throw std::runtime_error("the console's page is not in " + web_dir() + " (set WINDPITCH_CONSOLE_WEB)");
@@ -218,6 +239,12 @@ class ConsoleService {
       res.set_content(json{{"token", token_}}.dump(), "application/json");
     });
     server_.set_mount_point("/", web_dir());
+    server_.Get("/lib/chart.js", [this](const httplib::Request&, httplib::Response& res) {
+      res.set_content(chart_library_, "text/javascript");
+    });
+    server_.Get("/api/limits", [this](const httplib::Request&, httplib::Response& res) {
+      res.set_content(limits_, "application/json");
+    });
     server_.Get("/api/state", [this](const httplib::Request& req, httplib::Response& res) {
       std::uint32_t only = 0;
       if (turbine_filter(req, res, only)) res.set_content(state_.snapshot(only).dump(), "application/json");
@@ -277,6 +304,8 @@ class ConsoleService {
   ConsoleState state_;
   std::vector<std::string> hosts_;
   std::string token_;
+  std::string limits_;         // GET /api/limits
+  std::string chart_library_;  // GET /lib/chart.js
   std::string password_hash_;
   std::mutex authorized_mutex_;
   std::string authorized_header_;
@@ -306,6 +335,9 @@ void add_console_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--hash-password", o->hash_password, "Read a password on stdin, print its hash for --password-file");
   cmd->add_option("--duration", o->duration_s, "Wall-clock seconds to run (0: until Ctrl-C)");
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
+  cmd->add_option("--monitor-config", o->monitor_config,
+                  "The monitor's configuration, whose limits the charts draw (a path, or relative to config/)")
+      ->capture_default_str();
   o->bus.add_to(*cmd);
   cmd->callback([o, &exit_code] {
     if (o->hash_password) {

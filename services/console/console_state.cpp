@@ -35,4 +35,19 @@ json ConsoleState::snapshot(std::uint32_t only) {
           {"known_turbines", known}, {"updates", updates_}};
 }
 
+json limits_json(const monitor::MonitorLimits& l, const std::string& source) {
+  const double band_w = l.power_band_fraction() * l.rated_power_w;
+  return {{"source", source},
+          {"rotor_speed_reference_rad_s", l.rotor_speed_reference_rad_s},
+          {"rotor_speed_limit_rad_s", l.rotor_speed_limit_rad_s},
+          {"rotor_acceleration_limit_rad_s2", l.rotor_acceleration_limit_rad_s2},
+          {"rated_power_w", l.rated_power_w},
+          {"power_band_fraction", l.power_band_fraction()},
+          {"power_band_lower_w", l.rated_power_w - band_w},
+          {"power_band_upper_w", l.rated_power_w + band_w},
+          {"min_pitch_rad", l.min_pitch_rad},
+          {"max_pitch_rad", l.max_pitch_rad},
+          {"pm_window_s", l.window_s}};
+}
+
 }  // namespace windpitch::services

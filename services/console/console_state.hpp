@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "windpitch/monitor/turbine_monitor.hpp"
 #include "windpitch/msg/windpitch.hpp"
 
 namespace windpitch::services {
@@ -47,5 +48,10 @@ class ConsoleState {
  private:
   std::mutex mutex_;
 };
+
+// The limits the monitor checks, as its configuration file `source` gives
+// them (GET /api/limits: the page draws them, it writes none of its own).
+// SI units; the power band's edges in W.
+nlohmann::json limits_json(const monitor::MonitorLimits& limits, const std::string& source);
 
 }  // namespace windpitch::services

@@ -15,9 +15,15 @@ add_custom_command(
   COMMENT "npm ci: playwright-core for the console's browser test")
 add_custom_target(console_test_node ALL DEPENDS ${node_dir}/node_modules/playwright-core/package.json)
 
+# The charts' history, alone in Node (no browser, no DDS).
+add_test(NAME console_chart_history COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/charts_test.js)
+set_tests_properties(console_chart_history PROPERTIES LABELS "unit" TIMEOUT 60)
+
+# The console against running services, with a monitor configuration of its
+# own (the page must draw its limits, not the shipped ones).
 add_test(NAME console_in_chromium
          COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/console_test.js $<TARGET_FILE:windpitch>
-                 ${CMAKE_CURRENT_BINARY_DIR}/artifacts 86 18486)
+                 ${CMAKE_CURRENT_BINARY_DIR}/artifacts 86 18486 ${PROJECT_SOURCE_DIR}/config)
 set_tests_properties(console_in_chromium PROPERTIES LABELS "multiprocess" TIMEOUT 120
                      ENVIRONMENT "NODE_PATH=${node_dir}/node_modules")
 

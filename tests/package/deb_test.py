@@ -5,8 +5,9 @@ a minimal bookworm, installs both with apt-get (their dependencies from
 Debian's archive: what dpkg-shlibdeps found must be enough), and there, with
 no source or build tree, `windpitch --version` prints the version,
 `windpitch sim` runs a scenario of the installed config/ and writes its
-time series, and `windpitch console` serves its page and script, fetched from
-this machine (the chroot shares its loopback).
+time series, and `windpitch console` serves its page and script, Debian's
+Chart.js (a Depends) and the limits of the installed monitor.yaml, fetched
+from this machine (the chroot shares its loopback).
 
 Skipped, with the reason, only where not root (debootstrap and chroot need
 root; CI runs scripts/test as root).
@@ -75,9 +76,10 @@ def main():
                                "--", "sh", "-c", script], stdout=log, stderr=subprocess.STDOUT)
     served = {}
     deadline = time.monotonic() + 600
-    while chroot.poll() is None and time.monotonic() < deadline and len(served) < 2:
+    pages = ("/", "/console.js", "/lib/chart.js", "/api/limits")
+    while chroot.poll() is None and time.monotonic() < deadline and len(served) < len(pages):
         if os.path.exists(os.path.join(root, "tmp", "sim", "summary.json")):
-            for path in ("/", "/console.js"):
+            for path in pages:
                 status, body = fetch(f"http://127.0.0.1:{port}{path}")
                 if status == 200:
                     served[path] = body
@@ -108,6 +110,10 @@ def main():
         failures.append("the installed console did not serve its page")
     if "function" not in served.get("/console.js", ""):
         failures.append("the installed console did not serve console.js")
+    if "Chart.js v3" not in served.get("/lib/chart.js", ""):
+        failures.append("the installed console did not serve Debian's Chart.js (the package's Depends)")
+    if '"rotor_speed_limit_rad_s":1.736' not in served.get("/api/limits", ""):
+        failures.append(f"the installed console's limits are not the installed monitor.yaml's: {served.get('/api/limits')}")
     if not failures and not mounted_under(root):
         shutil.rmtree(root, ignore_errors=True)  # ~300 MB; kept when something failed
     print(f"packages {debs}; the console served {sorted(served)}")

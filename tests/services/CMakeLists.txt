@@ -10,6 +10,6 @@ add_executable(service_parts_test journal_test.cpp console_requests_test.cpp con
                                   ${services_dir}/console/console_state.cpp ${services_dir}/console/console_access.cpp
                                   ${services_dir}/common/fault_messages.cpp ${services_dir}/common/log.cpp)
 target_include_directories(service_parts_test PRIVATE ${services_dir})
-target_link_libraries(service_parts_test PRIVATE windpitch_plant windpitch_msg nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(service_parts_test PRIVATE windpitch_plant windpitch_monitor windpitch_msg nlohmann_json::nlohmann_json Threads::Threads
                                                  GTest::gtest_main OpenSSL::Crypto spdlog::spdlog windpitch_warnings)
 gtest_discover_tests(service_parts_test PROPERTIES LABELS "unit")

@@ -50,4 +50,22 @@ TEST(ConsoleState, SnapshotsWhileTheDdsSideUpdates) {
   EXPECT_GT(snapshots, 0u);
 }
 
+// The limits the page draws are the configuration's, the power band the one
+// the speed limit implies: P_g,N (1 +- (delta_omega_r / omega_r,d - 1)).
+TEST(ConsoleLimits, AreTheMonitorsOwn) {
+  monitor::MonitorLimits l;
+  l.rotor_speed_reference_rad_s = 1.6;
+  l.rotor_speed_limit_rad_s = 1.68;  // 5 % above the reference
+  l.rated_power_w = 2.0e6;
+  l.rotor_acceleration_limit_rad_s2 = 0.05;
+  const nlohmann::json j = services::limits_json(l, "site/monitor.yaml");
+  EXPECT_EQ(j.at("source"), "site/monitor.yaml");
+  EXPECT_DOUBLE_EQ(j.at("rotor_speed_limit_rad_s").get<double>(), 1.68);
+  EXPECT_DOUBLE_EQ(j.at("rotor_speed_reference_rad_s").get<double>(), 1.6);
+  EXPECT_DOUBLE_EQ(j.at("rotor_acceleration_limit_rad_s2").get<double>(), 0.05);
+  EXPECT_DOUBLE_EQ(j.at("rated_power_w").get<double>(), 2.0e6);
+  EXPECT_NEAR(j.at("power_band_lower_w").get<double>(), 1.9e6, 1e-6);
+  EXPECT_NEAR(j.at("power_band_upper_w").get<double>(), 2.1e6, 1e-6);
+}
+
 }  // namespace

@@ -1,25 +1,18 @@
 // windpitch console: draws what /events pushes (the console's whole state,
 // twenty times a second), and sends acknowledgements and fault orders to
-// /api. No library, nothing from the internet. Everything that came from the
-// bus is put into the page as text (el() below), never parsed as markup: a
-// participant may name itself "<img onerror=...>".
+// /api; the charts are charts.js's. Nothing from the internet. Everything
+// that came from the bus is put into the page as text (el() below), never
+// parsed as markup: a participant may name itself "<img onerror=...>".
 "use strict";
 
-const DEG = 180 / Math.PI;
-const HISTORY = 400;  // points per chart: 20 s at 20 updates a second
-const ROTOR_SPEED_LIMIT = 1.736;  // delta_omega_r [rad/s]
+const {DEG, REDRAW_MS, TurbineHistory, TurbineCharts} = window.windpitchCharts;
 
-const history = new Map();  // turbine id -> {series name -> [values]}
+const histories = new Map();  // turbine id -> TurbineHistory
+const chartsOf = new Map();   // turbine id -> TurbineCharts
+let limits = null;            // GET /api/limits: the monitor's configuration
 // Updates: pushes that brought a turbine's new sample (the server pushes
 // twenty times a second whether or not anything changed).
 let lastUpdate = 0, updates = 0, rateWindowStart = performance.now(), lastSampleTimes = "";
-
-function push(turbine, name, value) {
-  if (!history.has(turbine)) history.set(turbine, {});
-  const h = history.get(turbine);
-  (h[name] = h[name] || []).push(value);
-  if (h[name].length > HISTORY) h[name].shift();
-}
 
 // An element whose children are elements or text (strings become text nodes).
 function el(tag, props = {}, ...children) {
@@ -45,45 +38,22 @@ function fmt(x, digits) {
   return (x === undefined || x === null || !isFinite(x)) ? "-" : Number(x).toFixed(digits);
 }
 
-// One chart: lines (solid) and limits (dashed), on a common vertical scale.
-function draw(canvas, lines, limits) {
-  const ctx = canvas.getContext("2d");
-  const w = canvas.width = canvas.clientWidth, h = canvas.height = canvas.clientHeight;
-  ctx.clearRect(0, 0, w, h);
-  const all = [...lines, ...limits].flatMap(s => s.values.filter(isFinite));
-  if (all.length === 0) return;
-  let lo = Math.min(...all), hi = Math.max(...all);
-  if (hi - lo < 1e-9) { lo -= 1; hi += 1; }
-  const pad = 0.08 * (hi - lo);
-  lo -= pad; hi += pad;
-  const y = v => h - (v - lo) / (hi - lo) * h;
-  for (const [i, s] of [...lines.map(s => [false, s]), ...limits.map(s => [true, s])].entries()) {
-    const [dashed, series] = s;
-    ctx.beginPath();
-    ctx.setLineDash(dashed ? [5, 4] : []);
-    ctx.strokeStyle = series.color;
-    ctx.lineWidth = 1.2;
-    series.values.forEach((v, k) => {
-      const x = k / (HISTORY - 1) * w;
-      if (k === 0) ctx.moveTo(x, y(v)); else ctx.lineTo(x, y(v));
-    });
-    ctx.stroke();
-  }
-  ctx.setLineDash([]);
-  ctx.fillStyle = "#445";
-  ctx.font = "10px sans-serif";
-  ctx.fillText(hi.toPrecision(4), 2, 10);
-  ctx.fillText(lo.toPrecision(4), 2, h - 2);
-}
+// The window the charts show [s], kept across reloads.
+const windowSelect = document.getElementById("window");
+windowSelect.value = localStorage.getItem("windpitch.window_s") || "60";
+if (!windowSelect.value) windowSelect.value = "60";
+windowSelect.addEventListener("change", () => localStorage.setItem("windpitch.window_s", windowSelect.value));
 
-const CHARTS = [
-  ["rotor speed [rad/s]: limit, nominal", "rotor"],
-  ["generated power [MW]: band", "power"],
-  ["pitch [deg]: reference, measured", "pitch"],
-  ["e1 [rad/s] in its constraints", "e1"],
-  ["e2 [rad/s^2] in its constraints", "e2"],
-  ["Nussbaum gain N, adaptive estimate theta_F", "adaptive"],
-];
+fetch("/api/limits").then(r => (r.ok ? r.json() : Promise.reject(new Error(r.statusText)))).then(l => {
+  limits = l;
+  const band = 100 * l.power_band_fraction;
+  document.getElementById("limits").textContent =
+    `Limits (the monitor's ${l.source}): rotor speed at most ${fmt(l.rotor_speed_limit_rad_s, 4)} rad/s ` +
+    `(reference ${fmt(l.rotor_speed_reference_rad_s, 4)} rad/s), rotor acceleration at most ` +
+    `${fmt(l.rotor_acceleration_limit_rad_s2, 4)} rad/s², power ${fmt(l.rated_power_w / 1e6, 3)} MW ± ` +
+    `${fmt(band, 2)} % (${fmt(l.power_band_lower_w / 1e6, 3)} to ${fmt(l.power_band_upper_w / 1e6, 3)} MW), ` +
+    `pitch ${fmt(l.min_pitch_rad * DEG, 1)} to ${fmt(l.max_pitch_rad * DEG, 1)} deg.`;
+}).catch(e => { document.getElementById("limits").textContent = "Limits unavailable: " + e.message; });
 
 function turbineCard(id) {
   let card = document.getElementById("turbine-" + id);
@@ -104,10 +74,11 @@ function turbineCard(id) {
        " ms, max ", value("rtt-max"), " ms"),
     el("span", {}, "late ", value("late"), ", unanswered ", value("unanswered")),
     el("span", {}, "faults ", value("faults")));
-  const charts = el("div", {class: "charts"}, ...CHARTS.map(([title, key]) =>
-    el("div", {class: "chart"}, el("div", {class: "title"}, title), el("canvas", {data: {chart: key}}))));
+  const charts = el("div", {class: "charts"});
   card = el("div", {class: "turbine", id: "turbine-" + id}, el("h3", {}, "Turbine " + id), numbers, charts);
   document.getElementById("turbines").appendChild(card);
+  chartsOf.set(id, new TurbineCharts(charts));
+  histories.set(id, new TurbineHistory());
   return card;
 }
 
@@ -116,7 +87,7 @@ const FAULT_NAMES = ["bias", "effectiveness", "dynamics", "aero profile", "effic
 function showTurbine(t) {
   const card = turbineCard(t.turbine_id);
   const set = (cls, text) => { card.querySelector("." + cls).textContent = text; };
-  const id = t.turbine_id, truth = t.truth, c = t.controller, r = t.report;
+  const truth = t.truth, c = t.controller, r = t.report;
   if (truth) {
     set("sim-time", fmt(truth.sim_time_s, 2));
     set("mode", truth.mode.replace("PLANT_", "").toLowerCase());
@@ -125,17 +96,10 @@ function showTurbine(t) {
     set("pitch", fmt(truth.pitch_rad[0] * DEG, 2));
     set("wind", fmt(truth.hub_wind_m_s, 2));
     set("faults", FAULT_NAMES.filter((_, k) => truth.active_faults & (1 << k)).join(", ") || "none");
-    push(id, "rotor", truth.rotor_speed_rad_s);
-    push(id, "power", truth.electrical_power_w / 1e6);
-    push(id, "pitch", truth.pitch_rad[0] * DEG);
   }
   if (c) {
     set("pitch-ref", fmt(c.pitch_reference_rad[0] * DEG, 2));
     set("law", c.law.replace("LAW_", "").toLowerCase() + " (" + c.controller_name + ")");
-    push(id, "pitch_ref", c.pitch_reference_rad[0] * DEG);
-    push(id, "e1", c.e1_rad_s); push(id, "e1_up", c.e1_upper_rad_s); push(id, "e1_low", c.e1_lower_rad_s);
-    push(id, "e2", c.e2_rad_s2); push(id, "e2_up", c.e2_upper_rad_s2); push(id, "e2_low", c.e2_lower_rad_s2);
-    push(id, "nussbaum", c.nussbaum_gain); push(id, "theta", c.theta_f_estimate);
   }
   if (r) {
     set("pm", fmt(r.pm_percent, 3)); set("pm-mean", fmt(r.pm_mean_percent, 3)); set("pm-max", fmt(r.pm_max_percent, 3));
@@ -143,25 +107,13 @@ function showTurbine(t) {
     set("rtt-p999", fmt(r.round_trip_p999_s * 1e3, 3)); set("rtt-max", fmt(r.round_trip_max_s * 1e3, 3));
     set("late", String(r.late_commands)); set("unanswered", String(r.samples_unanswered));
   }
-  const h = history.get(id) || {};
-  const flat = (v, n) => new Array(n).fill(v);
-  const n = (h.rotor || []).length;
-  const nominal = 162 / 95, band = ROTOR_SPEED_LIMIT / nominal - 1;
-  const charts = {
-    rotor: [[{values: h.rotor || [], color: "#1565c0"}],
-            [{values: flat(ROTOR_SPEED_LIMIT, n), color: "#c62828"}, {values: flat(nominal, n), color: "#2e7d32"}]],
-    power: [[{values: h.power || [], color: "#1565c0"}],
-            [{values: flat(4.8 * (1 + band), n), color: "#c62828"}, {values: flat(4.8 * (1 - band), n), color: "#c62828"},
-             {values: flat(4.8, n), color: "#2e7d32"}]],
-    pitch: [[{values: h.pitch_ref || [], color: "#6a1b9a"}, {values: h.pitch || [], color: "#ef6c00"}], []],
-    e1: [[{values: h.e1 || [], color: "#1565c0"}],
-         [{values: h.e1_up || [], color: "#c62828"}, {values: h.e1_low || [], color: "#c62828"}]],
-    e2: [[{values: h.e2 || [], color: "#1565c0"}],
-         [{values: h.e2_up || [], color: "#c62828"}, {values: h.e2_low || [], color: "#c62828"}]],
-    adaptive: [[{values: h.nussbaum || [], color: "#00838f"}, {values: h.theta || [], color: "#ad1457"}], []],
-  };
-  card.querySelectorAll("canvas").forEach(cv => { const [l, m] = charts[cv.dataset.chart]; draw(cv, l, m); });
+  histories.get(t.turbine_id).add(t);
 }
+
+setInterval(() => {
+  if (document.hidden) return;
+  for (const [id, charts] of chartsOf) charts.draw(histories.get(id), Number(windowSelect.value), limits);
+}, REDRAW_MS);
 
 // The per-run token state-changing requests must carry (the console refuses
 // them without it: a page on another site cannot read it).
@@ -177,6 +129,18 @@ async function post(path, body) {
 
 const lowerName = (text, prefix) => String(text).replace(prefix, "").toLowerCase();
 
+// An alarm's value and limit in the unit of its check (power in MW); the
+// other kinds (stale, lost, ...) carry no quantity.
+const ALARM_UNITS = {
+  ALARM_E1_CONSTRAINT: ["rad/s", 1, 4], ALARM_E2_CONSTRAINT: ["rad/s²", 1, 4],
+  ALARM_ROTOR_SPEED_LIMIT: ["rad/s", 1, 4], ALARM_ROTOR_ACCELERATION_LIMIT: ["rad/s²", 1, 4],
+  ALARM_POWER_BAND: ["MW", 1e-6, 4],
+};
+function quantity(kind, x) {
+  const unit = ALARM_UNITS[kind];
+  return unit ? `${fmt(x * unit[1], unit[2])} ${unit[0]}` : "-";
+}
+
 function showAlarms(alarms) {
   const shown = alarms.filter(a => a.state !== "ALARM_CLEARED").sort((a, b) => b.alarm_id - a.alarm_id);
   replaceRows(document.querySelector("#alarms tbody"), JSON.stringify(shown), () => {
@@ -189,7 +153,8 @@ function showAlarms(alarms) {
         el("td", {}, a.turbine_id), el("td", {}, lowerName(a.kind, "ALARM_")), el("td", {}, a.alarm_id),
         el("td", {class: "severity"}, lowerName(a.severity, "SEVERITY_")),
         el("td", {class: "state"}, lowerName(a.state, "ALARM_")),
-        el("td", {}, fmt(a.value, 4)), el("td", {}, fmt(a.limit, 4)), el("td", {class: "message"}, a.message),
+        el("td", {class: "value"}, quantity(a.kind, a.value)), el("td", {class: "limit"}, quantity(a.kind, a.limit)),
+        el("td", {class: "message"}, a.message),
         el("td", {}, ack));
     });
   });
@@ -214,15 +179,24 @@ document.querySelector("#alarms").addEventListener("click", async ev => {
   } catch (e) { b.disabled = false; alert("acknowledgement failed: " + e.message); }
 });
 
+// The fault form shows the fields of the chosen fault only; those are sent,
+// each under its JSON name (data-unit="deg": converted to rad).
+const faultKind = document.getElementById("fault-kind");
+const faultFields = () => document.querySelector(`#fault-form fieldset[data-kind="${faultKind.value}"]`);
+function showFaultFields() {
+  for (const f of document.querySelectorAll("#fault-form fieldset[data-kind]")) f.hidden = f !== faultFields();
+}
+faultKind.addEventListener("change", showFaultFields);
+showFaultFields();
+
 async function sendFault(clear) {
-  const kind = document.getElementById("fault-kind");
-  const option = kind.selectedOptions[0];
-  const value = Number(document.getElementById("fault-value").value);
-  const body = {turbine_id: Number(document.getElementById("fault-turbine").value), kind: kind.value, clear,
+  const body = {turbine_id: Number(document.getElementById("fault-turbine").value), kind: faultKind.value, clear,
                 duration_s: Number(document.getElementById("fault-duration").value) || 0};
   if (!clear) {
-    body[option.dataset.field] = option.dataset.unit === "deg" ? value / DEG : value;
-    if (kind.value === "FAULT_PITCH_DYNAMICS") body.alpha_f2 = Number(document.getElementById("fault-value2").value);
+    for (const input of faultFields().querySelectorAll("input")) {
+      const value = Number(input.value);
+      body[input.name] = input.dataset.unit === "deg" ? value / DEG : value;
+    }
   }
   const out = document.getElementById("fault-result");
   try {
@@ -232,9 +206,6 @@ async function sendFault(clear) {
 }
 document.getElementById("inject").addEventListener("click", () => sendFault(false));
 document.getElementById("clear").addEventListener("click", () => sendFault(true));
-document.getElementById("fault-kind").addEventListener("change", ev => {
-  document.getElementById("fault-value").value = ev.target.selectedOptions[0].dataset.default;
-});
 
 // ?turbine=ID shows one turbine: the server sends only its data and alarms
 // (a farm's page need not carry every turbine). The selector reloads the
