@@ -5,8 +5,11 @@ add_library(windpitch_bus STATIC
   src/dds_config.cpp
   src/topic_qos.cpp
   src/security.cpp
+  src/discovery.cpp
   src/fastdds/participant.cpp
+  src/fastdds/discovery.cpp
   src/cyclonedds/participant.cpp
+  src/cyclonedds/discovery.cpp
   ${WINDPITCH_TOPICS_SOURCE})
 add_dependencies(windpitch_bus windpitch_generate)
 target_include_directories(windpitch_bus PUBLIC include PRIVATE src)

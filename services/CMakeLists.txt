@@ -51,6 +51,7 @@ add_executable(windpitch
   sim/tune_command.cpp
   topics/hz_command.cpp
   topics/topics.cpp
+  topics/live_topics.cpp
   up/up_command.cpp)
 target_link_libraries(windpitch PRIVATE windpitch_services_common windpitch_plant windpitch_control windpitch_study windpitch_monitor windpitch_discon_host
                                         windpitch_warnings)

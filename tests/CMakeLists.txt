@@ -226,3 +226,8 @@ windpitch_script_test(systemd_units_verify_and_run package/systemd_test.py ARGS 
 # windpitch health and windpitch hz against a running plant and monitor.
 windpitch_script_test(health_and_hz_see_the_running_services services/health_hz_test.py ARGS 63
                       PROPERTIES LABELS "multiprocess" TIMEOUT 120)
+# windpitch topics --live: who is on the domain, from each vendor's discovery.
+add_test(NAME topics_live_lists_what_is_on_the_domain
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/services/topics_live_test.py $<TARGET_FILE:windpitch>
+                 $<TARGET_FILE:json_publisher> ${CMAKE_CURRENT_BINARY_DIR}/topics_live 64)
+set_tests_properties(topics_live_lists_what_is_on_the_domain PROPERTIES LABELS "multiprocess" TIMEOUT 180)

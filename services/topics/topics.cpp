@@ -1,11 +1,14 @@
 // windpitch topics: every topic with its type, keys and QoS, from the IDL and
 // the one QoS table (bus/src/topic_qos.cpp). docs/topics.md is its output.
+// With --live, what is on the domain instead (live_topics.cpp).
 
 #include <chrono>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include "../common/subcommands.hpp"
+#include "live_topics.hpp"
 #include "windpitch/bus/participant.hpp"
 
 namespace windpitch::services {
@@ -48,8 +51,26 @@ void print_markdown(std::ostream& out) {
 }  // namespace
 
 void add_topics_command(CLI::App& app, int& exit_code) {
-  CLI::App* cmd = app.add_subcommand("topics", "List every topic with its type, key and QoS (a Markdown table)");
-  cmd->callback([&exit_code] {
+  auto live = std::make_shared<LiveTopicsOptions>();
+  auto listen = std::make_shared<bool>(false);
+  CLI::App* cmd = app.add_subcommand(
+      "topics", "List every topic with its type, key and QoS (a Markdown table); --live: what is on the domain");
+  cmd->add_flag("--live", *listen,
+                "The topics, types and participants on the domain now, from DDS discovery (ros2 topic list -t, info -v); "
+                "status 4 if no participant is found");
+  auto* wait = cmd->add_option("--wait", live->wait_s, "With --live: seconds of discovery before the listing")
+                   ->check(CLI::Range(0.1, 600.0))
+                   ->capture_default_str();
+  auto* json = cmd->add_flag("--json", live->json, "With --live: one JSON object");
+  live->bus.add_to(*cmd);
+  cmd->callback([live, listen, wait, json, &exit_code] {
+    if (!*listen && (wait->count() > 0 || json->count() > 0)) {
+      throw CLI::ValidationError("--wait, --json", "only with --live");
+    }
+    if (*listen) {
+      exit_code = run_live_topics(*live);
+      return;
+    }
     print_markdown(std::cout);
     exit_code = 0;
   });

@@ -6,12 +6,14 @@
 
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include "../backends.hpp"
 #include "../dds_config.hpp"
+#include "discovery.hpp"
 #include "type_hooks.hpp"
 
 namespace windpitch::bus::detail {
@@ -81,8 +83,10 @@ class Session {
       throw BusError("Cyclone DDS could not create a participant on domain " + std::to_string(config.domain_id) +
                      ": " + error_text(participant_) + " (check the configuration in CYCLONEDDS_URI)");
     }
+    if (config.observe_discovery) discovery_ = std::make_unique<DiscoveryReaders>(participant_);
   }
   ~Session() {
+    discovery_.reset();
     dds_delete(participant_);
     if (domain_ > 0) dds_delete(domain_);
   }
@@ -90,6 +94,11 @@ class Session {
   Session& operator=(const Session&) = delete;
 
   dds_entity_t participant() const { return participant_; }
+
+  DomainGraph discovered() {
+    if (!discovery_) throw BusError("this participant was not made to observe discovery (observe_discovery)");
+    return discovery_->graph();
+  }
 
   dds_entity_t topic(const TopicDescriptor& d) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -115,6 +124,7 @@ class Session {
 
   dds_entity_t participant_;
   dds_entity_t domain_ = 0;  // made here when batching writes
+  std::unique_ptr<DiscoveryReaders> discovery_;  // observe_discovery
   std::mutex mutex_;
   std::map<std::string, dds_entity_t> topics_;
 };
@@ -238,6 +248,7 @@ class CycloneddsParticipant final : public Participant {
   std::unique_ptr<RawReader> create_raw_reader(const TopicDescriptor& topic, const TopicQos& qos) override {
     return std::make_unique<CycloneddsReader>(session_, topic, qos);
   }
+  DomainGraph discovered() override { return session_->discovered(); }
 
  private:
   std::shared_ptr<Session> session_;

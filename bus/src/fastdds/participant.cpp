@@ -20,6 +20,7 @@
 
 #include "../backends.hpp"
 #include "../dds_config.hpp"
+#include "discovery.hpp"
 #include "type_hooks.hpp"
 
 namespace windpitch::bus::detail {
@@ -109,13 +110,14 @@ class Session {
     dds::DomainParticipantQos qos = factory->get_default_participant_qos();
     qos.name(config.name.empty() ? "windpitch" : config.name);
     secure_ = config.security.enabled();
+    if (config.observe_discovery) discovery_ = std::make_unique<DiscoveryListener>();
     if (secure_) {
       for (auto& [name, value] : security_properties(Vendor::fastdds, config.security)) {
         qos.properties().properties().emplace_back(name, value);
       }
       create_secure(factory, config, qos);
     } else {
-      participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id), qos);
+      participant_ = create_participant(factory, config, qos);
     }
     if (participant_ == nullptr) {
       throw BusError("Fast DDS could not create a participant on domain " + std::to_string(config.domain_id) +
@@ -136,9 +138,8 @@ class Session {
   // user's to mend (exit status 2), with the plugin's reason.
   void create_secure(dds::DomainParticipantFactory* factory, const ParticipantConfig& config,
                      const dds::DomainParticipantQos& qos) {
-    const std::vector<std::string> said = with_log_captured([&] {
-      participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id), qos);
-    });
+    const std::vector<std::string> said =
+        with_log_captured([&] { participant_ = create_participant(factory, config, qos); });
     if (participant_ == nullptr) refuse_security(Vendor::fastdds, config.security.identity_certificate, said);
   }
   Session(const Session&) = delete;
@@ -163,8 +164,21 @@ class Session {
   dds::Publisher* publisher() const { return publisher_; }
   dds::Subscriber* subscriber() const { return subscriber_; }
 
+  DomainGraph discovered() {
+    if (!discovery_) throw BusError("this participant was not made to observe discovery (observe_discovery)");
+    return discovery_->graph(prefix_hex(participant_->guid()));
+  }
+
  private:
   using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
+  // With the discovery listener, when there is one, from the first event on
+  // (the mask: no status callback, discovery's are not masked).
+  dds::DomainParticipant* create_participant(dds::DomainParticipantFactory* factory, const ParticipantConfig& config,
+                                             const dds::DomainParticipantQos& qos) {
+    return factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id), qos, discovery_.get(),
+                                       dds::StatusMask::none());
+  }
+
   void destroy() {
     if (participant_ == nullptr) return;
     participant_->delete_contained_entities();
@@ -172,6 +186,7 @@ class Session {
     participant_ = nullptr;
   }
 
+  std::unique_ptr<DiscoveryListener> discovery_;  // outlives participant_ (destroy() runs first)
   dds::DomainParticipant* participant_ = nullptr;
   bool secure_ = false;
   dds::Publisher* publisher_ = nullptr;
@@ -320,6 +335,7 @@ class FastddsParticipant final : public Participant {
   std::unique_ptr<RawReader> create_raw_reader(const TopicDescriptor& topic, const TopicQos& qos) override {
     return std::make_unique<FastddsReader>(session_, topic, qos);
   }
+  DomainGraph discovered() override { return session_->discovered(); }
 
  private:
   std::shared_ptr<Session> session_;

@@ -17,6 +17,7 @@
 #include <string>
 #include <thread>
 
+#include "windpitch/bus/discovery.hpp"
 #include "windpitch/bus/qos.hpp"
 #include "windpitch/bus/security.hpp"
 #include "windpitch/bus/topic_descriptor.hpp"
@@ -41,6 +42,9 @@ struct ParticipantConfig {
   // farm's plant and controller), one send instead of one per sample.
   // Cyclone DDS only (its Internal/WriteBatch); Fast DDS sends each write.
   bool batch_writes = false;
+  // Keep what discovery tells of the domain (Participant::discovered). Set
+  // at creation: Fast DDS tells only a listener present from the start.
+  bool observe_discovery = false;
 };
 
 struct SampleInfo {
@@ -150,6 +154,10 @@ class Participant {
   virtual std::unique_ptr<RawWriter> create_raw_writer(const TopicDescriptor& topic, const TopicQos& qos,
                                                        const WriterOptions& options) = 0;
   virtual std::unique_ptr<RawReader> create_raw_reader(const TopicDescriptor& topic, const TopicQos& qos) = 0;
+
+  // The other participants on the domain and their endpoints, as discovered
+  // so far (ParticipantConfig::observe_discovery; else BusError).
+  virtual DomainGraph discovered() = 0;
 
  protected:
   explicit Participant(ParticipantConfig config) : config_(std::move(config)) {}
