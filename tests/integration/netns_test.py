@@ -47,7 +47,9 @@ def main():
                         "--report", os.path.join(work, "report.json")],
             "controller": ["controller", "--law", "mnacc", "--wait-for-state-readers", "1"],
             "console": ["console", "--port", str(CONSOLE_PORT)],
-            "plant": ["plant", "--lockstep", "--wait-for-controller", "30", "--wait-for-truth-readers", "1",
+            # Two PlantTruth readers, the monitor and the console: waiting for
+            # one, the console's match could start the run before the monitor's.
+            "plant": ["plant", "--lockstep", "--wait-for-controller", "30", "--wait-for-truth-readers", "2",
                       "--scenario", "scenarios/single_fault.yaml", "--duration", str(SAMPLES / 100)],
         }
         procs = {}
