@@ -6,7 +6,8 @@
 #   scripts/make-security docker/security
 #   docker-compose -f docker/docker-compose.yml -f docker/docker-compose.secure.yml up --build
 #
-# The health checks read what each identity may read (config/security/permissions.xml).
+# The health checks (windpitch health) read ServiceStatus with the service's
+# own identity: every grant allows it (config/security/permissions.xml).
 # The image runs as uid 10001: the identities must be readable by it
 # (chown -R 10001 docker/security).
 version: "3.7"
@@ -24,20 +25,12 @@ services:
     command: [controller, --law, "${WINDPITCH_LAW:-mnacc}", --dds, cyclonedds]
     environment: {WINDPITCH_SECURE: /security/controller}
     volumes: ["${WINDPITCH_SECURITY_DIR:-./security}/controller:/security/controller:ro"]
-    healthcheck:
-      test: [CMD, windpitch, echo, Measurement, --count, "1", --timeout, "4", --dds, cyclonedds]
+    healthcheck:  # as without security, on Cyclone DDS, with the controller's identity
+      test: [CMD, windpitch, health, controller, --dds, cyclonedds]
 
   plant:
-    # The controller's identity may read Measurement only, so its health (a
-    # Measurement heard) can hold only once the plant runs: the plant waits
-    # for the controller to start, not to be healthy.
-    depends_on:
-      controller: {condition: service_started}
-      monitor: {condition: service_healthy}
     environment: {WINDPITCH_SECURE: /security/plant}
     volumes: ["${WINDPITCH_SECURITY_DIR:-./security}/plant:/security/plant:ro"]
-    healthcheck:
-      test: [CMD, windpitch, echo, PitchCommand, --count, "1", --timeout, "4", --dds, cyclonedds]
 
   console:
     command: [console, --address, 0.0.0.0, --port, "8080", --dds, cyclonedds,

@@ -5,7 +5,8 @@
      Everything not allowed is denied. Only controllers write PitchCommand
      and ControllerState, only the plant Measurement and PlantTruth, only the
      operator FaultCommand and AlarmAck, only the monitor Alarm and
-     MonitorReport. Validity: the dates below; renew before not_after
+     MonitorReport. Every identity may read ServiceStatus (who is on the
+     bus: `windpitch health` probes with the service's own identity). Validity: the dates below; renew before not_after
      (docs/security.md, rotation). -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
@@ -17,7 +18,7 @@
       <allow_rule>
         <domains><id_range><min>0</min><max>230</max></id_range></domains>
         <publish><topics><topic>windpitch/Measurement</topic><topic>windpitch/PlantTruth</topic><topic>windpitch/ServiceStatus</topic></topics></publish>
-        <subscribe><topics><topic>windpitch/PitchCommand</topic><topic>windpitch/FaultCommand</topic></topics></subscribe>
+        <subscribe><topics><topic>windpitch/PitchCommand</topic><topic>windpitch/FaultCommand</topic><topic>windpitch/ServiceStatus</topic></topics></subscribe>
       </allow_rule>
       <default>DENY</default>
     </grant>
@@ -28,7 +29,7 @@
       <allow_rule>
         <domains><id_range><min>0</min><max>230</max></id_range></domains>
         <publish><topics><topic>windpitch/PitchCommand</topic><topic>windpitch/ControllerState</topic><topic>windpitch/ServiceStatus</topic></topics></publish>
-        <subscribe><topics><topic>windpitch/Measurement</topic></topics></subscribe>
+        <subscribe><topics><topic>windpitch/Measurement</topic><topic>windpitch/ServiceStatus</topic></topics></subscribe>
       </allow_rule>
       <default>DENY</default>
     </grant>

@@ -6,8 +6,10 @@ that no constraint alarm is raised in steady state, inject a fault from a
 container and see its alarm, stop the controller's container and see the
 plant's safe mode and the monitor's alarm, take it all down; then the same
 with docker-compose.secure.yml on top (DDS Security, every service on
-Cyclone DDS, each with its own identity): every service live, and a fault
-ordered from inside the compose network without credentials never active;
+Cyclone DDS, each with its own identity): every service live and healthy
+(windpitch health with each service's identity, the plant started once the
+controller is healthy), and a fault ordered from inside the compose network
+without credentials never active;
 and leave nothing running.
 
 Starts dockerd itself where none runs (as root, with Debian's docker.io) and
@@ -123,15 +125,22 @@ def inspect(c, service, template):
     return run(DOCKER, "inspect", "--format", template, container(c, service), check=False).stdout.strip()
 
 
+SERVICES = ("monitor", "controller", "plant", "console", "recorder")
+
+
+def every_health_check_passes(c, failures, phase):
+    """Every service with a health check healthy (the recorder has none)."""
+    healthy = lambda: all(inspect(c, s, "{{.State.Health.Status}}") == "healthy"  # noqa: E731
+                          for s in SERVICES if s != "recorder")
+    if not wait_for(f"every health check ({phase})", healthy, 90):
+        failures.append(f"{phase}: not every service is healthy: " +
+                        ", ".join(f"{s} {inspect(c, s, '{{.State.Health.Status}}')}" for s in SERVICES))
+
+
 def production_checks(c, failures):
     """Health, restart policy, not root."""
-    services = ("monitor", "controller", "plant", "console", "recorder")
-    healthy = lambda: all(inspect(c, s, "{{.State.Health.Status}}") == "healthy"
-                          for s in services if s != "recorder")
-    if not wait_for("every health check", healthy, 90):
-        failures.append("not every service is healthy: " +
-                        ", ".join(f"{s} {inspect(c, s, '{{.State.Health.Status}}')}" for s in services))
-    for s in services:
+    every_health_check_passes(c, failures, "plain")
+    for s in SERVICES:
         if inspect(c, s, "{{.HostConfig.RestartPolicy.Name}}") != "unless-stopped":
             failures.append(f"{s}: restart policy {inspect(c, s, '{{.HostConfig.RestartPolicy.Name}}')!r}")
     user = c("exec", "-T", "monitor", "id", "-u", check=False).stdout.strip()
@@ -193,6 +202,9 @@ def secure_phase(c, repo, work, port, failures):
         failures.append("secure: the console never reported every service live on Cyclone DDS: " +
                         json.dumps(api(port).get("services", []))[:1500])
         return
+    # `windpitch health`, with each service's own identity (the plant waited
+    # for the controller's to pass: depends_on service_healthy).
+    every_health_check_passes(cs, failures, "secure")
     cs("exec", "-T", "-e", "WINDPITCH_SECURE=", "monitor", "windpitch", "inject", "pitch_effectiveness",
        "--effectiveness", "0.05", "--duration", "15", "--dds", "cyclonedds", check=False, timeout=60)
     time.sleep(5)
