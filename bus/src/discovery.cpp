@@ -1,5 +1,7 @@
 #include "windpitch/bus/discovery.hpp"
 
+#include "backends.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <set>
@@ -31,6 +33,21 @@ std::string printable(const std::string& text) {
   }
   return out;
 }
+
+namespace detail {
+
+std::string hex(const unsigned char* bytes, std::size_t n) {
+  std::string out;
+  out.reserve(2 * n);
+  char two[3];
+  for (std::size_t i = 0; i < n; ++i) {
+    std::snprintf(two, sizeof two, "%02x", bytes[i]);
+    out += two;
+  }
+  return out;
+}
+
+}  // namespace detail
 
 DomainGraph tidy(DomainGraph g) {
   std::sort(g.participants.begin(), g.participants.end(), [](const auto& a, const auto& b) {

@@ -107,6 +107,12 @@ std::string read_chart_library() {
   return text;
 }
 
+// GET /api/limits: the limits of the monitor's configuration file.
+std::string limits_response(const std::string& monitor_config) {
+  const std::string file = config_file(monitor_config);
+  return limits_json(monitor::load_monitor_config(file).limits, file).dump();
+}
+
 class ConsoleService {
  public:
   explicit ConsoleService(const ConsoleOptions& o)
@@ -122,9 +128,7 @@ class ConsoleService {
         status_(*participant_, o.name, msg::ServiceRole::ROLE_CONSOLE, msg::ControlLaw::LAW_NONE),
         hosts_(services::allowed_hosts(o.address, o.port, o.allowed_hosts)),
         token_(make_session_token()),
-        limits_(limits_json(monitor::load_monitor_config(config_file(o.monitor_config)).limits,
-                            config_file(o.monitor_config))
-                    .dump()),
+        limits_(limits_response(o.monitor_config)),
         chart_library_(read_chart_library()) {
     if (!o.password_file.empty()) password_hash_ = read_password_hash(o.password_file);
     if (!std::filesystem::exists(web_dir() + "/index.html")) {

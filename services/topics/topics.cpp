@@ -52,10 +52,9 @@ void print_markdown(std::ostream& out) {
 
 void add_topics_command(CLI::App& app, int& exit_code) {
   auto live = std::make_shared<LiveTopicsOptions>();
-  auto listen = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand(
       "topics", "List every topic with its type, key and QoS (a Markdown table); --live: what is on the domain");
-  cmd->add_flag("--live", *listen,
+  auto* listen = cmd->add_flag("--live",
                 "The topics, types and participants on the domain now, from DDS discovery (ros2 topic list -t, info -v); "
                 "status 4 if no participant is found");
   auto* wait = cmd->add_option("--wait", live->wait_s, "With --live: seconds of discovery before the listing")
@@ -64,10 +63,10 @@ void add_topics_command(CLI::App& app, int& exit_code) {
   auto* json = cmd->add_flag("--json", live->json, "With --live: one JSON object");
   live->bus.add_to(*cmd);
   cmd->callback([live, listen, wait, json, &exit_code] {
-    if (!*listen && (wait->count() > 0 || json->count() > 0)) {
+    if (listen->count() == 0 && (wait->count() > 0 || json->count() > 0)) {
       throw CLI::ValidationError("--wait, --json", "only with --live");
     }
-    if (*listen) {
+    if (listen->count() > 0) {
       exit_code = run_live_topics(*live);
       return;
     }

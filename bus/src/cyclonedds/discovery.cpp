@@ -1,10 +1,10 @@
 #include "discovery.hpp"
 
-#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "../backends.hpp"
 #include "windpitch/bus/participant.hpp"
 
 namespace windpitch::bus::detail {
@@ -13,15 +13,7 @@ namespace {
 constexpr std::size_t kMostInstances = 4096;  // participants or endpoints read at once
 
 // The GUID prefix (its first 12 bytes) in hex.
-std::string prefix_hex(const dds_guid_t& guid) {
-  std::string out;
-  char two[3];
-  for (int i = 0; i < 12; ++i) {
-    std::snprintf(two, sizeof two, "%02x", guid.v[i]);
-    out += two;
-  }
-  return out;
-}
+std::string prefix_hex(const dds_guid_t& guid) { return hex(guid.v, 12); }
 
 // Calls f(sample) for each alive instance's latest sample.
 template <class Sample, class F>

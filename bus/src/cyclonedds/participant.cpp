@@ -95,10 +95,7 @@ class Session {
 
   dds_entity_t participant() const { return participant_; }
 
-  DomainGraph discovered() {
-    if (!discovery_) throw BusError("this participant was not made to observe discovery (observe_discovery)");
-    return discovery_->graph();
-  }
+  DomainGraph discovered() { return discovery_->graph(); }
 
   dds_entity_t topic(const TopicDescriptor& d) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -248,9 +245,9 @@ class CycloneddsParticipant final : public Participant {
   std::unique_ptr<RawReader> create_raw_reader(const TopicDescriptor& topic, const TopicQos& qos) override {
     return std::make_unique<CycloneddsReader>(session_, topic, qos);
   }
-  DomainGraph discovered() override { return session_->discovered(); }
 
  private:
+  DomainGraph discovered_by_vendor() override { return session_->discovered(); }
   std::shared_ptr<Session> session_;
 };
 

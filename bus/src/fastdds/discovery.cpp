@@ -4,24 +4,15 @@
 #include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
 #include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
 
-#include <cstdio>
 #include <utility>
+
+#include "../backends.hpp"
 
 namespace windpitch::bus::detail {
 
 namespace rtps = eprosima::fastrtps::rtps;
 
 namespace {
-
-std::string hex(const rtps::octet* bytes, std::size_t n) {
-  std::string out;
-  char two[3];
-  for (std::size_t i = 0; i < n; ++i) {
-    std::snprintf(two, sizeof two, "%02x", bytes[i]);
-    out += two;
-  }
-  return out;
-}
 
 std::string endpoint_key(const rtps::GUID_t& guid) {
   return prefix_hex(guid) + hex(guid.entityId.value, sizeof guid.entityId.value);

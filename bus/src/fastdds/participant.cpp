@@ -164,10 +164,7 @@ class Session {
   dds::Publisher* publisher() const { return publisher_; }
   dds::Subscriber* subscriber() const { return subscriber_; }
 
-  DomainGraph discovered() {
-    if (!discovery_) throw BusError("this participant was not made to observe discovery (observe_discovery)");
-    return discovery_->graph(prefix_hex(participant_->guid()));
-  }
+  DomainGraph discovered() { return discovery_->graph(prefix_hex(participant_->guid())); }
 
  private:
   using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
@@ -335,9 +332,9 @@ class FastddsParticipant final : public Participant {
   std::unique_ptr<RawReader> create_raw_reader(const TopicDescriptor& topic, const TopicQos& qos) override {
     return std::make_unique<FastddsReader>(session_, topic, qos);
   }
-  DomainGraph discovered() override { return session_->discovered(); }
 
  private:
+  DomainGraph discovered_by_vendor() override { return session_->discovered(); }
   std::shared_ptr<Session> session_;
 };
 

@@ -29,6 +29,8 @@
     theta: t => t.controller?.theta_f_estimate,
   };
 
+  const SERIES_ENTRIES = Object.entries(SERIES);  // once, not at every sample
+
   // A line is a series of the history, or a limit of the configuration
   // (drawn dashed). Colours: measured blue, references green, limits red.
   const CHARTS = [
@@ -81,7 +83,7 @@
       if (t === last) return;          // the same sample pushed again
       if (t < last) this.clear();      // a new run of the plant
       this.t.push(t);
-      for (const [k, get] of Object.entries(SERIES)) {
+      for (const [k, get] of SERIES_ENTRIES) {
         const v = get(turbine);
         this.values[k].push(isFinite(v) ? v : null);
       }

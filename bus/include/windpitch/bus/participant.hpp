@@ -157,10 +157,14 @@ class Participant {
 
   // The other participants on the domain and their endpoints, as discovered
   // so far (ParticipantConfig::observe_discovery; else BusError).
-  virtual DomainGraph discovered() = 0;
+  DomainGraph discovered() {
+    if (!config_.observe_discovery) throw BusError("this participant was not made to observe discovery");
+    return discovered_by_vendor();
+  }
 
  protected:
   explicit Participant(ParticipantConfig config) : config_(std::move(config)) {}
+  virtual DomainGraph discovered_by_vendor() = 0;  // only with observe_discovery
 
  private:
   ParticipantConfig config_;
