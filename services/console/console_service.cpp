@@ -282,6 +282,9 @@ class ConsoleService {
     msg::AlarmAck a{};
     if (const std::string refused = parse_ack(req.body, a); !refused.empty()) return reply_error(res, 400, refused);
     a.wall_time_ns = wall_time_ns();
+    // AlarmAck is volatile: written before a (restarted) monitor matched,
+    // it would be lost while the operator is told it was sent.
+    if (acks_.status().matched_readers == 0) return reply_error(res, 503, "no monitor is listening");
     if (!acks_.write(a)) return reply_error(res, 503, "the acknowledgement could not be sent");
     res.set_content(json{{"sent", true}}.dump(), "application/json");
   }

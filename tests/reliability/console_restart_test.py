@@ -3,7 +3,8 @@
 started again: the console lists every alarm it listed before, with the same
 id and state, and the alarms go on (one acknowledged before the crash is
 still acknowledged; acknowledging another through the restarted console
-works).
+works). With the monitor gone, an acknowledgement is refused (503, "no
+monitor is listening"), not reported sent and lost.
 
 A plant with no controller: it holds, then feathers, so plant_safe_mode and
 controller_state_missing stay active for the whole run.
@@ -17,6 +18,7 @@ import signal
 import subprocess
 import sys
 import time
+import urllib.error
 import urllib.request
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
@@ -28,14 +30,23 @@ def get(port, path):
         return json.loads(r.read())
 
 
-def post(port, path, body):
-    """As the console's page does: with the run's token from /api/session."""
+def post(port, path, body, retry_s=10):
+    """As the console's page does: with the run's token from /api/session;
+    again, as an operator would, while the console answers 503 (a restarted
+    console whose acknowledgements no monitor reads yet)."""
     token = get(port, "/api/session")["token"]
     request = urllib.request.Request(f"http://127.0.0.1:{port}{path}", data=json.dumps(body).encode(),
                                      headers={"Content-Type": "application/json", "X-Windpitch-Token": token},
                                      method="POST")
-    with urllib.request.urlopen(request, timeout=2) as r:
-        return r.status
+    until = time.monotonic() + retry_s
+    while True:
+        try:
+            with urllib.request.urlopen(request, timeout=2) as r:
+                return r.status
+        except urllib.error.HTTPError as e:
+            if e.code != 503 or time.monotonic() > until:
+                raise
+            time.sleep(0.2)
 
 
 def alarms(port):
@@ -113,6 +124,19 @@ def main():
         post(port, "/api/ack", {"turbine_id": 1, "kind": missing, "alarm_id": before[missing][0]})
         if listed_once(port, lambda a: state_of(a, missing) == "ALARM_ACTIVE_ACKED", 10) is None:
             failures.append(f"acknowledging {missing} (id {before[missing][0]}) after the restart did not take")
+
+        services[0].send_signal(signal.SIGTERM)  # the monitor goes; the console stays
+        services[0].wait(timeout=10)
+        refused = None
+        until = time.monotonic() + 25  # Fast DDS takes the monitor's reader away at its lease (Cyclone's: 10 s)
+        while time.monotonic() < until and refused is None:
+            try:
+                post(port, "/api/ack", {"turbine_id": 1, "kind": safe, "alarm_id": before[safe][0]}, retry_s=0)
+                time.sleep(0.2)  # still matched: the monitor's going not yet seen
+            except urllib.error.HTTPError as e:
+                refused = (e.code, json.loads(e.read()).get("error", ""))
+        if refused != (503, "no monitor is listening"):
+            failures.append(f"an acknowledgement with no monitor on the bus: {refused}, not 503 no monitor is listening")
     finally:
         for p in services + [plant]:
             if p.poll() is None:
