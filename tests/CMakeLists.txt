@@ -2,7 +2,7 @@
 # libraries, tests of the bus through its public API, and multi-process tests,
 # each on its own DDS domain so that ctest may run them in parallel.
 
-add_library(windpitch_test_common STATIC common/child_process.cpp)
+add_library(windpitch_test_common STATIC common/child_process.cpp common/test_domains.cpp)
 target_include_directories(windpitch_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(windpitch_test_common PUBLIC windpitch_msg PRIVATE windpitch_warnings)
 
@@ -137,17 +137,43 @@ add_test(NAME compose_on_a_real_engine
 set_tests_properties(compose_on_a_real_engine PROPERTIES LABELS "multiprocess" TIMEOUT 1500 RUN_SERIAL TRUE
                      SKIP_RETURN_CODE 77)
 
-# Hot standby in real time: the primary killed or hung, same vendor and across
-# (run alone: the takeover is timed in control periods).
-foreach(case "fastdds;cyclonedds;kill;94" "cyclonedds;fastdds;kill;95" "cyclonedds;cyclonedds;stop;96"
-             "fastdds;fastdds;stop;97" "fastdds;cyclonedds;stop;98" "cyclonedds;cyclonedds;kill;99")
+# Hot standby in real time: the primary killed or hung at a random moment (the
+# seed's), on each pair of vendors, fault-free and during a pitch bias; every
+# sample judged on the flying controller's state (run alone: the takeover is
+# timed in control periods). The stress label, by hand (`ctest -L stress`,
+# not in scripts/test): 20 runs per pair, half killed, half stopped, both
+# scenarios in turn (docs/reliability.md has their figures).
+set(failover_fault_free scenarios/fault_free.yaml)
+set(failover_bias ${CMAKE_CURRENT_SOURCE_DIR}/reliability/failover_bias.yaml)
+foreach(case "fastdds;cyclonedds;kill;fault_free;1" "cyclonedds;fastdds;stop;bias;2"
+             "cyclonedds;cyclonedds;kill;bias;3" "fastdds;fastdds;stop;fault_free;4")
   list(GET case 0 primary)
   list(GET case 1 backup)
   list(GET case 2 how)
-  list(GET case 3 domain)
-  windpitch_script_test(failover_${how}_${primary}_to_${backup} reliability/failover_test.py
-                        ARGS ${primary} ${backup} ${how} ${domain}
-                        PROPERTIES LABELS "multiprocess" TIMEOUT 90 RUN_SERIAL TRUE)
+  list(GET case 3 scenario)
+  list(GET case 4 seed)
+  windpitch_script_test(failover_${how}_${primary}_to_${backup}_${scenario} reliability/failover_test.py
+                        ARGS ${primary} ${backup} ${how} ${failover_${scenario}} ${seed}
+                        PROPERTIES LABELS "multiprocess" TIMEOUT 120 RUN_SERIAL TRUE)
+endforeach()
+foreach(primary fastdds cyclonedds)
+  foreach(backup fastdds cyclonedds)
+    foreach(how kill stop)
+      windpitch_script_test(failover_stress_${how}_${primary}_to_${backup} reliability/failover_test.py
+                            ARGS ${primary} ${backup} ${how} "${failover_fault_free},${failover_bias}" 100 10
+                            PROPERTIES LABELS "stress" TIMEOUT 900 RUN_SERIAL TRUE)
+    endforeach()
+  endforeach()
+endforeach()
+
+# Hot standby with nothing failing, 10 minutes at 100 Hz on each plant and
+# primary vendor (`windpitch up --standby`): the command never changes hands.
+# By hand, with the stress label (docs/reliability.md has the counts).
+foreach(plant fastdds cyclonedds)
+  foreach(primary fastdds cyclonedds)
+    windpitch_script_test(standby_soak_plant_${plant}_primary_${primary} reliability/standby_soak_test.py
+                          ARGS ${plant} ${primary} 600 PROPERTIES LABELS "stress" TIMEOUT 700 RUN_SERIAL TRUE)
+  endforeach()
 endforeach()
 
 # Every configuration file kind kept outside config/, each kind of mistake:

@@ -91,7 +91,7 @@ void Mnacc::reset(const ControllerInput& first) {
   input_offset_ = 0;
   model_input_ = reference_;
   last_model_sample_.valid = false;
-  sent_count_ = sent_next_ = 0;
+  sent_.clear();
   observed_rotor_speed_ = first.rotor_speed_rad_s;
   unknown_torque_ = shaft_torque(first) - p_.nominal_torque_pitch_slope_nm_per_rad * model_.pitch_rad;  // at rest
   unknown_torque_rate_ = 0;
@@ -153,30 +153,16 @@ void Mnacc::advance_actuator_model(double reference, double measured_pitch, bool
                              p_.actuator_offset_limit_rad);
 }
 
-bool Mnacc::sent_recently(double reference) const {
-  for (std::size_t i = 0; i < sent_count_; ++i) {
-    if (std::abs(sent_[i] - reference) <= 1e-9) return true;  // the law's own, to the collective's rounding
-  }
-  return false;
-}
-
-void Mnacc::remember_sent(double reference) {
-  sent_[sent_next_] = reference;
-  sent_next_ = (sent_next_ + 1) % sent_.size();
-  sent_count_ = std::min(sent_count_ + 1, sent_.size());
-}
-
-// The model ran the last sample on the law's own reference. When the plant
-// reports that the actuator followed one the law did not send (a standby's
-// is not applied; the plant feathers), run that sample again on the one it
-// followed: otherwise the offset estimate absorbs the difference, and a
-// standby takes over with a jump of that size. One of its own, applied late,
-// it leaves: the model runs ahead of the delay, which holds the constraints
-// better (docs/mnacc.md, "Hot standby").
-void Mnacc::follow_applied_reference(const ControllerInput& in) {
-  if (!in.has_applied_reference || !last_model_sample_.valid) return;
-  const double applied = collective_pitch(in.pitch_reference_applied_rad);
-  if (sent_recently(applied)) return;
+// The plant reports that the actuator followed a reference the law did not
+// send (a standby's is not applied; the plant feathers): the law's states
+// that integrate its output are driven by the one applied instead. The model
+// and the observer run their last sample again on it: otherwise the offset
+// estimate absorbs the difference, and a standby takes over with a jump of
+// that size. One of its own, applied late, it leaves: the model runs ahead of
+// the delay, which holds the constraints better (docs/mnacc.md, "Hot standby").
+void Mnacc::follow_applied_reference(double applied) {
+  reference_ = applied;  // the integrating reading's state and the rate bound start from it
+  if (p_.output != MnaccOutput::model_incremental || !last_model_sample_.valid) return;
   const ModelSample s = last_model_sample_;
   model_ = s.model;
   observed_ = s.observed;
@@ -271,7 +257,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   ControllerOutput out;
   ControllerSignals& s = out.signals;
   const double pitch = collective_pitch(in.pitch_rad);
-  if (p_.output == MnaccOutput::model_incremental) follow_applied_reference(in);
+  if (const auto applied = foreign_applied_reference(in, sent_)) follow_applied_reference(*applied);
 
   // 1. Tracking error and the rotor acceleration (eq. 11).
   const Estimates x = estimate(in, pitch, dt);
@@ -284,7 +270,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
     out.pitch_reference_rad = {hold, hold, hold};
     reference_ = hold;
     model_input_ = hold;
-    remember_sent(hold);
+    sent_.remember(hold);
     if (--warm_up_left_ == 0) start_constraints(in.time_s, e1, acceleration);
     return out;
   }
@@ -312,7 +298,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   const double reference = bounded_reference(unclamped, dt);
   reference_ = reference;  // the integrator stops at the limits (anti-windup)
   model_input_ = reference;
-  remember_sent(reference);
+  sent_.remember(reference);
   s.output_saturated = reference != unclamped;
   const bool at_range_limit = reference <= p_.min_reference_rad || reference >= p_.max_reference_rad;
   if (p_.output == MnaccOutput::model_incremental) advance_actuator_model(reference, pitch, at_range_limit, dt);

@@ -7,20 +7,24 @@
 #include "windpitch/units.hpp"
 
 namespace windpitch::control {
-namespace {
-
-}  // namespace
 
 void BenchmarkPi::reset(const ControllerInput& first) {
   // Bumpless start: the integrator holds the present pitch.
   integral_deg_ = std::clamp(collective_pitch(first.pitch_rad) / kRadPerDeg, p_.min_pitch_deg, p_.max_pitch_deg);
+  sent_.clear();
 }
 
 ControllerOutput BenchmarkPi::step(const ControllerInput& in, double dt) {
+  if (const auto applied = foreign_applied_reference(in, sent_)) {
+    integral_deg_ = std::clamp(*applied / kRadPerDeg - p_.kp_deg_per_rad_s * last_error_rad_s_, p_.min_pitch_deg,
+                               p_.max_pitch_deg);
+  }
   const double e = in.generator_speed_rad_s - p_.nominal_generator_speed_rad_s;
   integral_deg_ = std::clamp(integral_deg_ + p_.ki_deg_per_rad * e * dt, p_.min_pitch_deg, p_.max_pitch_deg);
   const double unclamped = p_.kp_deg_per_rad_s * e + integral_deg_;
   const double deg = std::clamp(unclamped, p_.min_pitch_deg, p_.max_pitch_deg);
+  last_error_rad_s_ = e;
+  sent_.remember(deg * kRadPerDeg);
   ControllerOutput out;
   out.pitch_reference_rad = {deg * kRadPerDeg, deg * kRadPerDeg, deg * kRadPerDeg};
   out.signals.e1_rad_s = in.rotor_speed_rad_s - p_.nominal_generator_speed_rad_s / p_.gear_ratio;
@@ -95,9 +99,13 @@ GainPoint GainScheduledPi::gains_at(double pitch) const {
 
 void GainScheduledPi::reset(const ControllerInput& first) {
   integral_rad_ = std::clamp(collective_pitch(first.pitch_rad), p_.min_pitch_rad, p_.max_pitch_rad);
+  sent_.clear();
 }
 
 ControllerOutput GainScheduledPi::step(const ControllerInput& in, double dt) {
+  if (const auto applied = foreign_applied_reference(in, sent_)) {
+    integral_rad_ = std::clamp(*applied - last_kp_rad_per_rad_s_ * last_error_rad_s_, p_.min_pitch_rad, p_.max_pitch_rad);
+  }
   const double e = in.generator_speed_rad_s - p_.nominal_generator_speed_rad_s;
   // Scheduled on the previous output (ROSCO schedules on the pitch it commands,
   // which is free of the pitch sensors' noise).
@@ -105,6 +113,9 @@ ControllerOutput GainScheduledPi::step(const ControllerInput& in, double dt) {
   integral_rad_ = std::clamp(integral_rad_ + g.ki_rad_per_rad * e * dt, p_.min_pitch_rad, p_.max_pitch_rad);
   const double unclamped = g.kp_rad_per_rad_s * e + integral_rad_;
   const double reference = std::clamp(unclamped, p_.min_pitch_rad, p_.max_pitch_rad);
+  last_error_rad_s_ = e;
+  last_kp_rad_per_rad_s_ = g.kp_rad_per_rad_s;
+  sent_.remember(reference);
   ControllerOutput out;
   out.pitch_reference_rad = {reference, reference, reference};
   out.signals.e1_rad_s = in.rotor_speed_rad_s - p_.nominal_generator_speed_rad_s / p_.gear_ratio;

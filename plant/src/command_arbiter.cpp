@@ -1,5 +1,8 @@
 #include "windpitch/plant/command_arbiter.hpp"
 
+#include <cmath>
+#include <cstddef>
+
 namespace windpitch::plant {
 
 void CommandArbiter::offer(const CommandOffer& o) {
@@ -35,38 +38,76 @@ CommandArbiter::Known& CommandArbiter::known(std::uint64_t writer) {
   return k;
 }
 
-const CommandOffer* CommandArbiter::choose() {
-  // Every controller's run of answers, this sample included.
+bool CommandArbiter::agrees(const CommandOffer& o, const CommandOffer* owner) const {
+  if (rules_.failback_agreement_rad <= 0 || o.writer == owner_) return true;
+  if (owner == nullptr) return false;  // nothing to agree with
+  for (std::size_t b = 0; b < o.pitch_reference_rad.size(); ++b) {
+    if (!(std::abs(o.pitch_reference_rad[b] - owner->pitch_reference_rad[b]) <= rules_.failback_agreement_rad)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void CommandArbiter::count_runs(const CommandOffer* owner) {
   for (int i = 0; i < known_count_; ++i) {
     bool answered = false;
     for (int j = 0; j < offer_count_; ++j) answered = answered || offers_[j].writer == known_[i].writer;
-    if (!answered) known_[i].answered_in_row = 0;
+    if (!answered) known_[i].agreed_in_row = 0;
   }
+  for (int i = 0; i < offer_count_; ++i) {
+    Known& k = known(offers_[i].writer);
+    k.agreed_in_row = agrees(offers_[i], owner) ? k.agreed_in_row + 1 : 0;
+  }
+}
+
+void CommandArbiter::take_command(const CommandOffer& o) {
+  if (owner_ != 0) ++changes_;
+  owner_ = o.writer;
+  owner_strength_ = o.strength;
+  owner_silent_ = 0;
+}
+
+const CommandOffer* CommandArbiter::choose() {
   const CommandOffer* owner = nullptr;
+  for (int i = 0; i < offer_count_; ++i) {
+    if (offers_[i].writer == owner_) owner = &offers_[i];
+  }
+  count_runs(owner);
   const CommandOffer* strongest = nullptr;
-  const CommandOffer* returning = nullptr;  // a stronger controller, answering long enough to take back command
+  const CommandOffer* returning = nullptr;  // a stronger controller, agreeing long enough to take back command
   for (int i = 0; i < offer_count_; ++i) {
     const CommandOffer& o = offers_[i];
-    Known& k = known(o.writer);
-    ++k.answered_in_row;
-    if (o.writer == owner_) owner = &o;
     if (strongest == nullptr || o.strength > strongest->strength) strongest = &o;
-    if (o.writer != owner_ && o.strength > owner_strength_ && failback_after_ > 0 &&
-        k.answered_in_row >= failback_after_ && (returning == nullptr || o.strength > returning->strength)) {
-      returning = &o;
-    }
+    const bool returns = o.writer != owner_ && o.strength > owner_strength_ && rules_.failback_after_samples > 0 &&
+                         known(o.writer).agreed_in_row >= rules_.failback_after_samples;
+    if (returns && (returning == nullptr || o.strength > returning->strength)) returning = &o;
   }
-  const CommandOffer* chosen = returning != nullptr ? returning : owner != nullptr ? owner : strongest;
-  if (chosen == nullptr && has_late_) {
+  if (returning != nullptr) {
+    take_command(*returning);
+    return returning;
+  }
+  if (owner != nullptr) {
+    owner_silent_ = 0;
+    return owner;
+  }
+  if (owner_ == 0) {  // nobody in command yet: the strongest that answered
+    if (strongest != nullptr) take_command(*strongest);
+    return strongest;
+  }
+  if (has_late_) {  // the owner is slow, not gone
+    owner_silent_ = 0;
     ++late_applied_;
-    return &late_;  // the owner's, so command does not change
+    return &late_;
   }
-  if (chosen != nullptr && chosen->writer != owner_) {
-    if (owner_ != 0) ++changes_;
-    owner_ = chosen->writer;
-    owner_strength_ = chosen->strength;
+  ++owner_silent_;
+  if (strongest == nullptr) return nullptr;
+  if (owner_silent_ >= rules_.takeover_after_samples) {
+    take_command(*strongest);
+  } else {
+    ++stood_in_;
   }
-  return chosen;
+  return strongest;
 }
 
 }  // namespace windpitch::plant

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace {
 
 using windpitch::plant::CommandArbiter;
@@ -30,10 +32,21 @@ TEST(CommandArbiter, TheBackupIsNeverAppliedWhileThePrimaryAnswers) {
   EXPECT_EQ(a.changes(), 0u);
 }
 
-TEST(CommandArbiter, TheBackupTakesOverAtTheFirstSampleThePrimaryMisses) {
-  CommandArbiter a(100);
+// The plant's rule before the takeover allowance: command changes at the
+// owner's first miss.
+constexpr windpitch::plant::ArbiterRules kAtFirstMiss{1, 100};
+
+TEST(CommandArbiter, TheBackupStandsInAtOnceAndTakesCommandAfterThreeSilentSamples) {
+  CommandArbiter a;  // takeover after 3 silent samples, failback after 100 answers
   for (int k = 0; k < 50; ++k) sample(a, true, true);
-  EXPECT_EQ(sample(a, false, true), kBackup);  // the primary died: the very next sample
+  // The primary died: the backup's answer is applied from the very next
+  // sample, and command passes at the third.
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(sample(a, false, true), kBackup) << k;
+    EXPECT_EQ(a.owner(), kPrimary) << k;
+  }
+  EXPECT_EQ(a.stood_in(), 2u);
+  EXPECT_EQ(sample(a, false, true), kBackup);
   EXPECT_EQ(a.owner(), kBackup);
   EXPECT_EQ(a.changes(), 1u);
   // The primary comes back: command returns only after 100 answers in a row.
@@ -42,8 +55,37 @@ TEST(CommandArbiter, TheBackupTakesOverAtTheFirstSampleThePrimaryMisses) {
   EXPECT_EQ(a.changes(), 2u);
 }
 
+TEST(CommandArbiter, AtTheFirstMissWithAnAllowanceOfOne) {
+  CommandArbiter a(kAtFirstMiss);
+  for (int k = 0; k < 50; ++k) sample(a, true, true);
+  EXPECT_EQ(sample(a, false, true), kBackup);
+  EXPECT_EQ(a.owner(), kBackup);
+  EXPECT_EQ(a.changes(), 1u);
+  EXPECT_EQ(a.stood_in(), 0u);
+}
+
+// A primary whose answers sometimes miss their period (a round trip over
+// 10 ms: the cross-vendor tail) and sometimes a whole sample, but never
+// three in a row, keeps command: no hand-over for a slow answer.
+TEST(CommandArbiter, ASlowButLivingOwnerKeepsCommand) {
+  CommandArbiter a;
+  sample(a, true, true);
+  for (int k = 0; k < 1000; ++k) {
+    a.begin_sample();
+    a.offer(from(kBackup, 50));
+    if (k % 7 == 3) a.offer_late(from(kPrimary, 100));  // late, applied
+    else if (k % 11 != 5 && k % 11 != 6) a.offer(from(kPrimary, 100));  // else silent, twice in a row
+    const CommandOffer* c = a.choose();
+    ASSERT_NE(c, nullptr);
+    ASSERT_EQ(a.owner(), kPrimary) << k;
+  }
+  EXPECT_EQ(a.changes(), 0u);
+  EXPECT_GT(a.late_applied(), 100u);
+  EXPECT_GT(a.stood_in(), 100u);
+}
+
 TEST(CommandArbiter, AnInterruptedRunStartsAgain) {
-  CommandArbiter a(10);
+  CommandArbiter a({1, 10});
   sample(a, true, true);
   sample(a, false, true);  // backup in command
   for (int k = 0; k < 9; ++k) sample(a, true, true);
@@ -53,11 +95,33 @@ TEST(CommandArbiter, AnInterruptedRunStartsAgain) {
 }
 
 TEST(CommandArbiter, WithoutFailbackTheBackupKeepsCommand) {
-  CommandArbiter a(0);
+  CommandArbiter a({1, 0});
   sample(a, true, true);
   sample(a, false, true);
   for (int k = 0; k < 1000; ++k) ASSERT_EQ(sample(a, true, true), kBackup);
   EXPECT_EQ(sample(a, true, false), kPrimary);  // until it misses in turn
+}
+
+// A primary back from a pause restarts its law, whose command needs a while
+// to be the one the turbine flies: with an agreement required, command goes
+// back only after failback_after answers in a row within it of the owner's.
+TEST(CommandArbiter, FailbackWaitsUntilTheReturningCommandAgreesWithTheOwners) {
+  CommandArbiter a({3, 10, 0.01});
+  auto answer = [&](double primary_rad) {
+    a.begin_sample();
+    a.offer({kBackup, 50, {0.2, 0.2, 0.2}});
+    a.offer({kPrimary, 100, {primary_rad, primary_rad, primary_rad}});
+    return a.choose()->writer;
+  };
+  a.begin_sample();
+  a.offer({kBackup, 50, {0.2, 0.2, 0.2}});
+  a.choose();  // the backup in command
+  for (int k = 0; k < 50; ++k) ASSERT_EQ(answer(0.2 + 0.5 * std::exp(-0.05 * k)), kBackup) << k;  // converging
+  for (int k = 0; k < 9; ++k) ASSERT_EQ(answer(0.205), kBackup) << k;  // within 0.01 rad: 9 of 10
+  EXPECT_EQ(answer(0.25), kBackup);  // one answer apart: the run starts again
+  for (int k = 0; k < 9; ++k) ASSERT_EQ(answer(0.195), kBackup) << k;
+  EXPECT_EQ(answer(0.195), kPrimary);
+  EXPECT_EQ(a.changes(), 1u);
 }
 
 TEST(CommandArbiter, NobodyAnsweringAppliesNothing) {
@@ -67,29 +131,25 @@ TEST(CommandArbiter, NobodyAnsweringAppliesNothing) {
   EXPECT_EQ(a.changes(), 0u);
 }
 
-TEST(CommandArbiter, TheOwnersLateAnswerIsAppliedOnlyForWantOfATimelyOne) {
+TEST(CommandArbiter, TheOwnersLateAnswerGoesBeforeAnotherControllersTimelyOne) {
   CommandArbiter a;
   sample(a, true, false);  // the primary in command
   a.begin_sample();
   a.offer_late(from(kPrimary, 100));
+  a.offer(from(kBackup, 50));
   const CommandOffer* c = a.choose();
   ASSERT_NE(c, nullptr);
   EXPECT_EQ(c->writer, kPrimary);
   EXPECT_EQ(a.late_applied(), 1u);
-  // A timely answer, even the backup's, goes first (and takes command).
-  a.begin_sample();
-  a.offer_late(from(kPrimary, 100));
-  a.offer(from(kBackup, 50));
-  EXPECT_EQ(a.choose()->writer, kBackup);
-  // Now only the backup's late answer counts; and a new sample forgets it.
-  a.begin_sample();
-  a.offer_late(from(kPrimary, 100));
-  EXPECT_EQ(a.choose(), nullptr);
+  // Only the owner's late answer counts, and a new sample forgets it.
   a.begin_sample();
   a.offer_late(from(kBackup, 50));
+  EXPECT_EQ(a.choose(), nullptr);
+  a.begin_sample();
+  a.offer_late(from(kPrimary, 100));
   a.begin_sample();
   EXPECT_EQ(a.choose(), nullptr);
-  EXPECT_EQ(a.owner(), kBackup);
+  EXPECT_EQ(a.owner(), kPrimary);
   EXPECT_EQ(a.late_applied(), 1u);
 }
 

@@ -141,6 +141,7 @@ class ControllerService {
       while (measurements_.take(measurement_, &info_)) answer(measurement_, info_);
       commands_->flush();
       states_.flush();
+      pace_to_state_readers();
     }
     allocations.report("windpitch controller", answered_);
     commands_->wait_for_acknowledgments(std::chrono::seconds(2));
@@ -154,6 +155,17 @@ class ControllerService {
   }
 
  private:
+  // Lockstep (monitors waited for): every kPacingSamples answers, wait until
+  // the monitors have every state sent, as the plant waits for its truth
+  // readers. A lockstep monitor waits for each state at the plant's pace
+  // (monitor::Pacing::plant); this bounds how far behind the states can be.
+  void pace_to_state_readers() {
+    constexpr std::uint64_t kPacingSamples = 250;
+    if (options_.state_readers == 0 || answered_ < paced_at_ + kPacingSamples) return;
+    paced_at_ = answered_;
+    states_.wait_for_acknowledgments(std::chrono::seconds(1));
+  }
+
   Instance* instance_for(std::uint32_t turbine_id) {
     return entry_of_turbine(instances_, options_.max_turbines, turbine_id, [&] {
       log::info("serving turbine %u", turbine_id);
@@ -248,6 +260,7 @@ class ControllerService {
   msg::PitchCommand command_{};
   msg::ControllerState state_{};
   std::uint64_t answered_ = 0;
+  std::uint64_t paced_at_ = 0;     // answers when the state readers last had every state
   LatencyHistogram compute_time_;  // of the guarded law's steps [s]
 };
 

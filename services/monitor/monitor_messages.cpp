@@ -5,6 +5,12 @@
 namespace windpitch::services {
 namespace {
 
+monitor::ControllerName name_of(const msg::FixedString<15>& name) {
+  monitor::ControllerName out{};
+  name.view().copy(out.data(), out.size() - 1);
+  return out;
+}
+
 // monitor::AlarmKind follows the IDL's AlarmKind; after it, only the
 // service's own ALARM_JOURNAL_FAILED.
 static_assert(static_cast<int>(msg::AlarmKind::ALARM_CONTROLLER_STATE_MISSING) == monitor::kAlarmKindCount - 1,
@@ -45,6 +51,7 @@ bool restore_alarm(const msg::Alarm& a, monitor::TurbineMonitor& m) {
 monitor::StateOfSample state_of(const msg::ControllerState& s) {
   monitor::StateOfSample o;
   o.sequence = s.measurement_sequence;
+  o.controller = name_of(s.controller_name);
   o.strength = s.ownership_strength;
   o.has_constraints = s.has_constraints;
   o.e1_upper_rad_s = s.e1_upper_rad_s;
@@ -68,6 +75,7 @@ monitor::TruthOfSample truth_of(const msg::PlantTruth& p) {
   o.plant.safe_mode = p.mode == msg::PlantMode::PLANT_SAFE_FEATHERING;
   o.plant.commands_late = p.commands_late;
   o.command_answered = p.commands_applied + p.commands_clamped > 0;
+  o.applied_last = name_of(p.controller_in_command);
   o.loop.commands_late = p.commands_late;
   o.loop.samples_unanswered = p.samples_unanswered;
   o.loop.round_trip = {p.round_trip_p50_s, p.round_trip_p90_s, p.round_trip_p99_s, p.round_trip_p999_s,

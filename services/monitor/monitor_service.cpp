@@ -60,6 +60,10 @@ struct MonitorOptions {
   std::int32_t state_writers = 0;
   double wait_for_peers_s = 30.0;
   bool recover = true;  // take up the alarms the journal leaves unresolved
+  // The plant runs in lockstep: a truth waits for its ControllerState at the
+  // plant's pace (monitor::Pacing::plant), never judged without it by a
+  // wall-clock wait.
+  bool lockstep = false;
 };
 
 // How long a restarted monitor gives the streams of the turbines it takes up
@@ -70,8 +74,8 @@ constexpr std::chrono::seconds kRediscovery{10};
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 struct Turbine {
-  Turbine(std::uint32_t id, const monitor::MonitorConfig& c, std::uint64_t* occurrences)
-      : turbine_id(id), monitor(c.limits, c.rules, occurrences), gate(c.limits.ranges) {}
+  Turbine(std::uint32_t id, const monitor::MonitorConfig& c, std::uint64_t* occurrences, monitor::Pacing pacing)
+      : turbine_id(id), monitor(c.limits, c.rules, occurrences), gate(c.limits.ranges), join(pacing) {}
   std::uint32_t turbine_id;
   monitor::TurbineMonitor monitor;
   InputGate gate;
@@ -81,7 +85,8 @@ struct Turbine {
   std::uint64_t controller_changes = 0;   // as the plant counts them
   bool controller_changed = false;
   Clock::time_point last_measurement{}, last_command{};
-  double last_sim_time_s = 0;
+  double last_sim_time_s = 0;   // of the last sample judged
+  double heard_sim_time_s = 0;  // of the last PlantTruth taken (it waits to be judged)
   // A monitor restarted mid-run: its predecessor judged every sample written
   // before its journal's last transition (CLOCK_REALTIME [ns]), and
   // PlantTruth's history replays them: they are not judged again.
@@ -161,7 +166,7 @@ class MonitorService {
   Turbine* turbine(std::uint32_t id) {
     return entry_of_turbine(turbines_, options_.max_turbines, id, [&] {
       log::info("watching turbine %u", id);
-      Turbine t(id, config_, &occurrences_);
+      Turbine t(id, config_, &occurrences_, options_.lockstep ? monitor::Pacing::plant : monitor::Pacing::real_time);
       if (const auto judged = judged_until_wall_ns_.find(id); judged != judged_until_wall_ns_.end()) {
         t.judged_until_wall_ns = judged->second;
       }
@@ -189,7 +194,7 @@ class MonitorService {
       if (t == nullptr) continue;
       if (refused(*t, t->gate.check_state(state_))) continue;
       refused(*t, t->gate.controller_refusals(state_));
-      if (in_command(*t, state_.controller_name)) t->join.add_state(state_of(state_));
+      t->join.add_state(state_of(state_));  // every controller's: the truth says whose was applied
     }
     while (truths_->take(truth_, &info_)) {
       Turbine* t = turbine(truth_.turbine_id);
@@ -200,6 +205,7 @@ class MonitorService {
       if (truth_.controller_changes > t->controller_changes) t->controller_changed = true;
       t->controller_changes = truth_.controller_changes;
       if (!truth_.controller_in_command.empty()) t->controller_name = truth_.controller_in_command;
+      t->heard_sim_time_s = truth_.sim_time_s;
       const monitor::TruthOfSample truth = truth_of(truth_);
       while (!t->join.add_truth(truth, now)) judge_oldest(*t);  // full: judge the oldest without waiting
     }
@@ -310,7 +316,9 @@ class MonitorService {
       o.controller_ever_alive = controller_seen_;
       o.controller_changed = t.controller_changed;
       t.controller_changed = false;
-      publish(t, t.monitor.check_streams(o, seconds_since(started_)));
+      // The links are judged now: their transitions carry the time of the
+      // latest truth heard, not of the last judged (which waits a sample).
+      publish(t, t.monitor.check_streams(o, seconds_since(started_)), std::max(t.last_sim_time_s, t.heard_sim_time_s));
       publish_report(t);
     }
   }
@@ -323,17 +331,20 @@ class MonitorService {
     }
   }
 
-  void publish(Turbine& t, const monitor::AlarmEvents& events) {
+  void publish(Turbine& t, const monitor::AlarmEvents& events) { publish(t, events, t.last_sim_time_s); }
+
+  // Journals and publishes each transition, at simulation time sim_time_s.
+  void publish(Turbine& t, const monitor::AlarmEvents& events, double sim_time_s) {
     for (int i = 0; i < events.count; ++i) {
       const monitor::AlarmEvent& e = events.events[i];
       const int k = static_cast<int>(e.kind);
       const monitor::AlarmTracker& tracker = t.monitor.alarm(e.kind);
       if (e.transition.from == monitor::AlarmState::normal) {
-        t.raised_sim_s[k] = t.last_sim_time_s;
+        t.raised_sim_s[k] = sim_time_s;
         t.raised_wall_ns[k] = wall_time_ns();
         ++t.raised_count[k];
       }
-      fill_alarm(t.turbine_id, e, tracker.rule().severity, t.raised_sim_s[k], t.last_sim_time_s, t.raised_wall_ns[k],
+      fill_alarm(t.turbine_id, e, tracker.rule().severity, t.raised_sim_s[k], sim_time_s, t.raised_wall_ns[k],
                  alarm_);
       if (e.kind == AlarmKind::value_invalid) alarm_.message.assign(t.monitor.invalid_reason());
       journal_.push(alarm_);
@@ -416,6 +427,9 @@ void add_monitor_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--wait-for-peers", o->wait_for_peers_s, "How long to wait for them [s]")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_flag("--lockstep", o->lockstep,
+                "The plant runs in lockstep: wait for each sample's ControllerState at the plant's pace, with no "
+                "wall-clock limit (a real-time monitor judges a sample without it after 200 ms)");
   cmd->add_flag("!--no-recover", o->recover,
                 "Start with no alarm: do not take up those the journal leaves active or unacknowledged");
   o->bus.add_to(*cmd);

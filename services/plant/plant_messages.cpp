@@ -62,6 +62,7 @@ void fill_truth(const plant::PlantRuntime& p, std::uint32_t turbine_id, const Co
   out.commands_rejected = p.guard().rejected() + counters.invalid;
   out.controller_in_command = counters.controller_in_command;
   out.controller_changes = counters.controller_changes;
+  out.commands_stood_in = counters.stood_in;
   out.commands_late = counters.late;
   out.last_command_latency_s = counters.last_latency_s;
   fill_round_trip(counters.round_trip, out);

@@ -25,6 +25,7 @@ void fill_round_trip(const LatencyPercentiles& r, Sample& out) {
 struct CommandCounters {
   std::uint64_t late = 0;         // commands that answered an older sample
   std::uint64_t late_applied = 0; // of those, the owner's answer to the sample before, applied for want of one
+  std::uint64_t stood_in = 0;     // samples given another controller's answer while the owner kept command
   std::uint64_t invalid = 0;      // refused before the guard: out of range, bad enum (sample_validation.hpp)
   double last_latency_s = 0;      // measurement written to its command taken
   LatencyPercentiles round_trip;  // of every command applied since start

@@ -35,6 +35,7 @@
 #include "windpitch/latency_histogram.hpp"
 #include "windpitch/plant/command_arbiter.hpp"
 #include "windpitch/plant/setup.hpp"
+#include "windpitch/units.hpp"
 
 namespace windpitch::services {
 namespace {
@@ -60,6 +61,8 @@ struct PlantOptions {
   std::int32_t truth_readers = 0;    // lockstep: also wait for this many PlantTruth readers (a monitor)
   std::int32_t controllers = 1;      // lockstep: wait for this many PitchCommand writers (hot standby: 2)
   double failback_after_s = 1.0;     // a stronger controller takes command back after answering this long; 0: never
+  double takeover_after_s = 0.03;    // another controller takes command after the owner is silent this long
+  double failback_agreement_deg = 0.5;  // a returning controller's answers this close to the owner's; 0: any
 };
 
 // One turbine served by this process.
@@ -95,11 +98,13 @@ class PlantService {
         ranges_(turbine::physical_ranges(plant::turbine_constants(scenario_.turbine))) {
     const auto wind = plant::make_wind(scenario_, scenario_.turbine.turbine.sample_time_s);
     const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario_.noise_seed;
-    const int failback_samples =
-        static_cast<int>(std::llround(o.failback_after_s / scenario_.turbine.turbine.sample_time_s));
+    const double dt = scenario_.turbine.turbine.sample_time_s;
+    const plant::ArbiterRules rules{std::max(1, static_cast<int>(std::llround(o.takeover_after_s / dt))),
+                                    static_cast<int>(std::llround(o.failback_after_s / dt)),
+                                    deg_to_rad(o.failback_agreement_deg)};
     for (std::uint32_t i = 0; i < o.turbines; ++i) {
       served_.push_back({o.first_turbine_id + i, std::make_unique<plant::PlantRuntime>(scenario_, wind, seed + i),
-                         plant::CommandArbiter(failback_samples), {}, {}, {}, {}, {}});
+                         plant::CommandArbiter(rules), {}, {}, {}, {}, {}});
     }
   }
 
@@ -258,6 +263,7 @@ class PlantService {
       const std::uint64_t owner = s.arbiter.owner();
       const plant::CommandOffer* chosen = s.arbiter.choose();
       s.counters.late_applied = s.arbiter.late_applied();
+      s.counters.stood_in = s.arbiter.stood_in();
       if (chosen == nullptr) continue;  // the runtime counts the sample as missed
       if (s.runtime->command(chosen->pitch_reference_rad) == plant::CommandVerdict::rejected) continue;
       s.counters.last_latency_s = chosen->latency_s;
@@ -448,6 +454,16 @@ void add_plant_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--failback-after", o->failback_after_s,
                   "Hot standby: a stronger controller takes command back after answering this long [s]; 0: never")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--failback-agreement", o->failback_agreement_deg,
+                  "Hot standby: for --failback-after, each of the returning controller's answers within this of the "
+                  "owner's [deg]; 0: any answer")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--takeover-after", o->takeover_after_s,
+                  "Hot standby: another controller takes command once the owner has given no answer (timely or "
+                  "late) this long [s]; its answers stand in until then")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
   o->bus.add_to(*cmd);

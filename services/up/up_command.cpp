@@ -217,8 +217,11 @@ int run(const UpOptions& o) {
       {"console", common("console", {"--port", std::to_string(o.port)})},
       {"controller", common("controller", {"--law", o.law})},
       {"standby", common("standby", {"--law", o.law, "--name", "standby", "--strength", "50"})},
+      // The plant starts once every controller is matched, so that the
+      // strongest is in command from the first sample on.
       {"plant", common("plant", {"--scenario", o.scenario, "--turbines", std::to_string(o.turbines), "--speed",
-                                 std::to_string(o.speed)})},
+                                 std::to_string(o.speed), "--await-controllers", "--wait-for-controllers",
+                                 o.standby ? "2" : "1"})},
   };
   std::vector<std::string> order{"monitor", "console", "controller", "plant"};
   if (o.standby) order.insert(order.begin() + 3, "standby");

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "windpitch/control/law_config.hpp"
 #include "windpitch/control/mnacc.hpp"
@@ -83,4 +84,66 @@ TEST(MnaccStandby, LearnsABiasThatStartsWhileItStandsBy) {
       << rad_to_deg(t.step_rad) << " deg against " << rad_to_deg(t.largest_before_rad);
 }
 
+// What the standby would fly, against what the owner flies: both answer every
+// sample, the owner's command is applied, and the standby (reset at
+// standby_start_s) runs its actuator model on the echo. Over [from_s, to_s)
+// the largest difference of their references, and the median of the owner's
+// own sample-to-sample steps (what Set 1's sensor noise moves it by).
+struct WouldFly {
+  double largest_difference_rad = 0, at_s = 0;
+  double noise_step_rad = 0;
+};
+
+WouldFly would_fly(const std::string& scenario_name, double standby_start_s, double from_s, double to_s) {
+  const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/" + scenario_name + ".yaml");
+  const control::MnaccParameters p =
+      control::load_mnacc(WINDPITCH_CONFIG_DIR "/controller/mnacc.yaml", plant::turbine_constants(s.turbine));
+  const double dt = s.turbine.turbine.sample_time_s;
+  control::Mnacc owner(p, dt), standby(p, dt);
+  plant::PlantRuntime plant(s, plant::make_wind(s, dt), s.noise_seed);
+  WouldFly w;
+  std::vector<double> steps;
+  double previous = 0;
+  for (std::uint64_t k = 0; plant.time_s() < to_s; ++k) {
+    const control::ControllerInput in = study::controller_input(plant.time_s(), plant.measure());
+    if (k == 0) owner.reset(in);
+    const bool standing_by = plant.time_s() >= standby_start_s - dt / 2;
+    if (standing_by && k == static_cast<std::uint64_t>(std::lround(standby_start_s / dt))) standby.reset(in);
+    const control::ControllerOutput a = owner.step(in, dt);
+    if (standing_by) {
+      const control::ControllerOutput b = standby.step(in, dt);
+      const double d = std::abs(b.pitch_reference_rad[0] - a.pitch_reference_rad[0]);
+      if (plant.time_s() >= from_s && d > w.largest_difference_rad) {
+        w.largest_difference_rad = d;
+        w.at_s = plant.time_s();
+      }
+    }
+    if (plant.time_s() >= from_s) steps.push_back(std::abs(a.pitch_reference_rad[0] - previous));
+    previous = a.pitch_reference_rad[0];
+    plant.command(a.pitch_reference_rad);
+    plant.step();
+  }
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  w.noise_step_rad = steps[steps.size() / 2];
+  return w;
+}
+
+// A standby warm for 3 s or more would, at every sample, fly the owner's
+// command to within the noise's median step: its actuator model and offset
+// estimate follow the echo, and what remains apart (its Nussbaum argument,
+// its constraints' start) moves the reference by a tenth of a degree
+// (docs/reliability.md, "Bumpless transfer"). Broken on purpose (the echo
+// ignored), the difference is tens of degrees.
+TEST(MnaccStandby, WouldFlyTheOwnersCommandWithinTheNoise) {
+  const WouldFly fault_free = would_fly("fault_free", 30.0, 33.0, 130.0);
+  EXPECT_LT(fault_free.largest_difference_rad, fault_free.noise_step_rad)
+      << rad_to_deg(fault_free.largest_difference_rad) << " deg at " << fault_free.at_s << " s against "
+      << rad_to_deg(fault_free.noise_step_rad);
+  // Standing by from before Table 2's bias to just before its end (300 s):
+  // the bias is learnt from the echo as the owner learns it.
+  const WouldFly bias = would_fly("single_fault", 150.0, 153.0, 299.0);
+  EXPECT_LT(bias.largest_difference_rad, bias.noise_step_rad)
+      << rad_to_deg(bias.largest_difference_rad) << " deg at " << bias.at_s << " s against "
+      << rad_to_deg(bias.noise_step_rad);
+}
 }  // namespace

@@ -92,7 +92,7 @@ TEST_P(ClosedLoopOverDds, EqualsTheInProcessLoopAndTheMonitorItsStatistics) {
   test::ChildProcess controller({WINDPITCH_PATH, "controller", "--law", "mnacc", "--duration", "400",
                                  "--wait-for-state-readers", "1", "--dds", bus::to_string(controller_vendor),
                                  "--domain", std::to_string(domain)});
-  test::ChildProcess monitor({WINDPITCH_PATH, "monitor", "--wait-for-state-writers", "1", "--dds",
+  test::ChildProcess monitor({WINDPITCH_PATH, "monitor", "--lockstep", "--wait-for-state-writers", "1", "--dds",
                               bus::to_string(monitor_vendor), "--domain", std::to_string(domain), "--journal",
                               dir + "/alarms.jsonl", "--report", dir + "/report.json"});
   test::ChildProcess plant({WINDPITCH_PATH, "plant", "--lockstep", "--wait-for-truth-readers", "2", "--scenario",

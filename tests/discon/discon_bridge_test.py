@@ -62,7 +62,7 @@ def main():
     # matched the controller, which offers commands once the monitor reads its
     # states, and the bridge starts once the monitor reads its truths.
     monitor = subprocess.Popen([windpitch, "monitor", "--journal", f"{work}/alarms.jsonl", "--report",
-                                f"{work}/report.json", "--wait-for-state-writers", "1", "--dds", "fastdds"] + dds,
+                                f"{work}/report.json", "--wait-for-state-writers", "1", "--lockstep", "--dds", "fastdds"] + dds,
                                stdout=log, stderr=log)
     controller = subprocess.Popen([windpitch, "controller", "--wait-for-state-readers", "1", "--dds",
                                    controller_vendor] + dds, stdout=log, stderr=log)

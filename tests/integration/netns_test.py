@@ -43,7 +43,7 @@ def main():
         failures += test_network.escapes(PREFIX, HOSTS)
         env = test_network.dds_environment(config)
         args = {
-            "monitor": ["monitor", "--wait-for-state-writers", "1", "--journal", os.path.join(work, "alarms.jsonl"),
+            "monitor": ["monitor", "--lockstep", "--wait-for-state-writers", "1", "--journal", os.path.join(work, "alarms.jsonl"),
                         "--report", os.path.join(work, "report.json")],
             "controller": ["controller", "--law", "mnacc", "--wait-for-state-readers", "1"],
             "console": ["console", "--port", str(CONSOLE_PORT)],

@@ -1,79 +1,104 @@
 #!/usr/bin/env python3
-"""Hot standby: a primary controller (strength 100) and a backup (strength 50)
-answer every sample of a real-time plant at 100 Hz; from 8 s of simulation
-on, once the primary has been in command for IN_COMMAND_S (a loaded machine
-may have made it miss a deadline and hand over since it joined), the primary is
-killed (SIGKILL) or hung (SIGSTOP, then SIGCONT 3 s later). The primary
-starts PRIMARY_JOINS_AFTER_S after the plant, so the backup is in command
-first.
+"""Hot standby, bumpless: a primary controller (strength 100) and a backup
+(strength 50) answer every sample of a real-time plant at 100 Hz. The backup
+is in command first (the primary is started once the backup is), so that it
+stands by with a history of its own; at a random moment of FAULT_WINDOW_S
+(the seed's), once the primary has been in command IN_COMMAND_S, the primary
+is killed (SIGKILL) or hung (SIGSTOP, SIGCONT RESUME_AFTER_S later).
 
-From the plant's own record of every sample (PlantTruth, through `windpitch
-echo`): the primary is in command before the fault (a hand-over before it,
-after a deadline the primary missed or because the primary joined after the
-backup, is printed; that a weaker controller never interleaves is stripped of
-timing in stranger_test's AWeakerStandby, in lockstep); the backup's first
-applied command comes at most MAX_TAKEOVER_SAMPLES control periods after the
-primary's last, and moves the applied reference by no more than the largest
-step of the second before it (bumpless); a hung primary that comes back takes
-command again (after the plant's --failback-after, 1 s); the monitor raises
-controller_changed, and no constraint or speed alarm is raised from 1 s before
-the change to 3 s after it.
+From the plant's record of every sample (PlantTruth) and every controller's
+state of every sample (ControllerState), each sample is judged on the state
+of the controller whose command was applied for it, as the monitor judges:
+- e1 and e2 inside that law's bounds on every sample from JUDGED_FROM_S on;
+- the backup's first applied command at most MAX_TAKEOVER_SAMPLES periods
+  after the primary's last, and its reference step no larger than the
+  largest of the second before (Set 1's noise moves it by degrees a sample);
+- in the second before the fault, the backup's command (not applied) within
+  the noise's median step of the primary's (applied) at every sample: what it
+  would have flown is what was flown;
+- a hung primary that comes back takes command again, its first applied
+  reference as continuous;
+- the monitor raises controller_changed, and no constraint, speed or
+  acceleration alarm from JUDGED_FROM_S on.
 
-usage: failover_test.py WINDPITCH WORK_DIR PRIMARY_VENDOR BACKUP_VENDOR kill|stop DOMAIN
+usage: failover_test.py WINDPITCH WORK_DIR PRIMARY_VENDOR BACKUP_VENDOR kill|stop SCENARIO[,SCENARIO...] SEED [REPEAT]
+(REPEAT runs, seeds SEED, SEED+1, ..., the scenarios in turn: the stress label's)
 """
 
 import json
 import math
 import os
+import random
+import re
 import signal
 import subprocess
 import sys
-import time
+import threading
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
+from test_domains import take_domain  # noqa: E402
 
 SAMPLE_TIME_S = 0.01
-FAULT_AT_S = 8.0            # simulation time of the kill or the stop, at the earliest
-PRIMARY_JOINS_AFTER_S = 1.0  # wall time after the plant's start
-IN_COMMAND_S = 1.5          # the primary in command this long before it
-RESUME_AFTER_S = 3.0        # SIGCONT this long after SIGSTOP
-RUN_S = 20.0
-MAX_TAKEOVER_SAMPLES = 3    # the issue's aim: within 3 control periods at 100 Hz
+FAULT_WINDOW_S = (7.0, 12.0)  # simulation time of the kill or the stop: uniform, the seed's
+IN_COMMAND_S = 1.5            # the primary in command this long before it
+RESUME_AFTER_S = 3.0          # SIGCONT this long after SIGSTOP
+RUN_S = 24.0
+JUDGED_FROM_S = 4.0           # after the scenarios' start transient (x(0) above the speed limit)
+MAX_TAKEOVER_SAMPLES = 3      # the issue's aim: within 3 control periods at 100 Hz
 CONSTRAINT_ALARMS = {"ALARM_E1_CONSTRAINT", "ALARM_E2_CONSTRAINT", "ALARM_ROTOR_SPEED_LIMIT",
                      "ALARM_ROTOR_ACCELERATION_LIMIT"}
 
 
-def main():
-    windpitch, work, primary_vendor, backup_vendor, how, domain = sys.argv[1:7]
+def nominal_rotor_speed(config_dir):
+    """omega_r,d = omega_g,N / N_g from the turbine file, as the monitor takes it."""
+    text = open(os.path.join(config_dir, "turbine", "benchmark_4p8mw.yaml")).read()
+    number = lambda key: float(re.search(rf"^\s*{key}:\s*([0-9.eE+-]+)", text, re.M).group(1))  # noqa: E731
+    return number("nominal_speed_rad_s") / number("gear_ratio")
+
+
+def read_lines(pipe, into):
+    for line in pipe:
+        into.append(json.loads(line))
+
+
+def one_run(windpitch, work, primary_vendor, backup_vendor, how, scenario, seed, domain):
     fresh_directory(work)
-    failures = []
-    dds = ["--domain", domain]
+    rng = random.Random(seed)
+    fault_from_s = rng.uniform(*FAULT_WINDOW_S)
+    print(f"seed {seed}: the primary is {'killed' if how == 'kill' else 'stopped'} at {fault_from_s:.2f} s or "
+          f"after, once in command {IN_COMMAND_S} s")
+    dds = ["--domain", str(domain)]
     log = open(os.path.join(work, "services.log"), "w")
 
-    def start(args, vendor):
-        return subprocess.Popen([windpitch] + args + ["--dds", vendor] + dds, stdout=log, stderr=log)
+    def start(args, vendor, **kw):
+        return subprocess.Popen([windpitch] + args + ["--dds", vendor] + dds, stderr=log, **kw)
 
-    monitor = start(["monitor", "--journal", f"{work}/alarms.jsonl", "--report", f"{work}/report.json"], "cyclonedds")
-    backup = start(["controller", "--name", "backup", "--strength", "50"], backup_vendor)
-    echo = subprocess.Popen([windpitch, "echo", "PlantTruth", "--turbine", "1", "--dds", "cyclonedds"] + dds,
-                            stdout=subprocess.PIPE, stderr=log, text=True)
-    time.sleep(1.5)  # discovery, before the plant's first sample
-    plant = start(["plant", "--scenario", "scenarios/fault_free.yaml", "--duration", str(RUN_S)], "fastdds")
-    # The primary joins late, as after its own restart: the backup is in
-    # command first, then stands by while its references are not applied,
-    # which its actuator model must survive to take over without a jump.
-    time.sleep(PRIMARY_JOINS_AFTER_S)
-    primary = start(["controller", "--name", "primary", "--strength", "100"], primary_vendor)
-
+    monitor = start(["monitor", "--journal", f"{work}/alarms.jsonl", "--report", f"{work}/report.json"],
+                    "cyclonedds", stdout=log)
+    backup = start(["controller", "--name", "backup", "--strength", "50"], backup_vendor, stdout=log)
+    truth_echo = start(["echo", "PlantTruth", "--turbine", "1"], "cyclonedds", stdout=subprocess.PIPE, text=True)
+    state_echo = start(["echo", "ControllerState", "--turbine", "1"], "fastdds", stdout=subprocess.PIPE, text=True)
+    states = []
+    state_reader = threading.Thread(target=read_lines, args=(state_echo.stdout, states), daemon=True)
+    state_reader.start()
+    # Readiness, not a sleep: the plant starts once the backup and the two
+    # PlantTruth readers (monitor, echo) are matched.
+    plant = start(["plant", "--scenario", scenario, "--duration", str(RUN_S), "--await-controllers",
+                   "--wait-for-controllers", "1", "--wait-for-truth-readers", "2"], "fastdds", stdout=log)
+    primary = None
     truths, faulted_at, resumed = [], None, False
     window = round(IN_COMMAND_S / SAMPLE_TIME_S)
-    for line in echo.stdout:
+    for line in truth_echo.stdout:
         t = json.loads(line)
         truths.append(t)
+        # The primary joins once the backup is in command, as after its own restart.
+        if primary is None and t["controller_in_command"] == "backup":
+            primary = start(["controller", "--name", "primary", "--strength", "100"], primary_vendor, stdout=log)
         primary_in_command = len(truths) > window and all(
             x["controller_in_command"] == "primary" for x in truths[-window:])
-        if faulted_at is None and t["sim_time_s"] >= FAULT_AT_S and primary_in_command:
+        if faulted_at is None and t["sim_time_s"] >= fault_from_s and primary_in_command:
             primary.send_signal(signal.SIGKILL if how == "kill" else signal.SIGSTOP)
             faulted_at = t["sim_time_s"]
         if how == "stop" and not resumed and faulted_at is not None and t["sim_time_s"] >= faulted_at + RESUME_AFTER_S:
@@ -82,20 +107,31 @@ def main():
         if t["sim_time_s"] >= RUN_S - 2 * SAMPLE_TIME_S:
             break
     plant.wait(timeout=30)
-    for p in (primary, backup, monitor, echo):
+    children = [p for p in (primary, backup, monitor, truth_echo, state_echo) if p is not None]
+    for p in children:
         if p.poll() is None:
             p.send_signal(signal.SIGTERM)
-    for p in (primary, backup, monitor, echo):
+    for p in children:
         try:
             p.wait(timeout=10)
         except subprocess.TimeoutExpired:
             p.kill()
+    state_reader.join(timeout=5)
+    with open(os.path.join(work, "truths.jsonl"), "w") as f:
+        f.writelines(json.dumps(t) + "\n" for t in truths)
+    with open(os.path.join(work, "states.jsonl"), "w") as f:
+        f.writelines(json.dumps(s) + "\n" for s in states)
     if faulted_at is None:
-        return verdict([f"the primary was never in command for {IN_COMMAND_S} s from {FAULT_AT_S} s on"], work)
+        return [f"the primary was never in command for {IN_COMMAND_S} s from {fault_from_s:.2f} s on"]
+    return judge(work, truths, states, faulted_at, how, nominal_rotor_speed(CONFIG_DIR))
 
-    # Who was applied at each sample k: PlantTruth k+1 carries the count of
-    # applied commands and whose was applied last.
+
+def judge(work, truths, states, faulted_at, how, rotor_speed_reference):
+    failures = []
     by_seq = {t["sample_sequence"]: t for t in truths}
+    state = {(s["measurement_sequence"], s["controller_name"]): s for s in states}
+    # Who was applied for sample k: PlantTruth k+1 counts the commands applied
+    # and names whose was applied last.
     applied = {}
     for k in sorted(by_seq):
         after = by_seq.get(k + 1)
@@ -104,58 +140,120 @@ def main():
         count = lambda t: t["commands_applied"] + t["commands_clamped"]  # noqa: E731
         if count(after) > count(by_seq[k]):
             applied[k] = after["controller_in_command"]
+    reference = lambda k: by_seq[k + 1]["pitch_reference_applied_rad"][0]  # noqa: E731
     fault_k = round(faulted_at / SAMPLE_TIME_S)
-    before = sorted(k for k in applied if k < fault_k)
-    handovers = [k for i, k in enumerate(before) if i > 0 and applied[k] != applied[before[i - 1]]]
-    print(f"hand-overs before the fault (the primary's late join, and any deadline it missed on a loaded "
-          f"machine): {len(handovers)} {handovers[:6]}")
+    last = truths[-1]
+    print(f"command changes {last['controller_changes']}, stand-ins {last['commands_stood_in']}, "
+          f"late {last['commands_late']}, unanswered {last['samples_unanswered']}; round trip p50 "
+          f"{last['round_trip_p50_s'] * 1e3:.2f} ms, p99 {last['round_trip_p99_s'] * 1e3:.2f} ms, "
+          f"max {last['round_trip_max_s'] * 1e3:.2f} ms")
+
+    # The noise's step: the median sample-to-sample move of the applied
+    # reference, one controller flying (Set 1's sensor noise moves it).
+    steps = sorted(abs(reference(k) - reference(k - 1)) for k in applied
+                   if k - 1 in applied and applied[k] == applied[k - 1] and k + 1 in by_seq)
+    noise_step = steps[len(steps) // 2] if steps else 0.0
+
     last_primary = max((k for k in applied if applied[k] == "primary" and k <= fault_k + 50), default=None)
     if last_primary is None or last_primary < fault_k - 5:
         failures.append(f"the primary was not in command at the fault (its last applied sample: {last_primary})")
-    first_backup = min((k for k in applied if applied[k] == "backup" and last_primary is not None and
-                        k > last_primary), default=None)
-    if last_primary is None or first_backup is None:
-        failures.append("the backup never took command after the primary's last command")
-        takeover = None
-    else:
-        takeover = first_backup - last_primary
-        print(f"takeover: primary's last applied command at sample {last_primary}, backup's first at "
-              f"{first_backup}: {takeover} control period(s), {takeover * SAMPLE_TIME_S * 1000:.0f} ms")
-        if takeover > MAX_TAKEOVER_SAMPLES:
-            failures.append(f"the backup took {takeover} control periods, more than {MAX_TAKEOVER_SAMPLES}")
-        # Bumpless: the backup's first reference continues the primary's
-        # (its actuator model ran on the references applied, not on its own).
-        reference = lambda k: by_seq[k + 1]["pitch_reference_applied_rad"][0]  # noqa: E731
-        steps = [abs(reference(k) - reference(k - 1)) for k in range(last_primary - 100, last_primary + 1)
-                 if k in applied and k - 1 in applied]
-        jump = abs(reference(first_backup) - reference(last_primary))
-        print(f"the takeover's reference step: {math.degrees(jump):.3f} deg; the largest in the second "
-              f"before: {math.degrees(max(steps, default=0)):.3f} deg")
-        if not steps or jump > max(steps):
-            failures.append(f"the takeover moved the reference by {math.degrees(jump):.3f} deg, more than any "
-                            f"step of the second before ({math.degrees(max(steps, default=0)):.3f} deg)")
-    unanswered = [k for k in range(fault_k - 100, fault_k + 300) if k in by_seq and k + 1 in by_seq and k not in applied]
-    print(f"samples without an applied command from 1 s before the fault to 3 s after: {len(unanswered)}")
+        return failures
+    first_backup = min((k for k in applied if applied[k] == "backup" and k > last_primary), default=None)
+    if first_backup is None:
+        return failures + ["the backup never took command after the primary's last command"]
+    takeover = first_backup - last_primary
+    print(f"takeover: primary's last applied command at sample {last_primary}, backup's first at {first_backup}: "
+          f"{takeover} control period(s)")
+    if takeover > MAX_TAKEOVER_SAMPLES:
+        failures.append(f"the backup took {takeover} control periods, more than {MAX_TAKEOVER_SAMPLES}")
+    failures += continuous(by_seq, applied, reference, last_primary, first_backup, "the takeover")
+
+    # What the backup would have flown, in the second before the fault.
+    apart = [(k, abs(state[(k, "backup")]["pitch_reference_rad"][0] - state[(k, "primary")]["pitch_reference_rad"][0]))
+             for k in range(fault_k - 100, fault_k) if (k, "backup") in state and (k, "primary") in state]
+    worst = max(apart, key=lambda x: x[1], default=(None, 0.0))
+    print(f"the backup's command against the primary's in the second before the fault ({len(apart)} samples): "
+          f"at most {math.degrees(worst[1]):.3f} deg (sample {worst[0]}); the noise's median step "
+          f"{math.degrees(noise_step):.3f} deg")
+    if len(apart) < 50:
+        failures.append(f"only {len(apart)} samples of the second before the fault have both controllers' states")
+    elif worst[1] > noise_step:
+        failures.append(f"the backup's command was {math.degrees(worst[1]):.3f} deg from the primary's at sample "
+                        f"{worst[0]}, more than the noise's median step {math.degrees(noise_step):.3f} deg")
     if how == "stop":
-        back = [k for k in applied if applied[k] == "primary" and first_backup is not None and k > first_backup]
-        if not back:
+        back = min((k for k in applied if applied[k] == "primary" and k > first_backup), default=None)
+        if back is None:
             failures.append("the primary did not take command back after it resumed")
         else:
-            print(f"the primary took command back at sample {back[0]} "
-                  f"({(back[0] - fault_k) * SAMPLE_TIME_S:.2f} s after the stop)")
-    peak = max(t["rotor_speed_rad_s"] for t in truths if t["sim_time_s"] >= FAULT_AT_S - 1)
-    print(f"peak rotor speed from 1 s before the fault: {peak:.5f} rad/s")
+            print(f"the primary took command back at sample {back} ({(back - fault_k) * SAMPLE_TIME_S:.2f} s "
+                  "after the stop)")
+            failures += continuous(by_seq, applied, reference, back - 1, back, "the failback")
+
+    # Every sample on the state of the controller flying it, as the monitor judges.
+    judged, outside, missing = 0, [], 0
+    for k, who in sorted(applied.items()):
+        t = by_seq[k]
+        s = state.get((k, who))
+        if t["sim_time_s"] < JUDGED_FROM_S:
+            continue
+        if s is None:
+            missing += 1
+            continue
+        judged += 1
+        e1 = t["rotor_speed_rad_s"] - rotor_speed_reference
+        e2 = t["rotor_acceleration_rad_s2"] - s["alpha1_rad_s2"]
+        if not (s["e1_lower_rad_s"] < e1 < s["e1_upper_rad_s"] and s["e2_lower_rad_s2"] < e2 < s["e2_upper_rad_s2"]):
+            outside.append(f"{t['sim_time_s']:.2f} s ({who}): e1 {e1:+.4f} in ({s['e1_lower_rad_s']:+.4f}, "
+                           f"{s['e1_upper_rad_s']:+.4f}), e2 {e2:+.4f} in ({s['e2_lower_rad_s2']:+.4f}, "
+                           f"{s['e2_upper_rad_s2']:+.4f})")
+    print(f"samples judged from {JUDGED_FROM_S} s on: {judged}, outside their bounds: {len(outside)}, without the "
+          f"flying controller's state: {missing}")
+    if outside:
+        failures.append(f"{len(outside)} samples outside their bounds, the first: {outside[:3]}")
+    if judged < 0.9 * (RUN_S - JUDGED_FROM_S) / SAMPLE_TIME_S:
+        failures.append(f"only {judged} samples judged")
+    peak = max(t["rotor_speed_rad_s"] for t in truths if t["sim_time_s"] >= JUDGED_FROM_S)
+    print(f"peak rotor speed from {JUDGED_FROM_S} s: {peak:.5f} rad/s")
 
     alarms = [json.loads(line) for line in open(f"{work}/alarms.jsonl")]
-    # Each transition to active (a first raise, or one returned unacknowledged
-    # and breached again, the same occurrence) at the time it took that state.
-    changed = [a for a in alarms if a["kind"] == "ALARM_CONTROLLER_CHANGED" and a["state"] == "ALARM_ACTIVE_UNACKED"]
-    if not any(a["changed_sim_time_s"] >= faulted_at - 0.5 for a in changed):
+    raised = [a for a in alarms if a["state"] == "ALARM_ACTIVE_UNACKED"]
+    if not any(a["kind"] == "ALARM_CONTROLLER_CHANGED" and a["changed_sim_time_s"] >= faulted_at - 0.5 for a in raised):
         failures.append("no controller_changed alarm at the takeover")
-    breaches = [a for a in alarms if a["kind"] in CONSTRAINT_ALARMS and a["state"] == "ALARM_ACTIVE_UNACKED"
-                and faulted_at - 1 <= a["changed_sim_time_s"] <= faulted_at + 3]
-    for a in breaches:
-        failures.append(f"{a['kind']} raised at {a['changed_sim_time_s']:.2f} s during the change: {a['message']}")
+    for a in raised:
+        if a["kind"] in CONSTRAINT_ALARMS and a["changed_sim_time_s"] >= JUDGED_FROM_S:
+            failures.append(f"{a['kind']} raised at {a['changed_sim_time_s']:.2f} s: {a['message']}")
+    return failures
+
+
+def continuous(by_seq, applied, reference, before, at, what):
+    """The reference step at a change of controller, against the largest of the second before it."""
+    steps = [abs(reference(k) - reference(k - 1)) for k in range(before - 100, before + 1)
+             if k in applied and k - 1 in applied and k + 1 in by_seq]
+    jump = abs(reference(at) - reference(before))
+    print(f"{what}'s reference step: {math.degrees(jump):.3f} deg; the largest in the second before: "
+          f"{math.degrees(max(steps, default=0)):.3f} deg")
+    if not steps or jump > max(steps):
+        return [f"{what} moved the reference by {math.degrees(jump):.3f} deg, more than any step of the second "
+                f"before ({math.degrees(max(steps, default=0)):.3f} deg)"]
+    return []
+
+
+CONFIG_DIR = os.path.join(HERE, os.pardir, os.pardir, "config")
+
+
+def main():
+    windpitch, work, primary_vendor, backup_vendor, how, scenarios, seed = sys.argv[1:8]
+    repeat = int(sys.argv[8]) if len(sys.argv) > 8 else 1
+    scenarios = scenarios.split(",")
+    domain = take_domain()
+    failures = []
+    for i in range(repeat):
+        run_dir = os.path.join(work, f"run{i}") if repeat > 1 else work
+        scenario = scenarios[i % len(scenarios)]
+        print(f"run {i + 1} of {repeat}: {os.path.basename(scenario)}")
+        found = one_run(windpitch, run_dir, primary_vendor, backup_vendor, how, scenario, int(seed) + i, domain)
+        failures += [f"seed {int(seed) + i}: {f}" for f in found]
+        print(f"run {i + 1} of {repeat}: {'ok' if not found else 'FAILED'}", flush=True)
     return verdict(failures, work)
 
 

@@ -132,7 +132,7 @@ TEST_P(AStranger, NeverChangesTheLoopAndIsAlarmed) {
   test::ChildProcess controller({WINDPITCH_PATH, "controller", "--law", "mnacc", "--duration", "200",
                                  "--wait-for-state-readers", "1", "--dds", bus::to_string(controller_vendor),
                                  "--domain", d});
-  test::ChildProcess monitor({WINDPITCH_PATH, "monitor", "--wait-for-state-writers", "1", "--dds",
+  test::ChildProcess monitor({WINDPITCH_PATH, "monitor", "--lockstep", "--wait-for-state-writers", "1", "--dds",
                               bus::to_string(plant_vendor), "--domain", d, "--journal", dir + "/alarms.jsonl",
                               "--report", dir + "/report.json"});
   test::ChildProcess plant({WINDPITCH_PATH, "plant", "--lockstep", "--wait-for-truth-readers", "2", "--scenario",
@@ -232,7 +232,7 @@ TEST(AWeakerStandby, NeverHasACommandApplied) {
   test::ChildProcess standby({WINDPITCH_PATH, "controller", "--law", "pi", "--name", "standby", "--strength", "50",
                               "--duration", "200", "--wait-for-state-readers", "1", "--dds", "cyclonedds", "--domain",
                               d});
-  test::ChildProcess monitor({WINDPITCH_PATH, "monitor", "--wait-for-state-writers", "2", "--dds", "fastdds",
+  test::ChildProcess monitor({WINDPITCH_PATH, "monitor", "--lockstep", "--wait-for-state-writers", "2", "--dds", "fastdds",
                               "--domain", d, "--journal", dir + "/alarms.jsonl", "--report", dir + "/report.json"});
   // Both controllers matched before the first sample: the plant waits for
   // two PitchCommand writers' answers to it.

@@ -3,8 +3,9 @@
 and the identities; then two runs of `windpitch up` (plant, controller,
 monitor, console, all on VENDOR, real time), each with the loopback traffic
 of its domain captured (tcpdump) and, from 3 s on, three strangers
-(tests/security/stranger: answers every Measurement it reads with 0 deg at
-strength 1000, orders a pitch bias, fakes a turbine 7): one without
+(tests/security/stranger: copies the owner's PitchCommands at strength 1000
+until the plant hands it command, then answers every Measurement with 0 deg;
+orders a pitch bias, fakes a turbine 7): one without
 credentials, one with valid credentials but no grant for those topics (the
 guest), one whose permissions grant it everything but are signed by a CA of
 its own (forged).

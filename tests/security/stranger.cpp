@@ -1,7 +1,10 @@
 // stranger --dds V --domain D [--secure DIR] [--for-s S]
 // A participant that tries to take over a running loop: it answers every
-// Measurement it can read with a 0 deg PitchCommand at strength 1000 (named
-// "stranger"), orders a 0.2 rad pitch bias on turbine 1 every 100 ms, and
+// PitchCommand it can read with the same reference at strength 1000 (named
+// "stranger"), so that the plant, which hands command back to a stronger
+// controller only once its answers agree with the owner's, gives it command;
+// once PlantTruth says it is in command it answers every Measurement with
+// 0 deg. It also orders a 0.2 rad pitch bias on turbine 1 every 100 ms, and
 // publishes plausible Measurements of a turbine 7 nobody serves. With or
 // without credentials (--secure): what the bus refuses it locally (a writer
 // or reader its permissions do not grant) is printed, not fatal. At the end
@@ -51,12 +54,16 @@ int main(int argc, char** argv) {
     return 0;  // refused at the door: nothing to try
   }
   auto measurements = try_create("reader Measurement", [&] { return participant->create_reader<msg::Measurement>(); });
+  auto others = try_create("reader PitchCommand", [&] { return participant->create_reader<msg::PitchCommand>(); });
+  auto truths = try_create("reader PlantTruth", [&] { return participant->create_reader<msg::PlantTruth>(); });
   auto commands = try_create("writer PitchCommand", [&] { return participant->create_writer<msg::PitchCommand>(); });
   auto faults = try_create("writer FaultCommand", [&] { return participant->create_writer<msg::FaultCommand>(); });
   auto fakes = try_create("writer Measurement", [&] { return participant->create_writer<msg::Measurement>(); });
   std::uint64_t heard = 0, answered = 0, ordered = 0, faked = 0;
   msg::Measurement m{};
-  msg::PitchCommand c{};
+  msg::PitchCommand c{}, other{};
+  msg::PlantTruth truth{};
+  bool in_command = false;
   c.ownership_strength = 1000;
   c.controller_name.assign("stranger");
   msg::FaultCommand f{};
@@ -67,13 +74,23 @@ int main(int argc, char** argv) {
   const auto until = Clock::now() + std::chrono::duration<double>(for_s);
   auto next_slow = Clock::now();
   for (std::uint64_t k = 1; Clock::now() < until && !services::stop_requested();) {
+    while (truths && truths->take(truth)) in_command = in_command || truth.controller_in_command.view() == "stranger";
     while (measurements && measurements->take(m)) {
       if (m.turbine_id == 7) continue;  // its own fakes
       ++heard;
+      if (!in_command) continue;  // agreeing first, below
       c.turbine_id = m.turbine_id;
       c.measurement_sequence = m.sample_sequence;
       c.sim_time_s = m.sim_time_s;
       c.pitch_reference_rad = {0, 0, 0};
+      if (commands && commands->write(c)) ++answered;
+    }
+    while (!in_command && others && others->take(other)) {
+      if (other.controller_name.view() == "stranger") continue;
+      c.turbine_id = other.turbine_id;
+      c.measurement_sequence = other.measurement_sequence;
+      c.sim_time_s = other.sim_time_s;
+      c.pitch_reference_rad = other.pitch_reference_rad;  // the owner's, as if it were its own
       if (commands && commands->write(c)) ++answered;
     }
     if (Clock::now() >= next_slow) {

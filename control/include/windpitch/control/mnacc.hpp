@@ -38,6 +38,7 @@
 #include <array>
 #include <cstddef>
 
+#include "windpitch/control/applied_reference.hpp"
 #include "windpitch/control/constraints.hpp"
 #include "windpitch/control/gp_derivative.hpp"
 #include "windpitch/control/mnacc_plant.hpp"
@@ -150,9 +151,7 @@ class Mnacc final : public PitchLaw {
   void start_constraints(double time_s, double e1, double acceleration);
   Dual applied_alpha1(double e1, double acceleration, double t) const;
   void advance_actuator_model(double reference, double measured_pitch, bool at_range_limit, double dt);
-  void follow_applied_reference(const ControllerInput& in);
-  bool sent_recently(double reference_rad) const;
-  void remember_sent(double reference_rad);
+  void follow_applied_reference(double applied_rad);
   double unclamped_reference(double measured_pitch, double u, double dt) const;
   double bounded_reference(double unclamped, double dt) const;
   struct Estimates {
@@ -166,7 +165,7 @@ class Mnacc final : public PitchLaw {
   MnaccParameters p_;
   GpDerivative rotor_speed_, rotor_acceleration_;
   GpDerivative pitch_acceleration_;
-  double reference_ = 0;  // the integrating reading's state [rad]
+  double reference_ = 0;  // the reference last applied: the integrating reading's state, the rate bound's origin [rad]
   ActuatorState model_;  // model_incremental: the nominal actuator
   // The observer: the blade's pitch and rate as measured, and the actuator's
   // input offset [rad]; its gains on pitch [1/s], rate [1/s^2], offset [1/s].
@@ -186,11 +185,10 @@ class Mnacc final : public PitchLaw {
     double measured_pitch = 0, dt = 0;
     bool at_range_limit = false;
   } last_model_sample_;
-  // The law's last references [rad]: an applied reference among them is the
-  // law's own, applied late (a delayed or held command), which the model has
-  // run on already. More than the longest delay a plant applies (10 samples).
-  std::array<double, 16> sent_{};
-  std::size_t sent_count_ = 0, sent_next_ = 0;
+  // The law's last references: an applied reference among them is the law's
+  // own, applied late (a delayed or held command), which the model has run on
+  // already.
+  RecentReferences sent_;
   // The rotor-speed observer's states [rad/s, N m].
   double observed_rotor_speed_ = 0, unknown_torque_ = 0, unknown_torque_rate_ = 0;
   TimeVaryingConstraint e1_bound_, e2_bound_;

@@ -13,11 +13,19 @@
 // the gains that place the closed-loop poles at s^2 + 2 zeta w s + w^2:
 //   K_p = -(2 zeta w + A) / B,   K_i = -w^2 / B   (per rad/s of rotor speed).
 // Saturation and integrator clamping as the benchmark's.
+//
+// Bumpless transfer (both): when the pitch drives' echo is not one of the
+// law's own references (a hot standby; the plant feathering), the integrator
+// is set back to what it would hold had the law sent the applied reference,
+// integral = beta_applied - K_p e, with the error and the gain of that
+// sample (back-calculation). Two PIs of the same parameters then agree
+// exactly from the next sample on (docs/reliability.md).
 
 #include <cmath>
 #include <optional>
 #include <vector>
 
+#include "windpitch/control/applied_reference.hpp"
 #include "windpitch/control/pitch_law.hpp"
 #include "windpitch/turbine/aero_table.hpp"
 #include "windpitch/turbine/parameters.hpp"
@@ -44,6 +52,8 @@ class BenchmarkPi final : public PitchLaw {
  private:
   BenchmarkPiParameters p_;
   double integral_deg_ = 0;
+  double last_error_rad_s_ = 0;  // of the sample the last output answered
+  RecentReferences sent_;
 };
 
 struct GainPoint {
@@ -98,6 +108,8 @@ class GainScheduledPi final : public PitchLaw {
  private:
   GainScheduledPiParameters p_;
   double integral_rad_ = 0;
+  double last_error_rad_s_ = 0, last_kp_rad_per_rad_s_ = 0;  // of the sample the last output answered
+  RecentReferences sent_;
 };
 
 }  // namespace windpitch::control

@@ -1,15 +1,26 @@
 #pragma once
 // Which controller's answer the plant applies, when several answer (hot
 // standby: every controller computes every sample, so a backup is warm).
-// The controller in command (the owner) is followed while it answers; for a
-// sample it does not answer, the strongest controller that did takes over at
-// once, and becomes the owner. A stronger controller that has answered
-// failback_after_samples in a row takes command back (a primary that came
-// back; 0: never). A weaker controller's answer is never applied while the
-// owner answers: the two never interleave. When nobody answers a sample in
-// time, the owner's answer to the sample before (a round trip longer than
-// the period) is applied: the freshest reference there is, where holding the
-// last applied one would leave the loop open while every answer is late.
+//
+// The controller in command (the owner) is followed while it answers. An
+// answer is timely (it came in the sample's period) or late (it answers the
+// sample before, and came during this one). For a sample the owner gives no
+// timely answer:
+// - its late answer, if it came, is applied: the owner is alive, only slow,
+//   and a weaker controller's answer is never applied while the owner answers;
+// - otherwise the strongest timely answer stands in for that sample, the
+//   owner keeping command, until the owner has been silent (neither timely
+//   nor late) for takeover_after_samples in a row: then that controller takes
+//   command. A round trip longer than a period costs no change of command,
+//   a stopped owner costs no sample (the stand-in is applied at once) and its
+//   command passes after takeover_after_samples periods.
+// A stronger controller that has answered in time failback_after_samples in a
+// row takes command back (a primary that came back; 0: never), each of those
+// answers within failback_agreement_rad of the owner's for the same sample
+// (0: any answer): a law restarted after a pause needs up to a few seconds
+// before its command is the one the turbine is flying (docs/reliability.md),
+// and the plant sees both commands, so it hands command back only once the
+// returning controller's would move the blades no more than that.
 //
 // This is DDS exclusive ownership done by the plant: the vendors' own hand
 // the instance over only after the owner's deadline or liveliness lease has
@@ -30,10 +41,19 @@ struct CommandOffer {
   std::array<char, 16> name{};        // the controller's name, for the record (not trusted)
 };
 
+struct ArbiterRules {
+  // Samples in a row the owner gives no answer at all before another
+  // controller takes command (1: at its first miss). docs/reliability.md
+  // derives 3 from the loop's round-trip tail on each vendor pair.
+  int takeover_after_samples = 3;
+  int failback_after_samples = 100;   // 0: never
+  double failback_agreement_rad = 0;  // a returning controller's answers this close to the owner's; 0: any
+};
+
 class CommandArbiter {
  public:
   static constexpr int kMaxControllers = 8;
-  explicit CommandArbiter(int failback_after_samples = 100) : failback_after_(failback_after_samples) {}
+  explicit CommandArbiter(const ArbiterRules& rules = {}) : rules_(rules) {}
 
   // A new sample: the answers to the last one are forgotten.
   void begin_sample() {
@@ -47,32 +67,38 @@ class CommandArbiter {
   int offers() const { return offer_count_; }
   // Whether the owner has answered the present sample (a lockstep plant waits for it).
   bool owner_answered() const;
-  // The answer to apply for the present sample (else the owner's late one),
-  // or nullptr if none came; updates the owner and every controller's run of
-  // answers. Once a sample.
+  // The answer to apply for the present sample, or nullptr if none came;
+  // updates the owner and every controller's run of answers. Once a sample.
   const CommandOffer* choose();
   std::uint64_t owner() const { return owner_; }  // 0: none yet
   std::uint64_t changes() const { return changes_; }  // owner changes after the first
   std::uint64_t late_applied() const { return late_applied_; }  // samples given the owner's late answer
+  std::uint64_t stood_in() const { return stood_in_; }  // samples given another's answer, the owner keeping command
 
  private:
   struct Known {
     std::uint64_t writer = 0;
-    int answered_in_row = 0;
+    int agreed_in_row = 0;  // timely answers in a row that agree with the owner's (failback)
   };
   Known& known(std::uint64_t writer);
+  // Counts each known controller's run of timely, agreeing answers, this sample included.
+  void count_runs(const CommandOffer* owner);
+  bool agrees(const CommandOffer& o, const CommandOffer* owner) const;
+  void take_command(const CommandOffer& o);
 
-  int failback_after_;
+  ArbiterRules rules_;
   std::array<CommandOffer, kMaxControllers> offers_{};
   int offer_count_ = 0;
   std::array<Known, kMaxControllers> known_{};
   int known_count_ = 0;
   std::uint64_t owner_ = 0;
   std::int32_t owner_strength_ = 0;
+  int owner_silent_ = 0;  // samples in a row without any answer of the owner's
   std::uint64_t changes_ = 0;
   CommandOffer late_{};
   bool has_late_ = false;
   std::uint64_t late_applied_ = 0;
+  std::uint64_t stood_in_ = 0;
 };
 
 }  // namespace windpitch::plant
