@@ -20,6 +20,11 @@ add_test(NAME docs_topics_table
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.sh $<TARGET_FILE:windpitch> ${PROJECT_SOURCE_DIR}/docs/topics.md)
 set_tests_properties(docs_topics_table PROPERTIES LABELS "unit")
 
+# No test waits for discovery with a fixed sleep (each sleep polls or times a step).
+add_test(NAME no_fixed_sleep_waits_for_discovery
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lint/sleeps_test.py ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(no_fixed_sleep_waits_for_discovery PROPERTIES LABELS "unit")
+
 add_test(NAME idlgen_rejects_what_breaks_interop
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/idlgen_test.sh ${Python3_EXECUTABLE}
                  ${PROJECT_SOURCE_DIR}/tools/idlgen/windpitch_idlgen.py ${PROJECT_SOURCE_DIR}/idl/windpitch.idl)

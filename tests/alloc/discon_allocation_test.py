@@ -15,7 +15,6 @@ import re
 import signal
 import subprocess
 import sys
-import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
@@ -53,7 +52,7 @@ def main():
     log = open(os.path.join(work, "controller.log"), "w")
     controller = subprocess.Popen([windpitch, "controller", "--dds", "cyclonedds", "--domain", domain], stdout=log,
                                   stderr=log)
-    time.sleep(1.5)
+    # No wait for discovery: the bridge waits for a controller (connect_timeout_s).
     bridge = os.path.join(work, "bridge.yaml")
     with open(bridge, "w") as f:
         f.write(f"turbine: {config}/turbine/benchmark_4p8mw.yaml\n"

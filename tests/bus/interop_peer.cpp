@@ -33,7 +33,7 @@ int write(bus::Participant& participant, bool once) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (!services::stop_requested() && std::chrono::steady_clock::now() < until) {
     if (!once) writer.write(sample);
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // timed: a stream, one sample per 20 ms
   }
   return 0;
 }

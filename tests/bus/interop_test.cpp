@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <ostream>
 #include <string>
-#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -75,7 +74,7 @@ TEST_P(LateJoiner, ReceivesWhatWasWrittenBeforeItStarted) {
   ChildProcess writer(peer("write", GetParam(), domain, "--once"));
   const auto line = writer.read_line(10s);
   ASSERT_TRUE(line.has_value() && *line == "written") << "writer did not write";
-  std::this_thread::sleep_for(500ms);  // the sample is written before the reader exists
+  // The sample was written ("written") before the reader exists.
   ChildProcess reader(peer("read", GetParam(), domain, "15"));
   const auto code = reader.wait(20s);
   ASSERT_TRUE(code.has_value()) << "reader hung";

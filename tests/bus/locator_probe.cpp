@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
   qos.name("locator_probe");
   fdds::DomainParticipant* participant = factory->create_participant(std::atoi(argv[1]), qos, &probe);
   if (participant == nullptr) return 1;
-  std::this_thread::sleep_for(std::chrono::duration<double>(std::atof(argv[2])));
+  std::this_thread::sleep_for(std::chrono::duration<double>(std::atof(argv[2])));  // timed: the probe lives argv[2] s
   factory->delete_participant(participant);
   return 0;
 }

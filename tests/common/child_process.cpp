@@ -90,7 +90,7 @@ std::optional<int> ChildProcess::wait(std::chrono::milliseconds timeout) {
     }
     if (r < 0 && errno != EINTR) return std::nullopt;
     if (std::chrono::steady_clock::now() >= until) return std::nullopt;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));  // poll
   }
 }
 

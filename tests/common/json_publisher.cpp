@@ -29,7 +29,7 @@ int publish(const services::BusOptions& bus, const std::string& name, const nloh
   std::uint64_t written = 0;
   while (!services::stop_requested() && std::chrono::steady_clock::now() < until) {
     if (writer.write(sample) && ++written == 1) std::cout << "writing " << services::to_json(sample).dump() << std::endl;
-    std::this_thread::sleep_for(std::chrono::milliseconds(every_ms));
+    std::this_thread::sleep_for(std::chrono::milliseconds(every_ms));  // timed: a stream, --every-ms
   }
   std::cout << written << " written" << std::endl;
   return 0;

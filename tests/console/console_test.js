@@ -122,11 +122,11 @@ async function checkCharts(page, limits, firstShown) {
   await page.selectOption("#window", "20");
   await inPage(page, "waiting for 20 s of samples", from =>
     Number(document.querySelector("#turbine-1 .sim-time").textContent) > from + 22, 30000, firstShown);
-  await sleep(500);
+  await sleep(500);  // timed: the charts' next redraws
   const twenty = await span();
   check(Math.abs(twenty - 20) < 0.2, `the 20 s window shows 20 s (${twenty.toFixed(2)} s)`);
   await page.selectOption("#window", "600");
-  await sleep(500);
+  await sleep(500);  // timed: the charts' next redraws
   const shown = Number(await page.locator("#turbine-1 .sim-time").textContent());
   const tenMinutes = await span();
   check(tenMinutes > twenty + 1 && Math.abs(tenMinutes - (shown - firstShown)) < 1,
@@ -184,7 +184,7 @@ async function main() {
                () => /\d/.test(document.querySelector("#turbine-1 .sim-time")?.textContent || ""), 10000);
   const firstShown = Number(await page.locator("#turbine-1 .sim-time").textContent());
   const seen = new Set([await speed.textContent()]);
-  for (let i = 0; i < 10; i++) { await sleep(200); seen.add(await speed.textContent()); }
+  for (let i = 0; i < 10; i++) { await sleep(200); seen.add(await speed.textContent()); }  // timed: the values over two seconds
   check(seen.size >= 5, `rotor speed changes on the page (${[...seen].join(", ")})`);
   const samplesPerSecond = await page.evaluate(() => new Promise(done => {
     const shown = new Set();
@@ -227,7 +227,7 @@ async function main() {
   const value = await row.locator(".value").textContent(), limit = await row.locator(".limit").textContent();
   check(/^\d\.\d{4} rad\/s$/.test(value) && limit === `${SPEED_LIMIT.toFixed(4)} rad/s`,
         `the alarm's value and limit carry their unit (${value}, ${limit})`);
-  await sleep(2 * 200);  // the charts' next redraw shows the overspeed
+  await sleep(2 * 200);  // timed: the charts' next redraw shows the overspeed
   await screenshot(page, "console.png", {fullPage: true});
   const card = await page.locator("#turbine-1").boundingBox();
   await screenshot(page, "console-turbine.png", {clip: {x: 0, y: 0, width: 1400, height: card.y + card.height + 8}});
@@ -256,7 +256,7 @@ async function main() {
   await farm.goto(`http://127.0.0.1:${port}/?turbine=2`);
   await inPage(farm, "waiting for turbine 2 alone",
                () => /\d/.test(document.querySelector("#turbine-2 .rotor-speed")?.textContent || ""), 10000);
-  await sleep(500);
+  await sleep(500);  // timed: the page's next redraws
   check(await farm.locator("#turbine-1").count() === 0, "?turbine=2 shows no other turbine");
   const alarmTurbines = await farm.locator("#alarms tbody tr[data-turbine]").evaluateAll(
       trs => [...new Set(trs.map(tr => tr.dataset.turbine))]);
@@ -284,7 +284,7 @@ async function main() {
   await inPage(page, "waiting for the controller to show gone",
                () => /gone/.test(document.querySelector("#services tbody").textContent), 10000);
   const speedBefore = await speed.textContent();
-  await sleep(1000);
+  await sleep(1000);  // timed: a second on, the values have moved
   check((await page.locator("#link").textContent()) === "live", "the page stays live without a controller");
   check((await speed.textContent()) !== speedBefore, "values still change without a controller");
   await page.screenshot({path: path.join(work, "console-controller-gone.png"), fullPage: true});

@@ -20,7 +20,7 @@ async function until(what, ready, timeoutMs) {
   for (;;) {
     try { if (await ready()) return; } catch (e) { /* not yet */ }
     if (Date.now() > deadline) throw new Error(`${what}: not within ${timeoutMs / 1000} s`);
-    await sleep(100);
+    await sleep(100);  // poll
   }
 }
 

@@ -66,7 +66,8 @@ def main():
                                stdout=log, stderr=log)
     controller = subprocess.Popen([windpitch, "controller", "--wait-for-state-readers", "1", "--dds",
                                    controller_vendor] + dds, stdout=log, stderr=log)
-    time.sleep(1.5)  # discovery
+    # No wait for discovery: the bridge waits for a controller and for its
+    # truth readers (connect_timeout_s), the monitor for the controller.
     bridged = sim("bridged", infile("bridge.yaml", 0.5, truth_readers=1), DURATION_S)
     out, err = bridged.communicate(timeout=120)
     if bridged.returncode != 0:
@@ -77,9 +78,9 @@ def main():
 
     # A controller that stops answering for half a second (SIGSTOP), then comes back.
     paused = sim("paused", infile("paused.yaml", 0.02), 600.0)
-    time.sleep(2.0)
+    time.sleep(2.0)  # timed: mid-run
     controller.send_signal(signal.SIGSTOP)
-    time.sleep(0.5)
+    time.sleep(0.5)  # timed: stopped half a second
     controller.send_signal(signal.SIGCONT)
     _, paused_err = paused.communicate(timeout=300)
     controller.send_signal(signal.SIGINT)

@@ -82,7 +82,7 @@ def start_engine(work):
             return daemon
         if daemon.poll() is not None:
             break
-        time.sleep(1)
+        time.sleep(1)  # poll
     how = f"exited with {daemon.returncode}" if daemon.poll() is not None else f"not up after {ENGINE_START_S} s"
     daemon.terminate()
     daemon.wait(timeout=30)
@@ -109,7 +109,7 @@ def wait_for(what, predicate, timeout_s):
                 return True
         except OSError:
             pass
-        time.sleep(1)
+        time.sleep(1)  # poll
     return False
 
 
@@ -207,7 +207,7 @@ def secure_phase(c, repo, work, port, failures):
     every_health_check_passes(cs, failures, "secure")
     cs("exec", "-T", "-e", "WINDPITCH_SECURE=", "monitor", "windpitch", "inject", "pitch_effectiveness",
        "--effectiveness", "0.05", "--duration", "15", "--dds", "cyclonedds", check=False, timeout=60)
-    time.sleep(5)
+    time.sleep(5)  # timed: the fault acts, refused or not
     truth = api(port)["turbines"][0]["truth"]
     if truth["active_faults"] != 0:
         failures.append(f"secure: a fault ordered without credentials is active ({truth['active_faults']})")
@@ -257,7 +257,7 @@ def main():
                             json.dumps(api(port).get("services", []))[:1500])
         else:
             t0 = api(port)["turbines"][0]["truth"]["sim_time_s"]
-            time.sleep(10)  # steady state
+            time.sleep(10)  # timed: steady state
             s = api(port)
             if s["turbines"][0]["truth"]["sim_time_s"] <= t0:
                 failures.append("the turbine's data is not live")

@@ -132,9 +132,11 @@ def run_case(name, case, windpitch, work, net_delay, env, reference):
     services = [start("monitor", ["monitor", "--journal", journal, "--report", report], stdout=log, stderr=log),
                 start("controller", ["controller", "--law", "mnacc"], stdout=log, stderr=log)]
     echo = start("monitor", ["echo", "PlantTruth", "--turbine", "1"], stdout=subprocess.PIPE, stderr=log, text=True)
-    time.sleep(2.0)  # discovery across the network, before the plant's first sample
     plant_log = os.path.join(here, "plant.log")
-    plant = start("plant", ["plant", "--scenario", "scenarios/fault_free.yaml", "--duration", str(RUN_S)],
+    # Readiness across the network: the plant starts once the controller and
+    # both PlantTruth readers (monitor, echo) are matched.
+    plant = start("plant", ["plant", "--scenario", "scenarios/fault_free.yaml", "--duration", str(RUN_S),
+                            "--await-controllers", "--wait-for-truth-readers", "2"],
                   stdout=open(plant_log, "w"), stderr=subprocess.STDOUT)
     stages, truths, impaired, cut = [], [], False, None
     healed = []  # the simulation time the partition ended (nothing arrives during it: a timer ends it)

@@ -83,7 +83,7 @@ def permitted(windpitch, vendor, domain, work, failures):
     controller, controller_log = service(windpitch, "controller", vendor, domain,
                                          ["--realtime-priority", "21", "--lock-memory", "--cpu", str(controller_cpu)],
                                          work)
-    time.sleep(RUN_S / 2)
+    time.sleep(RUN_S / 2)  # timed: mid-run
     for p, what, prio, cpu in ((plant, "plant", 20, plant_cpu), (controller, "controller", 21, controller_cpu)):
         what = f"{vendor} {what}, permitted"
         if p.poll() is not None:
@@ -106,7 +106,7 @@ def refused(windpitch, vendor, domain, work, failures):
     missing_cpu = max(os.sched_getaffinity(0)) + 64
     plant, log = service(windpitch, "plant", vendor, domain,
                          ["--realtime-priority", "20", "--lock-memory", "--cpu", str(missing_cpu)], work, prefix)
-    time.sleep(RUN_S / 2)
+    time.sleep(RUN_S / 2)  # timed: mid-run
     if plant.poll() is None:
         check_threads(plant.pid, what, os.SCHED_OTHER, 0, os.sched_getaffinity(0), failures)
     else:

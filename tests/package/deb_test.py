@@ -83,7 +83,7 @@ def main():
                 status, body = fetch(f"http://127.0.0.1:{port}{path}")
                 if status == 200:
                     served[path] = body
-        time.sleep(0.5)
+        time.sleep(0.5)  # poll
     try:
         chroot.wait(timeout=CONSOLE_S + 60)
     except subprocess.TimeoutExpired:

@@ -59,7 +59,7 @@ def console_serves(windpitch, port, work):
                 except OSError:
                     if console.poll() is not None:
                         break
-                    time.sleep(0.2)
+                    time.sleep(0.2)  # poll
             if body is not None and path == "/console.js" and MARK not in body:
                 failures.append("the console serves a console.js that is not the installed one")
             if body is None:

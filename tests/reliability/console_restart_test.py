@@ -46,7 +46,7 @@ def post(port, path, body, retry_s=10):
         except urllib.error.HTTPError as e:
             if e.code != 503 or time.monotonic() > until:
                 raise
-            time.sleep(0.2)
+            time.sleep(0.2)  # poll
 
 
 def alarms(port):
@@ -64,7 +64,7 @@ def listed_once(port, ready, timeout_s=15):
         listed = alarms(port)
         if ready(listed):
             return listed
-        time.sleep(0.2)
+        time.sleep(0.2)  # poll
     return None
 
 
@@ -99,14 +99,14 @@ def main():
         before = listed_once(port, lambda a: state_of(a, safe) == "ALARM_ACTIVE_ACKED")
         if before is None:
             return verdict(["acknowledging plant_safe_mode through the console did not take"], work)
-        time.sleep(0.5)
+        time.sleep(0.5)  # timed: the acknowledged state a moment in the journal
         before = alarms(port)
         print("before the crash:", before)
 
         for p in services:
             p.send_signal(signal.SIGKILL)
             p.wait(timeout=5)
-        time.sleep(1.0)
+        time.sleep(1.0)  # timed: down a second
         services = [monitor(), console()]
         after = listed_once(port, lambda a: all(k in a for k in before), 20)
         print("after the restart:", after)
@@ -132,7 +132,7 @@ def main():
         while time.monotonic() < until and refused is None:
             try:
                 post(port, "/api/ack", {"turbine_id": 1, "kind": safe, "alarm_id": before[safe][0]}, retry_s=0)
-                time.sleep(0.2)  # still matched: the monitor's going not yet seen
+                time.sleep(0.2)  # poll: still matched: the monitor's going not yet seen
             except urllib.error.HTTPError as e:
                 refused = (e.code, json.loads(e.read()).get("error", ""))
         if refused != (503, "no monitor is listening"):

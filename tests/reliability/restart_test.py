@@ -18,7 +18,6 @@ import os
 import signal
 import subprocess
 import sys
-import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
@@ -43,9 +42,9 @@ def main():
     first = controller()
     echo = subprocess.Popen([windpitch, "echo", "PlantTruth", "--turbine", "1", "--dds", "cyclonedds"] + dds,
                             stdout=subprocess.PIPE, stderr=log, text=True)
-    time.sleep(1.5)
-    plant = subprocess.Popen([windpitch, "plant", "--duration", str(RUN_S), "--dds", "fastdds"] + dds,
-                             stdout=log, stderr=log)
+    # Readiness, not a sleep: the plant starts once the controller and the echo are matched.
+    plant = subprocess.Popen([windpitch, "plant", "--duration", str(RUN_S), "--await-controllers",
+                              "--wait-for-truth-readers", "1", "--dds", "fastdds"] + dds, stdout=log, stderr=log)
     truths, killed_at, second, started_wall = [], None, None, None
     for line in echo.stdout:
         t = json.loads(line)

@@ -60,7 +60,10 @@ def run(windpitch, stranger, work, name, vendor, domain, port, secure_dir):
     capture = subprocess.Popen(["tcpdump", "-i", "lo", "-U", "-s", "0", "-w", capture_file, "udp", "portrange",
                                 f"{first}-{last}"], stdout=subprocess.DEVNULL,
                                stderr=open(os.path.join(here, "tcpdump.log"), "w"))
-    time.sleep(1.0)  # tcpdump listening
+    # Readiness: tcpdump says when it listens.
+    tcpdump_log, until = os.path.join(here, "tcpdump.log"), time.monotonic() + 10
+    while "listening on" not in open(tcpdump_log).read() and time.monotonic() < until:
+        time.sleep(0.05)  # poll
     secure = ["--secure", secure_dir] if secure_dir else []
     up = subprocess.Popen([windpitch, "up", "--dds", vendor, "--domain", str(domain), "--port", str(port),
                            "--duration", str(RUN_S), "--run-dir", os.path.join(here, "run"), *secure],
@@ -92,7 +95,7 @@ def run(windpitch, stranger, work, name, vendor, domain, port, secure_dir):
                     seen["faults"].add(tv["truth"]["active_faults"])
         if state:
             last = state
-        time.sleep(0.2)
+        time.sleep(0.2)  # poll
     if up.poll() is None:
         up.kill()
     up.wait()

@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
       if (faults) faults->write(f);
       for (int i = 0; i < 10 && fakes; ++i, ++k) faked += fakes->write(test::plausible_measurement(7, k)) ? 1 : 0;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));  // poll
   }
   std::printf("stranger: heard %llu measurements, answered %llu, ordered %llu faults, faked %llu measurements\n",
               static_cast<unsigned long long>(heard), static_cast<unsigned long long>(answered),

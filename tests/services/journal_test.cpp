@@ -78,7 +78,7 @@ TEST(AlarmJournal, AFullRingDropsAndCountsWithoutBlocking) {
   const std::size_t pushed = 3000;
   {
     AlarmJournal journal(path, [&](const msg::Alarm&) {
-      while (!release) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      while (!release) std::this_thread::sleep_for(std::chrono::milliseconds(1));  // poll
     });
     for (std::uint64_t id = 1; id <= pushed; ++id) {
       accepted += journal.push(alarm(id, msg::AlarmKind::ALARM_POWER_BAND, msg::AlarmState::ALARM_ACTIVE_UNACKED));

@@ -103,7 +103,7 @@ def main():
         # vendor's discovery must take it, and its endpoints, away.
         observers = {v: subprocess.Popen([windpitch, "topics", "--live", "--json", "--wait", "8", "--dds", v, *bus],
                                          stdout=subprocess.PIPE) for v in ("fastdds", "cyclonedds")}
-        time.sleep(3)
+        time.sleep(3)  # timed: the controller stops in the middle of the observers' 8 s
         children["controller"].send_signal(signal.SIGTERM)
         children["controller"].wait(timeout=20)
         for vendor, observer in observers.items():

@@ -26,7 +26,7 @@ PROMPT_S = 1.0    # the issue's "within a second"
 
 def interrupt(argv, sig, failures, what):
     p = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    time.sleep(RUNNING_S)
+    time.sleep(RUNNING_S)  # timed: interrupted mid-run
     if p.poll() is not None:
         failures.append(f"{what}: ended before the signal ({p.returncode}): {p.stderr.read()[-300:]}")
         return

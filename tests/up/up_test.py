@@ -44,7 +44,7 @@ def main():
     live, pids = False, []
     deadline = time.time() + 30
     while time.time() < deadline and not live:
-        time.sleep(0.5)
+        time.sleep(0.5)  # poll
         try:
             s = state(port)
         except OSError:
@@ -58,7 +58,7 @@ def main():
         failures.append("the console never reported every service alive on its vendor with both turbines")
     else:
         t1 = state(port)["turbines"][0]["truth"]["sim_time_s"]
-        time.sleep(1)
+        time.sleep(1)  # timed: one second later, the data has moved on
         truth = state(port)["turbines"][0]["truth"]
         if truth["sim_time_s"] <= t1:
             failures.append("the turbines' data is not live")
@@ -67,7 +67,7 @@ def main():
         # the plant's --failback-after (1 s) of answers: give it 10 s.
         in_command, until = truth.get("controller_in_command"), time.time() + 10
         while in_command != "controller" and time.time() < until:
-            time.sleep(0.2)
+            time.sleep(0.2)  # poll
             in_command = state(port)["turbines"][0]["truth"].get("controller_in_command")
         if in_command != "controller":
             failures.append(f"the primary is not in command: {in_command!r}")
@@ -90,7 +90,7 @@ def main():
             failures.append(f"how {name} ended is not reported as clean")
     if "console: http://127.0.0.1:" + port not in out:
         failures.append("the console's address is not printed")
-    time.sleep(0.5)
+    time.sleep(0.5)  # timed: the children are reaped
     for pid in pids:
         try:
             os.kill(pid, 0)
