@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -145,5 +146,27 @@ TEST(MnaccStandby, WouldFlyTheOwnersCommandWithinTheNoise) {
   EXPECT_LT(bias.largest_difference_rad, bias.noise_step_rad)
       << rad_to_deg(bias.largest_difference_rad) << " deg at " << bias.at_s << " s against "
       << rad_to_deg(bias.noise_step_rad);
+}
+
+// A law (re)started mid-run flies apart from the owner until its start
+// transient is over (its regressions fill, its observer learns the offset):
+// started during Table 2's bias, by more than the noise's step in its first
+// half second, within it from 3 s on.
+// Hence the plant's failback asks a returning controller to agree with the
+// owner (--failback-agreement, 0.5 deg), not only to answer for a second.
+// At the end of Table 2's bias the offset-return test may decide a sample
+// apart in the two laws: the one residual of the transfer, printed here.
+TEST(MnaccStandby, ARestartedLawAgreesOnlyOnceItsStartTransientIsOver) {
+  const WouldFly start = would_fly("single_fault", 250.0, 250.0, 250.5);
+  const WouldFly settled = would_fly("single_fault", 250.0, 253.0, 299.0);
+  EXPECT_GT(start.largest_difference_rad, start.noise_step_rad)
+      << rad_to_deg(start.largest_difference_rad) << " deg against " << rad_to_deg(start.noise_step_rad);
+  EXPECT_LT(settled.largest_difference_rad, settled.noise_step_rad)
+      << rad_to_deg(settled.largest_difference_rad) << " deg against " << rad_to_deg(settled.noise_step_rad);
+  const WouldFly bias_end = would_fly("single_fault", 150.0, 299.0, 305.0);
+  std::printf("a law started at 250 s flies %.3f deg apart in its first 0.5 s, %.3f deg at most from 3 s on "
+              "(noise step %.3f deg); at the bias's end (299-305 s) %.3f deg at %.2f s\n",
+              rad_to_deg(start.largest_difference_rad), rad_to_deg(settled.largest_difference_rad),
+              rad_to_deg(settled.noise_step_rad), rad_to_deg(bias_end.largest_difference_rad), bias_end.at_s);
 }
 }  // namespace
