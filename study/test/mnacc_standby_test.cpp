@@ -31,11 +31,21 @@ struct Takeover {
 // The law `first` is in command from the start, `late` (reset at late_start_s)
 // from late_start_s, and `first` again from takeover_s: the sequence of a
 // failover whose primary joined after its backup.
-Takeover hand_back(const std::string& scenario_name, double late_start_s, double takeover_s, bool echo) {
+// A shipped scenario and MNACC's shipped law file for its turbine.
+struct Setup {
+  plant::Scenario scenario;
+  control::MnaccParameters law;
+  double dt;
+};
+
+Setup setup(const std::string& scenario_name) {
   const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/" + scenario_name + ".yaml");
-  const control::MnaccParameters p =
-      control::load_mnacc(WINDPITCH_CONFIG_DIR "/controller/mnacc.yaml", plant::turbine_constants(s.turbine));
-  const double dt = s.turbine.turbine.sample_time_s;
+  return {s, control::load_mnacc(WINDPITCH_CONFIG_DIR "/controller/mnacc.yaml", plant::turbine_constants(s.turbine)),
+          s.turbine.turbine.sample_time_s};
+}
+
+Takeover hand_back(const std::string& scenario_name, double late_start_s, double takeover_s, bool echo) {
+  const auto [s, p, dt] = setup(scenario_name);
   control::Mnacc first(p, dt), late(p, dt);
   plant::PlantRuntime plant(s, plant::make_wind(s, dt), s.noise_seed);
   const auto late_k = static_cast<std::uint64_t>(std::lround(late_start_s / dt));
@@ -96,10 +106,7 @@ struct WouldFly {
 };
 
 WouldFly would_fly(const std::string& scenario_name, double standby_start_s, double from_s, double to_s) {
-  const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/" + scenario_name + ".yaml");
-  const control::MnaccParameters p =
-      control::load_mnacc(WINDPITCH_CONFIG_DIR "/controller/mnacc.yaml", plant::turbine_constants(s.turbine));
-  const double dt = s.turbine.turbine.sample_time_s;
+  const auto [s, p, dt] = setup(scenario_name);
   control::Mnacc owner(p, dt), standby(p, dt);
   plant::PlantRuntime plant(s, plant::make_wind(s, dt), s.noise_seed);
   WouldFly w;

@@ -11,13 +11,14 @@ state of every sample (ControllerState), each sample is judged on the state
 of the controller whose command was applied for it, as the monitor judges:
 - e1 and e2 inside that law's bounds on every sample from JUDGED_FROM_S on;
 - the backup's first applied command at most MAX_TAKEOVER_SAMPLES periods
-  after the primary's last, and its reference step no larger than the
-  largest of the second before (Set 1's noise moves it by degrees a sample);
+  after the primary's last; the step the takeover adds (the backup's command
+  against the primary's at the last sample the primary flew) within the
+  noise's median step (Set 1's noise moves the reference by degrees a
+  sample: the loop's own step is printed, not judged);
 - in the second before the fault, the backup's command (not applied) within
   the noise's median step of the primary's (applied) at every sample: what it
   would have flown is what was flown;
-- a hung primary that comes back takes command again, its first applied
-  reference as continuous;
+- a hung primary that comes back takes command again, adding no more;
 - the monitor raises controller_changed, and no constraint, speed or
   acceleration alarm from JUDGED_FROM_S on.
 
@@ -166,7 +167,8 @@ def judge(work, truths, states, faulted_at, how, rotor_speed_reference):
           f"{takeover} control period(s)")
     if takeover > MAX_TAKEOVER_SAMPLES:
         failures.append(f"the backup took {takeover} control periods, more than {MAX_TAKEOVER_SAMPLES}")
-    failures += continuous(by_seq, applied, reference, last_primary, first_backup, "the takeover")
+    failures += bump(state, reference, by_seq, applied, last_primary, first_backup, "primary", "backup",
+                     noise_step, "the takeover")
 
     # What the backup would have flown, in the second before the fault.
     apart = [(k, abs(state[(k, "backup")]["pitch_reference_rad"][0] - state[(k, "primary")]["pitch_reference_rad"][0]))
@@ -187,7 +189,8 @@ def judge(work, truths, states, faulted_at, how, rotor_speed_reference):
         else:
             print(f"the primary took command back at sample {back} ({(back - fault_k) * SAMPLE_TIME_S:.2f} s "
                   "after the stop)")
-            failures += continuous(by_seq, applied, reference, back - 1, back, "the failback")
+            failures += bump(state, reference, by_seq, applied, back - 1, back, "backup", "primary", noise_step,
+                             "the failback")
 
     # Every sample on the state of the controller flying it, as the monitor judges.
     judged, outside, missing = 0, [], 0
@@ -225,16 +228,28 @@ def judge(work, truths, states, faulted_at, how, rotor_speed_reference):
     return failures
 
 
-def continuous(by_seq, applied, reference, before, at, what):
-    """The reference step at a change of controller, against the largest of the second before it."""
+def bump(state, reference, by_seq, applied, before, at, owner, taker, noise_step, what):
+    """The step a change of controller adds to the reference: the new
+    controller's command against the old one's at the last sample the old
+    one flew (both computed it). The step itself, `at` against `before`, is
+    that plus the loop's own step under the noise, printed against the
+    largest of the second before (as large one sample in a hundred)."""
     steps = [abs(reference(k) - reference(k - 1)) for k in range(before - 100, before + 1)
              if k in applied and k - 1 in applied and k + 1 in by_seq]
-    jump = abs(reference(at) - reference(before))
-    print(f"{what}'s reference step: {math.degrees(jump):.3f} deg; the largest in the second before: "
-          f"{math.degrees(max(steps, default=0)):.3f} deg")
-    if not steps or jump > max(steps):
-        return [f"{what} moved the reference by {math.degrees(jump):.3f} deg, more than any step of the second "
-                f"before ({math.degrees(max(steps, default=0)):.3f} deg)"]
+    print(f"{what}'s reference step: {math.degrees(abs(reference(at) - reference(before))):.3f} deg; the largest "
+          f"in the second before: {math.degrees(max(steps, default=0)):.3f} deg")
+    # A killed owner may have sent its last command but not its state: the
+    # latest sample of the last few that has both.
+    both = [k for k in range(before, before - 5, -1) if (k, owner) in state and (k, taker) in state]
+    if not both:
+        return [f"{what}: no state of both controllers in the 5 samples to {before}, the last the {owner} flew"]
+    k = both[0]
+    added = abs(state[(k, taker)]["pitch_reference_rad"][0] - state[(k, owner)]["pitch_reference_rad"][0])
+    print(f"{what}'s bump: the {taker}'s command {math.degrees(added):.3f} deg from the {owner}'s at sample {k} "
+          f"(the noise's median step {math.degrees(noise_step):.3f} deg)")
+    if added > noise_step:
+        return [f"{what} added {math.degrees(added):.3f} deg to the reference, more than the noise's median step "
+                f"{math.degrees(noise_step):.3f} deg"]
     return []
 
 

@@ -14,6 +14,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
@@ -30,20 +31,26 @@ def main():
                           stdout=open(os.path.join(work, "up.log"), "w"), stderr=subprocess.STDOUT)
     echo = subprocess.Popen([windpitch, "echo", "PlantTruth", "--turbine", "1", "--dds", "cyclonedds", "--domain",
                              domain], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
-    first, last, owners = None, None, set()
-    for line in echo.stdout:
-        t = json.loads(line)
-        first = first or t
-        last = t
-        owners.add(t["controller_in_command"])
-        if up.poll() is not None:
-            break
-    up.wait(timeout=60)
+    heard = {"first": None, "last": None, "owners": set()}
+
+    def listen():
+        for line in echo.stdout:
+            t = json.loads(line)
+            heard["first"] = heard["first"] or t
+            heard["last"] = t
+            heard["owners"].add(t["controller_in_command"])
+
+    listener = threading.Thread(target=listen, daemon=True)
+    listener.start()
+    up.wait(timeout=float(seconds) + 60)
     echo.send_signal(signal.SIGTERM)
     echo.wait(timeout=10)
+    listener.join(timeout=10)
+    first, last, owners = heard["first"], heard["last"], heard["owners"]
     failures = []
     if last is None:
         return verdict(["no PlantTruth was heard"], work)
+    owners.discard("")  # the first samples, before any command was applied
     samples = last["sample_sequence"] - first["sample_sequence"] + 1
     print(f"plant {plant_vendor}, primary {primary_vendor}: {samples} samples ({samples / 100:.0f} s); command "
           f"changes {last['controller_changes']}, stand-ins {last['commands_stood_in']}, late "
