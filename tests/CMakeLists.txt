@@ -4,6 +4,7 @@
 
 add_library(windpitch_test_common STATIC common/child_process.cpp common/test_domains.cpp)
 target_include_directories(windpitch_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(windpitch_test_common PRIVATE WINDPITCH_TEST_POOL="${CMAKE_CURRENT_SOURCE_DIR}/common/test_pool")
 target_link_libraries(windpitch_test_common PUBLIC windpitch_msg PRIVATE windpitch_warnings)
 
 # A stranger on the bus: writes any topic's sample given as JSON.
@@ -60,28 +61,25 @@ windpitch_script_test(actuator_at_violations_counts_the_study analysis/actuator_
                       PROPERTIES LABELS "unit" TIMEOUT 120)
 windpitch_script_test(ctrl_c_stops_sim_and_montecarlo_promptly sim/interrupt_test.py PROPERTIES LABELS "unit" TIMEOUT 120)
 windpitch_script_test(tune_writes_a_file_the_controller_accepts sim/tune_test.py PROPERTIES LABELS "unit")
-windpitch_script_test(controller_makes_the_laws_of_its_turbines_at_start controller/prepared_laws_test.py ARGS 61
+windpitch_script_test(controller_makes_the_laws_of_its_turbines_at_start controller/prepared_laws_test.py
                       PROPERTIES LABELS "multiprocess" TIMEOUT 60)
 windpitch_script_test(sim_plot_draws_the_papers_figures sim/plot_test.py PROPERTIES LABELS "unit")
 windpitch_script_test(sim_writes_openfasts_text_output sim/openfast_out_test.py PROPERTIES LABELS "unit")
-windpitch_script_test(up_starts_and_stops_the_system up/up_test.py ARGS 87 18487
+windpitch_script_test(up_starts_and_stops_the_system up/up_test.py
                       PROPERTIES LABELS "multiprocess" TIMEOUT 120)
 
 # No allocation on the per-sample path of plant, controller and monitor, in
 # their own processes on each vendor, with a counting allocator preloaded.
 add_library(count_allocations SHARED alloc/count_allocations.c)
-foreach(case "fastdds;208;18408" "cyclonedds;209;18409")
-  list(GET case 0 vendor)
-  list(GET case 1 domain)
-  list(GET case 2 port)
+foreach(vendor fastdds cyclonedds)
   windpitch_script_test(no_allocation_per_sample_${vendor} alloc/allocation_test.py
-                        ARGS $<TARGET_FILE:count_allocations> ${vendor} ${domain} ${port}
+                        ARGS $<TARGET_FILE:count_allocations> ${vendor}
                         PROPERTIES LABELS "multiprocess" TIMEOUT 120)
 endforeach()
 # The same for the DISCON library, called by `windpitch sim --discon`: in
 # law mode and in bridge mode (Fast DDS bridge, Cyclone controller).
 windpitch_script_test(no_allocation_per_discon_call alloc/discon_allocation_test.py
-                      ARGS $<TARGET_FILE:count_allocations> $<TARGET_FILE:windpitch_discon> ${PROJECT_SOURCE_DIR}/config 138
+                      ARGS $<TARGET_FILE:count_allocations> $<TARGET_FILE:windpitch_discon> ${PROJECT_SOURCE_DIR}/config
                       PROPERTIES LABELS "multiprocess" TIMEOUT 180)
 
 # scripts/bench, briefly: every part runs and writes what docs/benchmarks.md
@@ -94,10 +92,10 @@ set_tests_properties(scripts_bench_smoke PROPERTIES LABELS "multiprocess" TIMEOU
 
 # The closed loop in real time for 60 s (run alone, so that other tests do not
 # take its CPU).
-windpitch_script_test(realtime_fault_free integration/realtime_test.py ARGS scenarios/fault_free.yaml 88 18488
+windpitch_script_test(realtime_fault_free integration/realtime_test.py ARGS scenarios/fault_free.yaml
                       PROPERTIES LABELS "multiprocess" TIMEOUT 180 RUN_SERIAL TRUE)
 windpitch_script_test(realtime_severe_fault integration/realtime_test.py
-                      ARGS ${CMAKE_CURRENT_SOURCE_DIR}/integration/severe_fault.yaml 89 18489
+                      ARGS ${CMAKE_CURRENT_SOURCE_DIR}/integration/severe_fault.yaml
                       PROPERTIES LABELS "multiprocess" TIMEOUT 180 RUN_SERIAL TRUE)
 
 # --realtime-priority, --lock-memory and --cpu read back from the kernel on
@@ -188,14 +186,14 @@ windpitch_script_test(bad_configuration_exits_2_naming_file_line_key config/bad_
 
 # A controller killed mid-run and started again (no standby): briefly (the
 # plant holds) and long enough for the plant to feather.
-windpitch_script_test(controller_restart_mid_run_briefly reliability/restart_test.py ARGS cyclonedds 0.5 85
+windpitch_script_test(controller_restart_mid_run_briefly reliability/restart_test.py ARGS cyclonedds 0.5
                       PROPERTIES LABELS "multiprocess" TIMEOUT 90 RUN_SERIAL TRUE)
-windpitch_script_test(controller_restart_mid_run_after_feathering reliability/restart_test.py ARGS fastdds 3 84
+windpitch_script_test(controller_restart_mid_run_after_feathering reliability/restart_test.py ARGS fastdds 3
                       PROPERTIES LABELS "multiprocess" TIMEOUT 90 RUN_SERIAL TRUE)
 
 # The monitor and the console killed mid-run and started again: every alarm
 # is listed again with its id and state, and acknowledgements go on.
-windpitch_script_test(monitor_and_console_restart_keep_every_alarm reliability/console_restart_test.py ARGS 140 18440
+windpitch_script_test(monitor_and_console_restart_keep_every_alarm reliability/console_restart_test.py
                       PROPERTIES LABELS "multiprocess" TIMEOUT 90)
 
 # DDS Security on each vendor: the secure stack works and no stranger (no
@@ -230,10 +228,10 @@ windpitch_script_test(nrel_5mw_turbine_holds_its_rated_point discon/nrel_5mw_rat
 # The DISCON library's bridge mode: the loop closed with the controller
 # service over DDS, across vendors, and the monitor watching the turbine.
 windpitch_script_test(discon_bridge_fastdds_to_cyclonedds_controller discon/discon_bridge_test.py
-                      ARGS $<TARGET_FILE:windpitch_discon> ${PROJECT_SOURCE_DIR}/config 136 fastdds cyclonedds
+                      ARGS $<TARGET_FILE:windpitch_discon> ${PROJECT_SOURCE_DIR}/config fastdds cyclonedds
                       PROPERTIES LABELS "multiprocess" TIMEOUT 180 RUN_SERIAL TRUE)
 windpitch_script_test(discon_bridge_cyclonedds_to_fastdds_controller discon/discon_bridge_test.py
-                      ARGS $<TARGET_FILE:windpitch_discon> ${PROJECT_SOURCE_DIR}/config 137 cyclonedds fastdds
+                      ARGS $<TARGET_FILE:windpitch_discon> ${PROJECT_SOURCE_DIR}/config cyclonedds fastdds
                       PROPERTIES LABELS "multiprocess" TIMEOUT 180 RUN_SERIAL TRUE)
 
 # Packaging (tests/package): the version on every command, the installed
@@ -246,19 +244,19 @@ windpitch_script_test(installed_windpitch_runs_and_its_cmake_package_builds pack
 windpitch_script_test(deb_installs_and_runs_on_a_fresh_debian package/deb_test.py
                       ARGS ${CMAKE_CPACK_COMMAND} ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} 18492 230
                       PROPERTIES LABELS "multiprocess" TIMEOUT 900 SKIP_RETURN_CODE 77)
-windpitch_script_test(service_logs_have_time_level_and_service services/log_test.py ARGS 232
+windpitch_script_test(service_logs_have_time_level_and_service services/log_test.py
                       PROPERTIES LABELS "unit" TIMEOUT 120)
 # windpitch record of a lockstep run (two turbines) equals the in-process sim.
-windpitch_script_test(record_of_a_lockstep_run_equals_the_sim record/record_test.py ARGS 231
+windpitch_script_test(record_of_a_lockstep_run_equals_the_sim record/record_test.py
                       PROPERTIES LABELS "multiprocess" TIMEOUT 240)
 # The systemd units: systemd-analyze verify, and each unit's command run.
 windpitch_script_test(systemd_units_verify_and_run package/systemd_test.py ARGS ${PROJECT_SOURCE_DIR}/services/systemd 62
                       PROPERTIES LABELS "unit" TIMEOUT 120 SKIP_RETURN_CODE 77)
 # windpitch health and windpitch hz against a running plant and monitor.
-windpitch_script_test(health_and_hz_see_the_running_services services/health_hz_test.py ARGS 63
+windpitch_script_test(health_and_hz_see_the_running_services services/health_hz_test.py
                       PROPERTIES LABELS "multiprocess" TIMEOUT 120)
 # windpitch topics --live: who is on the domain, from each vendor's discovery.
 add_test(NAME topics_live_lists_what_is_on_the_domain
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/services/topics_live_test.py $<TARGET_FILE:windpitch>
-                 $<TARGET_FILE:json_publisher> ${CMAKE_CURRENT_BINARY_DIR}/topics_live 64)
+                 $<TARGET_FILE:json_publisher> ${CMAKE_CURRENT_BINARY_DIR}/topics_live)
 set_tests_properties(topics_live_lists_what_is_on_the_domain PROPERTIES LABELS "multiprocess" TIMEOUT 180)

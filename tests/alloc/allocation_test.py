@@ -7,7 +7,7 @@ the DDS vendor's library allocated inside write and take, and says so at
 exit: the test asserts that each said it, and that windpitch's own code
 allocated nothing. The vendor's count is printed (docs/benchmarks.md).
 
-usage: allocation_test.py WINDPITCH WORK_DIR COUNTER_LIBRARY VENDOR DOMAIN PORT
+usage: allocation_test.py WINDPITCH WORK_DIR COUNTER_LIBRARY VENDOR
 """
 
 import os
@@ -17,13 +17,15 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
+from test_domains import take_domain, take_port  # noqa: E402
 
 DURATION_S = 12
 SERVICES = ("plant", "controller", "monitor")
 
 
 def main():
-    windpitch, work, counter, vendor, domain, port = sys.argv[1:7]
+    windpitch, work, counter, vendor = sys.argv[1:5]
+    domain, port = str(take_domain()), str(take_port())
     fresh_directory(work)
     env = dict(os.environ, LD_PRELOAD=counter)
     up = subprocess.run([windpitch, "up", "--dds", vendor, "--duration", str(DURATION_S), "--domain", domain,

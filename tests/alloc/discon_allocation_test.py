@@ -7,7 +7,7 @@ vendor's library made. Law mode: none at all. Bridge mode (with a
 `windpitch controller` of the other vendor): none by windpitch; the
 vendor's count is printed.
 
-usage: discon_allocation_test.py WINDPITCH WORK_DIR COUNTER LIBRARY CONFIG_DIR DOMAIN
+usage: discon_allocation_test.py WINDPITCH WORK_DIR COUNTER LIBRARY CONFIG_DIR
 """
 
 import os
@@ -18,13 +18,15 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
+from test_domains import take_domain  # noqa: E402
 
 SAID = re.compile(r"windpitch sim: (\d+) allocation\(s\) in the per-sample loop after start-up by windpitch, "
                   r"(\d+) by the DDS vendor in (\d+) samples")
 
 
 def main():
-    windpitch, work, counter, library, config, domain = sys.argv[1:7]
+    windpitch, work, counter, library, config = sys.argv[1:6]
+    domain = str(take_domain())
     fresh_directory(work)
     failures = []
     env = dict(os.environ, LD_PRELOAD=counter)

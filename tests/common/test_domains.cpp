@@ -9,9 +9,10 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
-#include <numeric>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -24,14 +25,30 @@ std::string lock_dir() {
   return dir != nullptr ? dir : "/tmp/windpitch-test-locks";
 }
 
-// The first number of [first, last] whose lock this process takes (in a
-// random order, so that parallel tests rarely try the same one first) and
-// that is usable; its lock file stays open until the process ends.
-int take(const char* kind, int first, int last, const std::function<bool(int)>& usable) {
+// The numbers of `kind` ("domains", "ports") that tests/common/test_pool lists.
+std::vector<int> pool(const std::string& kind) {
+  std::ifstream in(WINDPITCH_TEST_POOL);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(kind + ":", 0) != 0) continue;
+    std::vector<int> numbers;
+    std::istringstream items(line.substr(kind.size() + 1));
+    for (std::string item; items >> item;) {
+      const std::size_t dash = item.find('-');
+      const int first = std::stoi(item.substr(0, dash));
+      const int last = dash == std::string::npos ? first : std::stoi(item.substr(dash + 1));
+      for (int n = first; n <= last; ++n) numbers.push_back(n);
+    }
+    return numbers;
+  }
+  throw std::runtime_error(std::string(WINDPITCH_TEST_POOL) + ": no " + kind);
+}
+
+// The first number of the pool whose lock this process takes (in a random
+// order, so that parallel tests rarely try the same one first) and that is
+// usable; its lock file stays open until the process ends.
+int take(const char* kind, std::vector<int> order, const std::function<bool(int)>& usable) {
   const std::string dir = lock_dir();
   std::filesystem::create_directories(dir);
-  std::vector<int> order(static_cast<std::size_t>(last - first + 1));
-  std::iota(order.begin(), order.end(), first);
   std::shuffle(order.begin(), order.end(), std::mt19937(std::random_device{}()));
   for (int n : order) {
     const std::string path = dir + "/" + kind + "-" + std::to_string(n) + ".lock";
@@ -40,8 +57,7 @@ int take(const char* kind, int first, int last, const std::function<bool(int)>& 
     if (::flock(fd, LOCK_EX | LOCK_NB) == 0 && usable(n)) return n;  // fd kept open: the lock is held
     ::close(fd);
   }
-  throw std::runtime_error(std::string("no free ") + kind + " in " + std::to_string(first) + ".." +
-                           std::to_string(last) + " (locks in " + dir + ")");
+  throw std::runtime_error(std::string("no free ") + kind + " of " + WINDPITCH_TEST_POOL + " (locks in " + dir + ")");
 }
 
 bool bindable(int port) {
@@ -59,9 +75,9 @@ bool bindable(int port) {
 }  // namespace
 
 int take_domain() {
-  return take("domain", 94, 99, [](int) { return true; });  // as test_domains.py's DOMAINS
+  return take("domain", pool("domains"), [](int) { return true; });
 }
 
-int take_port() { return take("port", 18494, 18499, bindable); }  // as test_domains.py's PORTS
+int take_port() { return take("port", pool("ports"), bindable); }
 
 }  // namespace windpitch::test

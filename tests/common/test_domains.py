@@ -5,8 +5,8 @@ the test's process ends (its file descriptor closes, also on a crash); the
 children it starts are handed the number.
 
     from test_domains import take_domain, take_port
-    domain = take_domain()          # an int of DOMAINS
-    port = take_port()              # a TCP port of PORTS on 127.0.0.1, free now
+    domain = take_domain()          # an int of the pool (tests/common/test_pool)
+    port = take_port()              # a TCP port of the pool on 127.0.0.1, free now
 """
 
 import fcntl
@@ -15,11 +15,20 @@ import random
 import socket
 
 LOCK_DIR = os.environ.get("WINDPITCH_TEST_LOCK_DIR", "/tmp/windpitch-test-locks")
-# The pool. Domain 0 is every user's default and Fast DDS's port arithmetic
-# ends at 232; until every test takes its domain here, the pool is the range
-# tests/README.md keeps for it, apart from the domains still given by hand.
-DOMAINS = range(94, 100)
-PORTS = range(18494, 18500)
+POOL_FILE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "test_pool")
+
+
+def _pool(kind):
+    """The numbers of `kind` (domains, ports) the pool file lists."""
+    for line in open(POOL_FILE):
+        if line.startswith(kind + ":"):
+            numbers = []
+            for item in line.split(":", 1)[1].split():
+                first, _, last = item.partition("-")
+                numbers += range(int(first), int(last or first) + 1)
+            return numbers
+    raise RuntimeError(f"{POOL_FILE}: no {kind}")
+
 
 _held = []  # the open lock files: closing one frees its number
 
@@ -39,12 +48,12 @@ def _take(kind, numbers, usable=lambda n: True):
             _held.append(f)
             return n
         f.close()
-    raise RuntimeError(f"no free {kind} in {numbers.start}..{numbers.stop - 1} (locks in {LOCK_DIR})")
+    raise RuntimeError(f"no free {kind} of {POOL_FILE} (locks in {LOCK_DIR})")
 
 
 def take_domain():
     """A DDS domain no other test holds."""
-    return _take("domain", DOMAINS)
+    return _take("domain", _pool("domains"))
 
 
 def _bindable(port):
@@ -58,4 +67,4 @@ def _bindable(port):
 
 def take_port():
     """A TCP port on 127.0.0.1 that no other test holds and nothing listens on now."""
-    return _take("port", PORTS, _bindable)
+    return _take("port", _pool("ports"), _bindable)

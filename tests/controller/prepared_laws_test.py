@@ -3,7 +3,7 @@
 those turbines at start, before it serves anything (a farm's first cycle is
 then not spent making them), and refuses more than --max-turbines.
 
-usage: prepared_laws_test.py WINDPITCH WORK_DIR DOMAIN
+usage: prepared_laws_test.py WINDPITCH WORK_DIR
 """
 
 import os
@@ -13,10 +13,12 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
+from test_domains import take_domain  # noqa: E402
 
 
 def main():
-    windpitch, work, domain = sys.argv[1:4]
+    windpitch, work = sys.argv[1:3]
+    domain = str(take_domain())
     fresh_directory(work)
     failures = []
     base = [windpitch, "controller", "--dds", "cyclonedds", "--domain", domain, "--duration", "0.5"]

@@ -8,7 +8,7 @@ monitor judges every sample of the turbine; a controller that stops answering
 is held over (the call says so) and taken back when it answers again; no
 controller at all fails the first call with a message.
 
-usage: discon_bridge_test.py WINDPITCH WORK_DIR LIBRARY CONFIG_DIR DOMAIN BRIDGE_VENDOR CONTROLLER_VENDOR
+usage: discon_bridge_test.py WINDPITCH WORK_DIR LIBRARY CONFIG_DIR BRIDGE_VENDOR CONTROLLER_VENDOR
 """
 
 import csv
@@ -21,6 +21,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
+from test_domains import take_domain  # noqa: E402
 
 DURATION_S = 60.0
 PLANT_COLUMNS = ["time_s", "rotor_speed_rad_s", "generator_speed_rad_s", "pitch0_rad", "pitch_reference_rad",
@@ -33,7 +34,8 @@ def columns(path):
 
 
 def main():
-    windpitch, work, library, config, domain, bridge_vendor, controller_vendor = sys.argv[1:8]
+    windpitch, work, library, config, bridge_vendor, controller_vendor = sys.argv[1:7]
+    domain = str(take_domain())
     fresh_directory(work)
     failures = []
     log = open(os.path.join(work, "services.log"), "w")

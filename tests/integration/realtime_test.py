@@ -14,7 +14,7 @@ fault_free: no e1 or e2 constraint alarm.
 severe_fault (tests/integration/severe_fault.yaml): the rotor-speed and
 power-band alarms are raised during the fault and return after it.
 
-usage: realtime_test.py WINDPITCH WORK_DIR SCENARIO DOMAIN PORT
+usage: realtime_test.py WINDPITCH WORK_DIR SCENARIO
 """
 
 import json
@@ -25,6 +25,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
+from test_domains import take_domain, take_port  # noqa: E402
 
 DURATION_S = 62
 SAMPLE_TIME_S = 0.01
@@ -37,7 +38,8 @@ def journal(path):
 
 
 def main():
-    windpitch, work, scenario, domain, port = sys.argv[1:6]
+    windpitch, work, scenario = sys.argv[1:4]
+    domain, port = str(take_domain()), str(take_port())
     fresh_directory(work)
     failures = []
     up = subprocess.run([windpitch, "up", "--scenario", scenario, "--duration", str(DURATION_S), "--domain", domain,

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "../common/child_process.hpp"
+#include "../common/test_domains.hpp"
 #include "windpitch/bus/participant.hpp"
 
 namespace {
@@ -19,7 +20,7 @@ using namespace std::chrono_literals;
 
 class PlantService : public ::testing::Test {
  protected:
-  static constexpr int kDomain = 60;
+  const int kDomain = test::take_domain();
   void SetUp() override { start(false); }
 
   // In real time at 4x, or in lockstep (where no answer can come late: a busy

@@ -10,7 +10,7 @@ equals the sim's alpha1_rad_s2. Every figure of summary.json the sim also
 gives is equal; no sample lacks its ControllerState; the recorder ends by
 itself when the plant has gone.
 
-usage: record_test.py WINDPITCH WORK_DIR DOMAIN
+usage: record_test.py WINDPITCH WORK_DIR
 """
 
 import csv
@@ -22,6 +22,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
+from test_domains import take_domain  # noqa: E402
 
 SCENARIO = "scenarios/single_fault.yaml"
 DURATION_S = 30
@@ -35,7 +36,8 @@ def rows(path):
 
 
 def main():
-    windpitch, work, domain = sys.argv[1], sys.argv[2], sys.argv[3]
+    windpitch, work = sys.argv[1:3]
+    domain = str(take_domain())
     fresh_directory(work)
     bus = ["--domain", domain]
     recorded = os.path.join(work, "recorded")

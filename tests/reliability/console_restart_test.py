@@ -9,7 +9,7 @@ monitor is listening"), not reported sent and lost.
 A plant with no controller: it holds, then feathers, so plant_safe_mode and
 controller_state_missing stay active for the whole run.
 
-usage: console_restart_test.py WINDPITCH WORK_DIR DOMAIN PORT
+usage: console_restart_test.py WINDPITCH WORK_DIR
 """
 
 import json
@@ -23,6 +23,7 @@ import urllib.request
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
+from test_domains import take_domain, take_port  # noqa: E402
 
 
 def get(port, path):
@@ -73,7 +74,8 @@ def state_of(listed, kind):
 
 
 def main():
-    windpitch, work, domain, port = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
+    windpitch, work = sys.argv[1:3]
+    domain, port = str(take_domain()), str(take_port())
     fresh_directory(work)
     log = open(os.path.join(work, "services.log"), "w")
     dds = ["--domain", domain]

@@ -10,7 +10,7 @@ applied again within RESUME_WITHIN_S of the new start, the rotor stays below
 its limit from 1 s before the kill to the end, and the plant is back in
 normal mode, regulating (rotor within 2 % of nominal) by the end.
 
-usage: restart_test.py WINDPITCH WORK_DIR VENDOR DOWN_S DOMAIN
+usage: restart_test.py WINDPITCH WORK_DIR VENDOR DOWN_S
 """
 
 import json
@@ -21,6 +21,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
+from test_domains import take_domain  # noqa: E402
 
 KILL_AT_S = 8.0
 RUN_S = 30.0
@@ -30,7 +31,8 @@ NOMINAL = 162.0 / 95.0
 
 
 def main():
-    windpitch, work, vendor, down_s, domain = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4]), sys.argv[5]
+    windpitch, work, vendor, down_s = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
+    domain = str(take_domain())
     fresh_directory(work)
     failures = []
     dds = ["--domain", domain]

@@ -6,7 +6,7 @@ real time (100 Hz) and a monitor, `hz Measurement` gives the plant's rate
 `health plant` and `health monitor` are 0; a monitor stopped with SIGSTOP
 while the plant steps is unhealthy (1); an unknown topic is status 2.
 
-usage: health_hz_test.py WINDPITCH WORK_DIR DOMAIN
+usage: health_hz_test.py WINDPITCH WORK_DIR
 """
 
 import os
@@ -18,12 +18,14 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
+from test_domains import take_domain  # noqa: E402
 
 NOMINAL_HZ = 100.0  # the benchmark's sample time, 0.01 s
 
 
 def main():
-    windpitch, work, domain = sys.argv[1], sys.argv[2], sys.argv[3]
+    windpitch, work = sys.argv[1:3]
+    domain = str(take_domain())
     fresh_directory(work)
     bus = ["--domain", domain]
     failures = []

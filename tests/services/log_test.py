@@ -5,7 +5,7 @@ WINDPITCH_LOG_FORMAT), the message of each line as it was before. The
 monitor is the service (it starts and stops alone): its journal path holds a
 double quote and a backslash, which a JSON line must escape.
 
-usage: log_test.py WINDPITCH WORK_DIR DOMAIN
+usage: log_test.py WINDPITCH WORK_DIR
 """
 
 import json
@@ -17,6 +17,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
+from test_domains import take_domain  # noqa: E402
 
 TEXT = re.compile(r"^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}\+00:00 (trace|debug|info|warning|error) windpitch monitor: ")
 
@@ -30,7 +31,8 @@ def monitor(windpitch, work, domain, *extra, before=(), env=None):
 
 
 def main():
-    windpitch, work, domain = sys.argv[1], sys.argv[2], sys.argv[3]
+    windpitch, work = sys.argv[1:3]
+    domain = str(take_domain())
     fresh_directory(work)
     failures = []
 

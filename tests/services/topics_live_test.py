@@ -8,7 +8,7 @@ writers and its readers, as the services are wired (docs/topics.md); the
 stranger's name is shown escaped, never as terminal control; a controller
 that stops while a listing watches is gone from it, with its endpoints.
 
-usage: topics_live_test.py WINDPITCH JSON_PUBLISHER WORK_DIR DOMAIN
+usage: topics_live_test.py WINDPITCH JSON_PUBLISHER WORK_DIR
 """
 
 import json
@@ -21,13 +21,15 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
+from test_domains import take_domain  # noqa: E402
 
 FASTDDS, CYCLONE = "eProsima Fast DDS", "Eclipse Cyclone DDS"
 STRANGER = "evil\x1b[31mred"
 
 
 def main():
-    windpitch, publisher, work, domain = sys.argv[1:5]
+    windpitch, publisher, work = sys.argv[1:4]
+    domain = str(take_domain())
     fresh_directory(work)
     bus = ["--domain", domain]
     failures = []

@@ -5,7 +5,7 @@ the other vendor) and turbine, the primary in command; every child's lines carry
 its name; SIGTERM stops every child cleanly, each reported, and nothing is
 left running. A bad --dds is refused before anything starts.
 
-usage: up_test.py WINDPITCH WORK_DIR DOMAIN PORT
+usage: up_test.py WINDPITCH WORK_DIR
 """
 
 import json
@@ -19,6 +19,7 @@ import urllib.request
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
+from test_domains import take_domain, take_port  # noqa: E402
 
 
 def state(port):
@@ -27,7 +28,8 @@ def state(port):
 
 
 def main():
-    windpitch, work, domain, port = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
+    windpitch, work = sys.argv[1:3]
+    domain, port = str(take_domain()), str(take_port())
     fresh_directory(work)
     failures = []
 
