@@ -45,10 +45,12 @@ const std::array<Entry, 9>& table() {
   using H = History;
   static const std::array<Entry, 9> entries{{
       {"windpitch/Measurement",
-       qos(R::reliable, D::volatile_, H::keep_last, 1, kStreamDeadline, kLiveliness,
-           "The control loop's input. Keep-last 1: a newer sample always replaces an unread one, so nothing "
-           "queues. Reliable: the one sample a lockstep plant waits on is repaired if a datagram is lost, "
-           "instead of stalling the loop until a timeout.")},
+       qos(R::reliable, D::volatile_, H::keep_last, 16, kStreamDeadline, kLiveliness,
+           "The control loop's input. Keep-last 16 (0.16 s at 100 Hz): a controller that falls behind for a "
+           "moment still steps its law through every sample, where one overwritten unread would step it once for "
+           "two periods and a standby's command would fly apart by degrees (docs/reliability.md); its answers to "
+           "the older ones are late, not applied. Reliable: the one sample a lockstep plant waits on is repaired "
+           "if a datagram is lost, instead of stalling the loop until a timeout.")},
       {"windpitch/PitchCommand",
        qos(R::reliable, D::volatile_, H::keep_last, 8, kStreamDeadline, kLiveliness,
            "The control loop's output, answering one Measurement. Keep-last 8 per turbine: the answers of every "

@@ -57,6 +57,8 @@ void CommandArbiter::count_runs(const CommandOffer* owner) {
   }
   for (int i = 0; i < offer_count_; ++i) {
     Known& k = known(offers_[i].writer);
+    // With the owner silent there is nothing to agree with: a run stands as it was.
+    if (owner == nullptr && rules_.failback_agreement_rad > 0 && offers_[i].writer != owner_) continue;
     k.agreed_in_row = agrees(offers_[i], owner) ? k.agreed_in_row + 1 : 0;
   }
 }
@@ -100,14 +102,26 @@ const CommandOffer* CommandArbiter::choose() {
     ++late_applied_;
     return &late_;
   }
-  ++owner_silent_;
-  if (strongest == nullptr) return nullptr;
+  owner_silent_ = owner_heard_ ? 0 : owner_silent_ + 1;
+  // The strongest controller that was tracking the owner; one that was not
+  // (a law just restarted) only once the owner has been silent for long.
+  const CommandOffer* tracking = nullptr;
+  for (int i = 0; i < offer_count_; ++i) {
+    const CommandOffer& o = offers_[i];
+    if (known(o.writer).agreed_in_row >= rules_.tracking_after_samples &&
+        (tracking == nullptr || o.strength > tracking->strength)) {
+      tracking = &o;
+    }
+  }
+  const CommandOffer* taker =
+      tracking != nullptr ? tracking : owner_silent_ >= rules_.untracked_takeover_after_samples ? strongest : nullptr;
+  if (taker == nullptr) return nullptr;  // the plant holds the last reference
   if (owner_silent_ >= rules_.takeover_after_samples) {
-    take_command(*strongest);
+    take_command(*taker);
   } else {
     ++stood_in_;
   }
-  return strongest;
+  return taker;
 }
 
 }  // namespace windpitch::plant

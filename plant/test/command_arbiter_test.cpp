@@ -33,8 +33,8 @@ TEST(CommandArbiter, TheBackupIsNeverAppliedWhileThePrimaryAnswers) {
 }
 
 // The plant's rule before the takeover allowance: command changes at the
-// owner's first miss.
-constexpr windpitch::plant::ArbiterRules kAtFirstMiss{1, 100};
+// owner's first miss, to whoever answers.
+constexpr windpitch::plant::ArbiterRules kAtFirstMiss{1, 100, 0, 0, 1};
 
 TEST(CommandArbiter, TheBackupStandsInAtOnceAndTakesCommandAfterThreeSilentSamples) {
   CommandArbiter a;  // takeover after 3 silent samples, failback after 100 answers
@@ -75,8 +75,7 @@ TEST(CommandArbiter, ASlowButLivingOwnerKeepsCommand) {
     a.offer(from(kBackup, 50));
     if (k % 7 == 3) a.offer_late(from(kPrimary, 100));  // late, applied
     else if (k % 11 != 5 && k % 11 != 6) a.offer(from(kPrimary, 100));  // else silent, twice in a row
-    const CommandOffer* c = a.choose();
-    ASSERT_NE(c, nullptr);
+    a.choose();  // at first the backup is no tracking stand-in yet: held
     ASSERT_EQ(a.owner(), kPrimary) << k;
   }
   EXPECT_EQ(a.changes(), 0u);
@@ -84,8 +83,31 @@ TEST(CommandArbiter, ASlowButLivingOwnerKeepsCommand) {
   EXPECT_GT(a.stood_in(), 100u);
 }
 
+// An owner whose answers come three or more periods late (a long round trip,
+// a burst of load) is alive: a tracking standby stands in for every sample,
+// but command never changes while the owner's old answers keep coming.
+TEST(CommandArbiter, AnOwnerWhoseAnswersAllComeVeryLateKeepsCommand) {
+  CommandArbiter a;
+  for (int k = 0; k < 20; ++k) sample(a, true, true);
+  for (int k = 0; k < 100; ++k) {
+    a.begin_sample();
+    a.offer(from(kBackup, 50));
+    a.heard(kPrimary);  // its answer to a sample three periods back
+    ASSERT_EQ(a.choose()->writer, kBackup) << k;
+    ASSERT_EQ(a.owner(), kPrimary) << k;
+  }
+  EXPECT_EQ(a.changes(), 0u);
+  EXPECT_EQ(a.stood_in(), 100u);
+  a.begin_sample();
+  a.offer(from(kBackup, 50));
+  a.heard(kBackup);  // only the owner's old answers count
+  a.choose();
+  for (int k = 0; k < 2; ++k) sample(a, false, true);
+  EXPECT_EQ(a.owner(), kBackup);
+}
+
 TEST(CommandArbiter, AnInterruptedRunStartsAgain) {
-  CommandArbiter a({1, 10});
+  CommandArbiter a({1, 10, 0, 0, 1});
   sample(a, true, true);
   sample(a, false, true);  // backup in command
   for (int k = 0; k < 9; ++k) sample(a, true, true);
@@ -95,7 +117,7 @@ TEST(CommandArbiter, AnInterruptedRunStartsAgain) {
 }
 
 TEST(CommandArbiter, WithoutFailbackTheBackupKeepsCommand) {
-  CommandArbiter a({1, 0});
+  CommandArbiter a({1, 0, 0, 0, 1});
   sample(a, true, true);
   sample(a, false, true);
   for (int k = 0; k < 1000; ++k) ASSERT_EQ(sample(a, true, true), kBackup);
@@ -122,6 +144,44 @@ TEST(CommandArbiter, FailbackWaitsUntilTheReturningCommandAgreesWithTheOwners) {
   for (int k = 0; k < 9; ++k) ASSERT_EQ(answer(0.195), kBackup) << k;
   EXPECT_EQ(answer(0.195), kPrimary);
   EXPECT_EQ(a.changes(), 1u);
+}
+
+// A primary back from a pause, its law still flying apart, is not the stand-in
+// for a backup (in command) that misses a few samples: the plant holds, and
+// gives it command only after 30 silent samples. A tracking one stands in at
+// once.
+TEST(CommandArbiter, AControllerNotTrackingTheOwnerStandsInOnlyAfterALongSilence) {
+  CommandArbiter a({3, 100, 0.01, 10, 30});
+  auto sample_of = [&](bool backup, double primary_rad) {
+    a.begin_sample();
+    if (backup) a.offer({kBackup, 50, {0.2, 0.2, 0.2}});
+    a.offer({kPrimary, 100, {primary_rad, primary_rad, primary_rad}});
+    const CommandOffer* c = a.choose();
+    return c == nullptr ? 0 : c->writer;
+  };
+  a.begin_sample();
+  a.offer({kBackup, 50, {0.2, 0.2, 0.2}});
+  a.choose();  // the backup in command
+  for (int k = 0; k < 20; ++k) ASSERT_EQ(sample_of(true, 0.3), kBackup);  // the primary apart by 0.1 rad
+  for (int k = 0; k < 29; ++k) ASSERT_EQ(sample_of(false, 0.3), 0u) << k;  // held
+  EXPECT_EQ(sample_of(false, 0.3), kPrimary);
+  EXPECT_EQ(a.owner(), kPrimary);
+  // Tracking (agreeing for 10 answers), it stands in at once.
+  CommandArbiter b({3, 100, 0.01, 10, 30});
+  b.begin_sample();
+  b.offer({kBackup, 50, {0.2, 0.2, 0.2}});
+  b.choose();
+  for (int k = 0; k < 10; ++k) {
+    b.begin_sample();
+    b.offer({kBackup, 50, {0.2, 0.2, 0.2}});
+    b.offer({kPrimary, 100, {0.205, 0.205, 0.205}});
+    b.choose();
+  }
+  b.begin_sample();
+  b.offer({kPrimary, 100, {0.205, 0.205, 0.205}});
+  ASSERT_NE(b.choose(), nullptr);
+  EXPECT_EQ(b.owner(), kBackup);
+  EXPECT_EQ(b.stood_in(), 1u);
 }
 
 TEST(CommandArbiter, NobodyAnsweringAppliesNothing) {

@@ -236,6 +236,8 @@ class PlantService {
         ++s.counters.late;  // answers an older sample: applied only for want of an answer to this one
         if (command_.measurement_sequence + 1 == s.runtime->sample()) {
           s.arbiter.offer_late(offer_of(command_, s.measured_before));
+        } else {
+          s.arbiter.heard(info_.writer);  // older still: not applied, but its writer is alive
         }
         continue;
       }

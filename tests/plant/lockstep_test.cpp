@@ -112,9 +112,9 @@ TEST(RealTimeOverDds, WithoutLateCommandsEqualsTheLockstepRun) {
                               "--first-turbine-id", "7", "--seed", "40", "--dds", "cyclonedds", "--domain",
                               std::to_string(domain)});
     ASSERT_EQ(plant.wait(60s), 0);
-    // A measurement the controller never took (keep-last 1: replaced by the
-    // next one while it was descheduled) leaves it waiting for its 800th;
-    // the plant then counts that sample unanswered, checked below.
+    // A measurement the controller never took (more than Measurement's 16 of
+    // history behind while it was descheduled) leaves it waiting for its
+    // 800th; the plant then counts that sample unanswered, checked below.
     std::optional<int> controller_exit = controller.wait(10s);
     if (!controller_exit) controller.terminate();
     const std::string log = plant.drain_output();

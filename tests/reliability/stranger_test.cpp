@@ -175,8 +175,7 @@ TEST_P(AStranger, NeverChangesTheLoopAndIsAlarmed) {
   while (states.take(s)) {
     if (s.controller_name.view() == "controller") last_state = s;
   }
-  // The controller refused the stranger's Measurements it took (keep-last 1:
-  // some were replaced by the plant's before it took them), and said why.
+  // The controller refused the stranger's Measurements it took, and said why.
   EXPECT_GE(last_state.inputs_rejected, 10u);
   EXPECT_FALSE(last_state.last_rejection.empty());
   // The last truth (published before its own answer): every sample before

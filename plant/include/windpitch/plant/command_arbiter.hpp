@@ -8,12 +8,17 @@
 // timely answer:
 // - its late answer, if it came, is applied: the owner is alive, only slow,
 //   and a weaker controller's answer is never applied while the owner answers;
-// - otherwise the strongest timely answer stands in for that sample, the
-//   owner keeping command, until the owner has been silent (neither timely
-//   nor late) for takeover_after_samples in a row: then that controller takes
-//   command. A round trip longer than a period costs no change of command,
-//   a stopped owner costs no sample (the stand-in is applied at once) and its
-//   command passes after takeover_after_samples periods.
+// - otherwise the strongest timely answer of a controller that was tracking
+//   the owner (its last tracking_after_samples answers agreed with the
+//   owner's) stands in for that sample, the owner keeping command, until the
+//   owner has been silent (no answer of its own to any sample has come) for
+//   takeover_after_samples in a row: then that controller takes command. A
+//   round trip longer than a period, even than several, costs no change of
+//   command while the owner's answers keep coming; a stopped owner costs no
+//   sample (the stand-in is applied at once) and its command passes after
+//   takeover_after_samples periods. A controller that was not tracking (a law
+//   just restarted, still flying apart) takes command only once the owner has
+//   been silent untracked_takeover_after_samples; until then the plant holds.
 // A stronger controller that has answered in time failback_after_samples in a
 // row takes command back (a primary that came back; 0: never), each of those
 // answers within failback_agreement_rad of the owner's for the same sample
@@ -48,6 +53,8 @@ struct ArbiterRules {
   int takeover_after_samples = 3;
   int failback_after_samples = 100;   // 0: never
   double failback_agreement_rad = 0;  // a returning controller's answers this close to the owner's; 0: any
+  int tracking_after_samples = 10;    // agreeing answers in a row that make a controller a ready stand-in
+  int untracked_takeover_after_samples = 30;  // the owner's silence before one that was not tracking is taken
 };
 
 class CommandArbiter {
@@ -59,11 +66,15 @@ class CommandArbiter {
   void begin_sample() {
     offer_count_ = 0;
     has_late_ = false;
+    owner_heard_ = false;
   }
   // An answer to the present sample (a second one from the same writer replaces its first).
   void offer(const CommandOffer& offer);
   // An answer to the sample before, come during this one: kept if it is the owner's.
   void offer_late(const CommandOffer& offer);
+  // An answer to an older sample came from this writer: not applied, but the
+  // owner's says it is alive.
+  void heard(std::uint64_t writer) { owner_heard_ = owner_heard_ || (writer != 0 && writer == owner_); }
   int offers() const { return offer_count_; }
   // Whether the owner has answered the present sample (a lockstep plant waits for it).
   bool owner_answered() const;
@@ -78,7 +89,7 @@ class CommandArbiter {
  private:
   struct Known {
     std::uint64_t writer = 0;
-    int agreed_in_row = 0;  // timely answers in a row that agree with the owner's (failback)
+    int agreed_in_row = 0;  // timely answers in a row that agree with the owner's (failback, stand-ins)
   };
   Known& known(std::uint64_t writer);
   // Counts each known controller's run of timely, agreeing answers, this sample included.
@@ -94,6 +105,7 @@ class CommandArbiter {
   std::uint64_t owner_ = 0;
   std::int32_t owner_strength_ = 0;
   int owner_silent_ = 0;  // samples in a row without any answer of the owner's
+  bool owner_heard_ = false;  // an older answer of the owner's came during this sample
   std::uint64_t changes_ = 0;
   CommandOffer late_{};
   bool has_late_ = false;
