@@ -19,7 +19,7 @@ e2_constraint:             # eq. 40, on e2 [rad/s^2]
   start_margin: 0.1        # likewise for e2(0)
 rotor_speed_limit_rad_s: 1.736         # delta_omega_r (Algorithm 1; the monitor's limit)
 rotor_acceleration_limit_rad_s2: 0.07  # delta_domega_r
-zeta1_initial: 0.4         # not in the paper (mnacc-notes item 1): N(0.4) = 0.147 (docs/mnacc.md)
+zeta1_initial: 0.4         # not in the paper (docs/mnacc.md, pitfall 1): N(0.4) = 0.147 (docs/mnacc.md)
 warm_up_samples: 0         # samples of holding the pitch before the law starts (0: from the first sample)
 theta_initial: 0.0         # not in the paper
 zeta1_leak_per_s: 0.0      # 0: eq. 34 as printed

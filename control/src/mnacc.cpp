@@ -310,7 +310,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   // sample near a bound (sec^2 ~ 1e3) cannot throw the Nussbaum gain to the
   // wrong sign, yet the sign search of a wrong start goes on; theta_F does not
   // grow while the output is saturated or an error is past its bound, where
-  // sec^2 means nothing (mnacc-notes item 4).
+  // sec^2 means nothing (docs/mnacc.md, pitfall 4).
   const bool outside = p_.guard && (s.output_saturated || s.constraint_breached);
   const double adapted = std::abs(e2) > p_.zeta1_dead_zone_rad_s2 ? e2 * sec2_e2 * alpha2 : 0.0;
   double zeta_rate = adapted - p_.zeta1_leak_per_s * (zeta1_ - p_.zeta1_initial);

@@ -77,13 +77,19 @@ const CommandOffer* CommandArbiter::choose() {
   }
   count_runs(owner);
   const CommandOffer* strongest = nullptr;
+  const CommandOffer* tracking = nullptr;   // the strongest that was tracking the owner
   const CommandOffer* returning = nullptr;  // a stronger controller, agreeing long enough to take back command
+  auto stronger = [](const CommandOffer* than, const CommandOffer& o) {
+    return than == nullptr || o.strength > than->strength;
+  };
   for (int i = 0; i < offer_count_; ++i) {
     const CommandOffer& o = offers_[i];
-    if (strongest == nullptr || o.strength > strongest->strength) strongest = &o;
+    const int agreed = known(o.writer).agreed_in_row;
+    if (stronger(strongest, o)) strongest = &o;
+    if (agreed >= rules_.tracking_after_samples && stronger(tracking, o)) tracking = &o;
     const bool returns = o.writer != owner_ && o.strength > owner_strength_ && rules_.failback_after_samples > 0 &&
-                         known(o.writer).agreed_in_row >= rules_.failback_after_samples;
-    if (returns && (returning == nullptr || o.strength > returning->strength)) returning = &o;
+                         agreed >= rules_.failback_after_samples;
+    if (returns && stronger(returning, o)) returning = &o;
   }
   if (returning != nullptr) {
     take_command(*returning);
@@ -105,14 +111,6 @@ const CommandOffer* CommandArbiter::choose() {
   owner_silent_ = owner_heard_ ? 0 : owner_silent_ + 1;
   // The strongest controller that was tracking the owner; one that was not
   // (a law just restarted) only once the owner has been silent for long.
-  const CommandOffer* tracking = nullptr;
-  for (int i = 0; i < offer_count_; ++i) {
-    const CommandOffer& o = offers_[i];
-    if (known(o.writer).agreed_in_row >= rules_.tracking_after_samples &&
-        (tracking == nullptr || o.strength > tracking->strength)) {
-      tracking = &o;
-    }
-  }
   const CommandOffer* taker =
       tracking != nullptr ? tracking : owner_silent_ >= rules_.untracked_takeover_after_samples ? strongest : nullptr;
   if (taker == nullptr) return nullptr;  // the plant holds the last reference

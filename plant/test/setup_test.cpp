@@ -61,7 +61,7 @@ double rated_wind_m_s(const TurbineSetup& t) {
 // The default wind, as the plant samples it, has the paper's mean and
 // standard deviation (computed here from the samples) and stays above the
 // rated wind the turbine's own aero table gives, as the paper's experiments
-// stay in full load (mnacc-notes item 6).
+// stay in full load (docs/mnacc.md, pitfall 6).
 TEST(Scenarios, TheDefaultWindHasThePapersStatisticsAndStaysInFullLoad) {
   const Scenario s = load_scenario(kScenarios + "single_fault.yaml");
   const double dt = s.turbine.turbine.sample_time_s;

@@ -301,7 +301,7 @@ TEST(MnaccLawFile, RefusesAnOffsetReturnDetectorWithoutWhatItNeeds) {
 
 // The law exactly as the paper prints it (config/controller/mnacc_as_printed.yaml:
 // eq. 18's output, zeta_1(0) = 0, a = e(0), no guard) fails the way
-// mnacc-notes items 1 and 4 predict, from the paper's x(0) with noise Set 1:
+// docs/mnacc.md's pitfalls 1 and 4 predict, from the paper's x(0) with noise Set 1:
 // with N(0) = 0 it gives no pitch action, e1 of the true state reaches its
 // bound within a second, past it sec^2 means nothing and the Nussbaum gain
 // explodes, the output bangs between the blade's limits and the rotor is

@@ -11,7 +11,7 @@
 // sample is a fixed linear filter of the window: its weights are computed once
 // (Eigen), and each update is a dot product over a ring buffer. The explicit
 // mean makes a polynomial of that degree exact: a ramp's slope is not
-// underestimated, as it is with a zero prior mean (mnacc-notes item 3).
+// underestimated, as it is with a zero prior mean (docs/mnacc.md, pitfall 3).
 
 #include <cstddef>
 #include <vector>

@@ -15,7 +15,7 @@
 // default is model_incremental):
 //   as_printed:  beta_ref = N(zeta_1) alpha_2                              (eq. 18)
 //   incremental: beta_ref = beta_s + N(zeta_1) alpha_2, which takes eq. 8's
-//                -G beta out of F (mnacc-notes item 5)
+//                -G beta out of F (docs/mnacc.md, pitfall 5)
 //   integrating: d beta_ref / dt = (w_n / 2 zeta) N(zeta_1) alpha_2: the same
 //                at low frequency (the actuator's first-order approximation
 //                moves the blade at (w_n / 2 zeta)(beta_ref - beta)), but the
@@ -30,7 +30,7 @@
 //                minus its estimate of the actuator's input offset, which
 //                catches a bias in the pitch sensors before the rotor shows it
 // and a guard, on by default (docs/mnacc.md): the normalised errors chi_i are
-// held below 1 (sec^2 means nothing past the bound; mnacc-notes item 4),
+// held below 1 (sec^2 means nothing past the bound; docs/mnacc.md, pitfall 4),
 // |alpha_1| below the rotor acceleration limit, theta_F frozen and zeta_1
 // slowed past a bound. mnacc_as_printed (config/controller/mnacc_as_printed.yaml)
 // is the law as printed: output as_printed, no guard.
@@ -56,7 +56,7 @@ struct MnaccParameters {
   ConstraintParameters e1{0.02, 0.02, 0.02, 0.001};  // phi_1, b_1 up/low [rad/s], epsilon_1
   ConstraintParameters e2{0.02, 0.05, 0.05, 0.001};  // phi_2, b_2 up/low [rad/s^2], epsilon_2
   double rotor_speed_reference_rad_s = 162.0 / 95.0;  // omega_r,d = omega_r,N
-  double zeta1_initial = 0.5;              // not given by the paper (mnacc-notes item 1)
+  double zeta1_initial = 0.5;              // not given by the paper (docs/mnacc.md, pitfall 1)
   // Samples during which the law only holds the pitch while the acceleration
   // estimate fills its window; the constraints start after it, from the
   // errors then (Algorithm 1, step 1.2, with a measured e2(0)).

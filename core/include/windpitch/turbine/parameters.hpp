@@ -1,6 +1,7 @@
 #pragma once
 // The 4.8 MW benchmark turbine (Odgaard, Stoustrup and Kinnaert), in SI units.
-// Defaults are the benchmark's published values (shared/reference/benchmark.md).
+// Defaults are the benchmark's published values (its parameter script
+// FDIBenchMarkData.m; docs/plant.md).
 // The plant simulates them; a law and the monitor are told them
 // (TurbineConstants).
 

@@ -1,6 +1,8 @@
 # The 4.8 MW wind turbine benchmark (Odgaard, Stoustrup and Kinnaert, IFAC
 # Safeprocess 2009; IEEE TCST 21(4), 2013). Values from the benchmark's
-# parameter script as recorded in shared/reference/benchmark.md; SI units
+# published parameter script FDIBenchMarkData.m (a public copy:
+# github.com/alexandru-cohal/Thesis-WindTurbineFaultDetectionAndIsolation,
+# code/) and docs/plant.md; SI units
 # unless a key says otherwise (degrees where the benchmark and the paper use
 # them).
 name: benchmark_4p8mw
