@@ -25,6 +25,10 @@ set_tests_properties(docs_topics_table PROPERTIES LABELS "unit")
 add_test(NAME no_fixed_sleep_waits_for_discovery
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lint/sleeps_test.py ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(no_fixed_sleep_waits_for_discovery PROPERTIES LABELS "unit")
+# No DDS domain or TCP port kept by hand: each test takes its own from the pool.
+add_test(NAME no_hand_kept_domain_or_port
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lint/pool_numbers_test.py ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(no_hand_kept_domain_or_port PROPERTIES LABELS "unit")
 
 add_test(NAME idlgen_rejects_what_breaks_interop
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/idlgen_test.sh ${Python3_EXECUTABLE}
@@ -86,8 +90,9 @@ windpitch_script_test(no_allocation_per_discon_call alloc/discon_allocation_test
 # is made of (its timings mean nothing here); Debian's python3, which has
 # the matplotlib the farm's plot needs.
 add_test(NAME scripts_bench_smoke
-         COMMAND ${WINDPITCH_PLOT_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/bench --smoke --build ${CMAKE_BINARY_DIR}
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/scripts_bench_smoke --domain 1)
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/common/pooled.py
+                 ${WINDPITCH_PLOT_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/bench --smoke --build ${CMAKE_BINARY_DIR}
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/scripts_bench_smoke --domain @domains:15)
 set_tests_properties(scripts_bench_smoke PROPERTIES LABELS "multiprocess" TIMEOUT 300)
 
 # The closed loop in real time for 60 s (run alone, so that other tests do not
@@ -100,7 +105,7 @@ windpitch_script_test(realtime_severe_fault integration/realtime_test.py
 
 # --realtime-priority, --lock-memory and --cpu read back from the kernel on
 # every thread, permitted (root) and refused (capabilities dropped).
-windpitch_script_test(realtime_settings_apply_or_warn integration/realtime_settings_test.py ARGS 54
+windpitch_script_test(realtime_settings_apply_or_warn integration/realtime_settings_test.py
                       PROPERTIES LABELS "multiprocess" TIMEOUT 120 SKIP_RETURN_CODE 77)
 
 # Plant, controller and monitor on three hosts: network namespaces joined by a
@@ -136,7 +141,7 @@ endforeach()
 # Skipped (77, with the reason) only where no engine can run at all.
 add_test(NAME compose_on_a_real_engine
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docker/compose_test.py ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/compose_test 18490)
+                 ${CMAKE_CURRENT_BINARY_DIR}/compose_test)
 set_tests_properties(compose_on_a_real_engine PROPERTIES LABELS "multiprocess" TIMEOUT 1500 RUN_SERIAL TRUE
                      SKIP_RETURN_CODE 77)
 
@@ -200,21 +205,14 @@ windpitch_script_test(monitor_and_console_restart_keep_every_alarm reliability/c
 # credentials, no grant, forged permissions) is heard; nothing in clear on
 # the wire. Each run first without security, where the strangers succeed.
 foreach(vendor fastdds cyclonedds)
-  if(vendor STREQUAL "fastdds")
-    set(domain 186)
-    set(port 18453)
-  else()
-    set(domain 187)
-    set(port 18454)
-  endif()
   windpitch_script_test(secure_stack_${vendor} security/secure_stack_test.py
-                        ARGS ${PROJECT_SOURCE_DIR} $<TARGET_FILE:stranger> ${vendor} ${domain} ${port}
+                        ARGS ${PROJECT_SOURCE_DIR} $<TARGET_FILE:stranger> ${vendor}
                         PROPERTIES LABELS "multiprocess" TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
 
 # DDS Security across vendors, measured (docs/security.md has the table).
 windpitch_script_test(security_across_vendors security/across_vendors_test.py
-                      ARGS ${PROJECT_SOURCE_DIR} $<TARGET_FILE:json_publisher> 188
+                      ARGS ${PROJECT_SOURCE_DIR} $<TARGET_FILE:json_publisher>
                       PROPERTIES LABELS "multiprocess" TIMEOUT 300)
 # A DISCON library as the law of `windpitch sim` and `montecarlo`: the
 # project's own equals the built-in law's run (docs/discon.md).
@@ -239,10 +237,10 @@ windpitch_script_test(discon_bridge_cyclonedds_to_fastdds_controller discon/disc
 windpitch_script_test(every_command_prints_the_projects_version package/version_test.py ARGS ${PROJECT_VERSION}
                       PROPERTIES LABELS "unit" TIMEOUT 60)
 windpitch_script_test(installed_windpitch_runs_and_its_cmake_package_builds package/install_test.py
-                      ARGS ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} 18491
+                      ARGS ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
                       PROPERTIES LABELS "unit" TIMEOUT 300)
 windpitch_script_test(deb_installs_and_runs_on_a_fresh_debian package/deb_test.py
-                      ARGS ${CMAKE_CPACK_COMMAND} ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} 18492 230
+                      ARGS ${CMAKE_CPACK_COMMAND} ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION}
                       PROPERTIES LABELS "multiprocess" TIMEOUT 900 SKIP_RETURN_CODE 77)
 windpitch_script_test(service_logs_have_time_level_and_service services/log_test.py
                       PROPERTIES LABELS "unit" TIMEOUT 120)
@@ -250,7 +248,7 @@ windpitch_script_test(service_logs_have_time_level_and_service services/log_test
 windpitch_script_test(record_of_a_lockstep_run_equals_the_sim record/record_test.py
                       PROPERTIES LABELS "multiprocess" TIMEOUT 240)
 # The systemd units: systemd-analyze verify, and each unit's command run.
-windpitch_script_test(systemd_units_verify_and_run package/systemd_test.py ARGS ${PROJECT_SOURCE_DIR}/services/systemd 62
+windpitch_script_test(systemd_units_verify_and_run package/systemd_test.py ARGS ${PROJECT_SOURCE_DIR}/services/systemd
                       PROPERTIES LABELS "unit" TIMEOUT 120 SKIP_RETURN_CODE 77)
 # windpitch health and windpitch hz against a running plant and monitor.
 windpitch_script_test(health_and_hz_see_the_running_services services/health_hz_test.py

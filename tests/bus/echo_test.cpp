@@ -11,6 +11,7 @@
 #include "../common/vendor_print.hpp"
 #include "../common/distinct_sample.hpp"
 #include "common/sample_json.hpp"
+#include "common/test_domains.hpp"
 #include "windpitch/bus/vendor.hpp"
 
 namespace {
@@ -23,7 +24,7 @@ class EchoPrints : public ::testing::TestWithParam<Pair> {};
 
 TEST_P(EchoPrints, TheSampleAsJson) {
   const auto [writer_vendor, echo_vendor] = GetParam();
-  const int domain = 30 + static_cast<int>(writer_vendor) * 2 + static_cast<int>(echo_vendor);
+  const int domain = test::take_domain();
   test::ChildProcess writer({INTEROP_PEER_PATH, "write", "PitchCommand", bus::to_string(writer_vendor),
                              std::to_string(domain)});
   test::ChildProcess echo({WINDPITCH_PATH, "echo", "PitchCommand", "--dds", bus::to_string(echo_vendor), "--domain",
@@ -35,7 +36,7 @@ TEST_P(EchoPrints, TheSampleAsJson) {
 }
 
 TEST(Echo, FiltersByTurbine) {
-  const int domain = 34;
+  const int domain = test::take_domain();
   test::ChildProcess writer({INTEROP_PEER_PATH, "write", "PitchCommand", "fastdds", std::to_string(domain)});
   // The distinct sample's turbine_id is 101: asking for another prints nothing.
   test::ChildProcess echo({WINDPITCH_PATH, "echo", "PitchCommand", "--domain", std::to_string(domain), "--turbine",

@@ -14,6 +14,7 @@
 #include "../common/child_process.hpp"
 #include "../common/vendor_print.hpp"
 #include "windpitch/bus/participant.hpp"
+#include "common/test_domains.hpp"
 
 namespace {
 
@@ -33,13 +34,6 @@ std::vector<std::string> topic_names(bool transient_local_only) {
 
 using Case = std::tuple<std::string, bus::Vendor, bus::Vendor>;
 
-// Each case runs on its own DDS domain, so that cases may run in parallel.
-int domain_for(const Case& c, int base) {
-  const auto names = topic_names(false);
-  const int topic = static_cast<int>(std::find(names.begin(), names.end(), std::get<0>(c)) - names.begin());
-  return base + topic * 4 + static_cast<int>(std::get<1>(c)) * 2 + static_cast<int>(std::get<2>(c));
-}
-
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
   return std::get<0>(info.param) + "_" + bus::to_string(std::get<1>(info.param)) + "_to_" +
          bus::to_string(std::get<2>(info.param));
@@ -53,7 +47,7 @@ std::vector<std::string> peer(const std::string& mode, const Case& c, int domain
 class EveryTopicEveryPair : public ::testing::TestWithParam<Case> {};
 
 TEST_P(EveryTopicEveryPair, WriterToReaderExactly) {
-  const int domain = domain_for(GetParam(), 100);
+  const int domain = test::take_domain();
   ChildProcess writer(peer("write", GetParam(), domain, ""));
   ChildProcess reader(peer("read", GetParam(), domain, "15"));
   const auto code = reader.wait(20s);
@@ -70,7 +64,7 @@ INSTANTIATE_TEST_SUITE_P(Interop, EveryTopicEveryPair,
 class LateJoiner : public ::testing::TestWithParam<Case> {};
 
 TEST_P(LateJoiner, ReceivesWhatWasWrittenBeforeItStarted) {
-  const int domain = domain_for(GetParam(), 150);
+  const int domain = test::take_domain();
   ChildProcess writer(peer("write", GetParam(), domain, "--once"));
   const auto line = writer.read_line(10s);
   ASSERT_TRUE(line.has_value() && *line == "written") << "writer did not write";

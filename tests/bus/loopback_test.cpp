@@ -14,6 +14,7 @@
 
 #include "../common/child_process.hpp"
 #include "../common/vendor_print.hpp"
+#include "common/test_domains.hpp"
 #include "windpitch/bus/vendor.hpp"
 
 namespace {
@@ -59,7 +60,7 @@ void expect_loopback_only(const nlohmann::json& announced, const std::string& li
 
 TEST_P(DefaultConfiguration, AnnouncesOnly127_0_0_1ForTheParticipantAndEveryEndpoint) {
   const auto [vendor, service] = GetParam();
-  const int domain = 20 + static_cast<int>(vendor) * 2 + (service == "plant" ? 1 : 0);
+  const int domain = test::take_domain();
   test::ChildProcess probe({LOCATOR_PROBE_PATH, std::to_string(domain), "9"},
                            {"FASTRTPS_DEFAULT_PROFILES_FILE=" WINDPITCH_FASTDDS_PROFILE});
   test::ChildProcess process(service_command(service, vendor, domain));

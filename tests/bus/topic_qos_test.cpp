@@ -8,6 +8,7 @@
 #include "windpitch/config/config_error.hpp"
 
 #include "windpitch/bus/participant.hpp"
+#include "common/test_domains.hpp"
 
 namespace {
 
@@ -46,7 +47,8 @@ TEST(TopicQos, TheControlLoopStreamsAreKeyedByTurbine) {
 }
 
 TEST(Participant, RejectsADomainOutOfRange) {
-  EXPECT_THROW(bus::Participant::create({bus::Vendor::fastdds, 233, "t", {}}), bus::BusError);
+  const int past_the_last = 233;  // outside the pool: the first domain out of range
+  EXPECT_THROW(bus::Participant::create({bus::Vendor::fastdds, past_the_last, "t", {}}), bus::BusError);
   EXPECT_THROW(bus::Participant::create({bus::Vendor::cyclonedds, -1, "t", {}}), bus::BusError);
 }
 
@@ -58,7 +60,7 @@ TEST(Participant, RefusesToStartWithoutAConfiguration) {
   // configuration to mend (exit status 2), named.
   ::setenv("FASTRTPS_DEFAULT_PROFILES_FILE", "/nonexistent/fastdds.xml", 1);
   try {
-    bus::Participant::create({bus::Vendor::fastdds, 40, "t", {}});
+    bus::Participant::create({bus::Vendor::fastdds, test::take_domain(), "t", {}});
     ADD_FAILURE() << "a participant started without its configuration";
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/fastdds.xml: cannot open"), std::string::npos) << e.what();

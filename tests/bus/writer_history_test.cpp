@@ -2,7 +2,7 @@
 // than its topic's history, and a late-joining reader of the transient-local
 // topic gets exactly those, the newest; without it, the topic's history.
 // Both vendors: the writer in this process, the reader `windpitch echo` in
-// its own (domains 41 and 42).
+// its own (on a domain of the test pool).
 
 #include <gtest/gtest.h>
 
@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../common/child_process.hpp"
+#include "common/test_domains.hpp"
 #include "windpitch/bus/participant.hpp"
 
 namespace {
@@ -46,7 +47,7 @@ class WriterHistory : public ::testing::TestWithParam<bus::Vendor> {};
 
 TEST_P(WriterHistory, KeepsTheNewestOfItsOwnDepthForALateReader) {
   const bool fastdds = GetParam() == bus::Vendor::fastdds;
-  const int domain = fastdds ? 41 : 42;
+  const int domain = test::take_domain();
   std::vector<std::uint64_t> all(10);
   for (std::uint64_t k = 0; k < 10; ++k) all[k] = k;
   if (fastdds) {

@@ -6,7 +6,11 @@ children it starts are handed the number.
 
     from test_domains import take_domain, take_port
     domain = take_domain()          # an int of the pool (tests/common/test_pool)
+    first = take_domains(4)         # the first of 4 consecutive domains of the pool
     port = take_port()              # a TCP port of the pool on 127.0.0.1, free now
+
+A test whose command line is fixed (Node, a shipped script) takes its numbers
+with tests/common/pooled.py instead.
 """
 
 import fcntl
@@ -54,6 +58,30 @@ def _take(kind, numbers, usable=lambda n: True):
 def take_domain():
     """A DDS domain no other test holds."""
     return _take("domain", _pool("domains"))
+
+
+def take_domains(count):
+    """The first of `count` consecutive DDS domains of the pool, all held (for
+    a command that numbers its runs from a first domain)."""
+    numbers = set(_pool("domains"))
+    firsts = [n for n in numbers if all(n + k in numbers for k in range(count))]
+    for first in random.SystemRandom().sample(firsts, len(firsts)):
+        taken = []
+        for k in range(count):
+            try:
+                taken.append(_take("domain", [first + k]))
+            except RuntimeError:
+                break
+        if len(taken) == count:
+            return first
+        for _ in taken:  # a block not wholly free: give back what was taken of it
+            _held.pop().close()
+    raise RuntimeError(f"no {count} consecutive free domains of {POOL_FILE} (locks in {LOCK_DIR})")
+
+
+def held_lock_files():
+    """The file descriptors of the locks this process holds."""
+    return [f.fileno() for f in _held]
 
 
 def _bindable(port):

@@ -22,6 +22,9 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
+from test_domains import take_domain  # noqa: E402
+
+DOMAIN = take_domain()  # every run of a service here, one at a time
 
 # kind: (shipped file, the command that reads it ({} is the file), a key and
 # its line's text as shipped, a wrong type for it, a value out of its range)
@@ -69,7 +72,7 @@ def run(windpitch, work, argv, path, env_extra=None):
     out = os.path.join(work, "out")
     os.makedirs(out, exist_ok=True)
     args = [a.replace("{}", path).replace("OUT", out) for a in argv]
-    env = dict(os.environ, WINDPITCH_DOMAIN="43", **(env_extra or {}))
+    env = dict(os.environ, WINDPITCH_DOMAIN=str(DOMAIN), **(env_extra or {}))
     return subprocess.run([windpitch] + args, capture_output=True, text=True, timeout=120, env=env)
 
 

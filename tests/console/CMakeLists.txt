@@ -22,15 +22,17 @@ set_tests_properties(console_chart_history PROPERTIES LABELS "unit" TIMEOUT 60)
 # The console against running services, with a monitor configuration of its
 # own (the page must draw its limits, not the shipped ones).
 add_test(NAME console_in_chromium
-         COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/console_test.js $<TARGET_FILE:windpitch>
-                 ${CMAKE_CURRENT_BINARY_DIR}/artifacts 86 18486 ${PROJECT_SOURCE_DIR}/config)
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/common/pooled.py
+                 ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/console_test.js $<TARGET_FILE:windpitch>
+                 ${CMAKE_CURRENT_BINARY_DIR}/artifacts @domain @port ${PROJECT_SOURCE_DIR}/config)
 set_tests_properties(console_in_chromium PROPERTIES LABELS "multiprocess" TIMEOUT 120
                      ENVIRONMENT "NODE_PATH=${node_dir}/node_modules")
 
 # What the console trusts: markup from the bus shown as text, orders from
 # another site or without the run's token refused.
 add_test(NAME console_trusts_nothing
-         COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/console_trust_test.js $<TARGET_FILE:windpitch>
-                 $<TARGET_FILE:json_publisher> ${CMAKE_CURRENT_BINARY_DIR}/trust 141 18441 18442)
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/common/pooled.py
+                 ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/console_trust_test.js $<TARGET_FILE:windpitch>
+                 $<TARGET_FILE:json_publisher> ${CMAKE_CURRENT_BINARY_DIR}/trust @domain @port @port @port)
 set_tests_properties(console_trusts_nothing PROPERTIES LABELS "multiprocess" TIMEOUT 120
                      ENVIRONMENT "NODE_PATH=${node_dir}/node_modules")

@@ -17,7 +17,8 @@
 //   loopback, PORT + 2), every request without the password or with a wrong
 //   one is refused with 401, and with it answered.
 //
-// usage: node console_trust_test.js WINDPITCH JSON_PUBLISHER WORK_DIR DOMAIN PORT FOREIGN_PORT
+// usage: node console_trust_test.js WINDPITCH JSON_PUBLISHER WORK_DIR DOMAIN PORT FOREIGN_PORT OPEN_PORT
+// (tests/common/pooled.py gives the domain and the ports)
 
 "use strict";
 const http = require("http");
@@ -26,7 +27,7 @@ const path = require("path");
 const {spawnSync} = require("child_process");
 const {harness} = require("./harness");
 
-const [windpitch, publisher, work, domain, port, foreignPort] = process.argv.slice(2);
+const [windpitch, publisher, work, domain, port, foreignPort, openPort] = process.argv.slice(2);
 const {start, check, failures, until, inPage, logOf, launch, run} = harness(windpitch, work, domain);
 const consoleUrl = `http://127.0.0.1:${port}`;
 
@@ -155,7 +156,7 @@ async function main() {
 
 async function passwordRequired() {
   const console2 = (args, input) => spawnSync(windpitch, ["console", ...args], {input, encoding: "utf8", timeout: 30000});
-  const open = console2(["--address", "0.0.0.0", "--port", String(Number(port) + 2), "--duration", "1"]);
+  const open = console2(["--address", "0.0.0.0", "--port", openPort, "--duration", "1"]);
   check(open.status === 2 && /--password-file/.test(open.stderr),
         `off loopback without a password hash: status ${open.status}, ${open.stderr.trim().split("\n")[0]}`);
   const hashed = console2(["--hash-password"], "correct horse battery\n");
@@ -164,10 +165,10 @@ async function passwordRequired() {
   fs.writeFileSync(badFile, "correct horse battery\n");
   check(hashed.status === 0 && /^pbkdf2-sha256:\d+:[0-9a-f]{32}:[0-9a-f]{64}\n$/.test(hashed.stdout),
         `--hash-password prints a salted hash (${hashed.stdout.trim().slice(0, 30)}...)`);
-  const bad = console2(["--password-file", badFile, "--port", String(Number(port) + 2), "--duration", "1"]);
+  const bad = console2(["--password-file", badFile, "--port", openPort, "--duration", "1"]);
   check(bad.status === 2 && /not a password hash/.test(bad.stderr), `a file that is no hash: status ${bad.status}`);
 
-  const guarded = Number(port) + 2;
+  const guarded = openPort;  // the consoles that must not start, then the one with a password
   start("console-password", ["console", "--port", String(guarded), "--password-file", hashFile, "--dds", "cyclonedds"]);
   const basic = password => ({Authorization: "Basic " + Buffer.from("operator:" + password).toString("base64")});
   const host = {Host: `127.0.0.1:${guarded}`};

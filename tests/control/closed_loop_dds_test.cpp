@@ -20,6 +20,7 @@
 #include "windpitch/bus/participant.hpp"
 #include "windpitch/study/closed_loop.hpp"
 #include "windpitch/control/law_config.hpp"
+#include "common/test_domains.hpp"
 
 namespace {
 
@@ -73,8 +74,7 @@ class ClosedLoopOverDds : public ::testing::TestWithParam<Triple> {};
 
 TEST_P(ClosedLoopOverDds, EqualsTheInProcessLoopAndTheMonitorItsStatistics) {
   const auto [plant_vendor, controller_vendor, monitor_vendor] = GetParam();
-  const int domain = 70 + static_cast<int>(plant_vendor) * 4 + static_cast<int>(controller_vendor) * 2 +
-                     static_cast<int>(monitor_vendor);
+  const int domain = test::take_domain();
   const std::string dir = ::testing::TempDir() + "/closed_loop_" + std::to_string(domain);
   std::filesystem::create_directories(dir);
   const InProcess& expected = in_process();

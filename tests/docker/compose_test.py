@@ -18,7 +18,7 @@ reached. Skipped, with the reason printed, only where this machine cannot run
 an engine at all (not root, no cgroups); an engine that does not come up is a
 failure, with the end of its log.
 
-usage: compose_test.py REPO WORK_DIR PORT
+usage: compose_test.py REPO WORK_DIR
 """
 
 import base64
@@ -33,6 +33,7 @@ import urllib.request
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, skip, verdict  # noqa: E402
+from test_domains import take_port  # noqa: E402
 
 DOCKER = "/usr/bin/docker" if os.path.exists("/usr/bin/docker") else "docker"
 PROJECT = "windpitch-test"
@@ -214,7 +215,7 @@ def secure_phase(c, repo, work, port, failures):
 
 
 def main():
-    repo, work, port = sys.argv[1], sys.argv[2], sys.argv[3]
+    repo, work, port = sys.argv[1], sys.argv[2], str(take_port())
     fresh_directory(work)
     why_not = machine_cannot_run_containers()
     if why_not:

@@ -22,7 +22,7 @@ import test_network  # noqa: E402
 PREFIX = "wpt"  # every namespace this test makes starts with it
 HOSTS = {"plant": ("10.77.0.1", "cyclonedds"), "controller": ("10.77.0.2", "fastdds"),
          "monitor": ("10.77.0.3", "cyclonedds"), "console": ("10.77.0.4", "fastdds")}
-CONSOLE_PORT = 18491
+CONSOLE_PORT = 18491  # outside the pool: on the loopback of the console's own namespace
 SAMPLES = 1500
 
 

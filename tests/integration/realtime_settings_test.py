@@ -9,7 +9,7 @@ from the kernel while the services run:
   CPU that does not exist): one warning for each setting, every thread on
   the default scheduler, and the plant still runs every sample and exits 0.
 
-usage: realtime_settings_test.py WINDPITCH WORK_DIR FIRST_DOMAIN
+usage: realtime_settings_test.py WINDPITCH WORK_DIR
 """
 
 import os
@@ -21,6 +21,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, skip, verdict  # noqa: E402
+from test_domains import take_domain  # noqa: E402
 
 RUN_S = 3  # each plant's real-time run; 300 samples at 100 Hz
 
@@ -120,16 +121,15 @@ def refused(windpitch, vendor, domain, work, failures):
 
 
 def main():
-    windpitch, work, domain = sys.argv[1], fresh_directory(sys.argv[2]), int(sys.argv[3])
+    windpitch, work = sys.argv[1], fresh_directory(sys.argv[2])
     if os.geteuid() != 0:
         return skip("SCHED_FIFO and mlockall are permitted to root here, and the test runs as another user")
     if shutil.which("setpriv") is None or shutil.which("prlimit") is None:
         return skip("setpriv and prlimit (util-linux) are not installed")
     failures = []
     for vendor in ("fastdds", "cyclonedds"):
-        permitted(windpitch, vendor, domain, work, failures)
-        refused(windpitch, vendor, domain + 1, work, failures)
-        domain += 2
+        permitted(windpitch, vendor, take_domain(), work, failures)
+        refused(windpitch, vendor, take_domain(), work, failures)
     return verdict(failures)
 
 

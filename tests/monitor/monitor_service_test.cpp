@@ -23,6 +23,7 @@
 
 #include "../common/child_process.hpp"
 #include "windpitch/bus/participant.hpp"
+#include "common/test_domains.hpp"
 
 namespace {
 
@@ -31,7 +32,6 @@ using namespace std::chrono_literals;
 
 class MonitorService : public ::testing::Test {
  protected:
-  virtual int domain() const { return 80; }
   virtual std::string journal_file() const { return ""; }  // "": one in the test's directory
 
   void start_monitor(const std::vector<std::string>& extra = {}) {
@@ -43,7 +43,7 @@ class MonitorService : public ::testing::Test {
   }
 
   void SetUp() override {
-    kDomain = domain();
+    kDomain = test::take_domain();
     dir_ = std::filesystem::path(::testing::TempDir()) / ("monitor_service_test_" + std::to_string(kDomain));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
@@ -183,10 +183,7 @@ TEST_F(MonitorService, LateAlarmsListAckAndAJournalThatSurvivesKill9) {
 // published (its report's count), none was dropped from the journal's ring,
 // and every one this reader took is there. (The reader keeps the last
 // sample of each alarm, so it need not have taken them all.)
-class MonitorServiceExit : public MonitorService {
- protected:
-  int domain() const override { return 81; }
-};
+class MonitorServiceExit : public MonitorService {};
 
 TEST_F(MonitorServiceExit, JournalsEveryTransitionItPublishedAndDropsNone) {
   ASSERT_TRUE(wait_for(msg::AlarmKind::ALARM_PLANT_SAFE_MODE, msg::AlarmState::ALARM_ACTIVE_UNACKED));
@@ -211,10 +208,7 @@ TEST_F(MonitorServiceExit, JournalsEveryTransitionItPublishedAndDropsNone) {
 // joins after the restart sees it), the breach still there raises no new
 // occurrence, an acknowledgement of the old id is taken, and new alarms get
 // ids above the old ones.
-class MonitorServiceRestart : public MonitorService {
- protected:
-  int domain() const override { return 83; }
-};
+class MonitorServiceRestart : public MonitorService {};
 
 TEST_F(MonitorServiceRestart, TakesUpEveryUnresolvedAlarmFromItsJournal) {
   // No controller: the plant feathers (plant_safe_mode) and every sample is
@@ -269,7 +263,6 @@ TEST_F(MonitorServiceRestart, TakesUpEveryUnresolvedAlarmFromItsJournal) {
 // every alarm so that the operator sees them.
 class MonitorServiceDiskFull : public MonitorService {
  protected:
-  int domain() const override { return 82; }
   std::string journal_file() const override { return "/dev/full"; }
 };
 

@@ -12,7 +12,7 @@ from this machine (the chroot shares its loopback).
 Skipped, with the reason, only where not root (debootstrap and chroot need
 root; CI runs scripts/test as root).
 
-usage: deb_test.py WINDPITCH WORK_DIR CPACK BUILD_DIR REPO VERSION PORT DOMAIN
+usage: deb_test.py WINDPITCH WORK_DIR CPACK BUILD_DIR REPO VERSION
 """
 
 import csv
@@ -28,6 +28,7 @@ import urllib.request
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, os.pardir, "common"))
 from script_test import fresh_directory, skip, verdict  # noqa: E402
+from test_domains import take_domain, take_port  # noqa: E402
 
 SIM_S = 5
 CONSOLE_S = 25
@@ -48,7 +49,8 @@ def mounted_under(root):
 
 
 def main():
-    _, work, cpack, build_dir, repo, version, port, domain = sys.argv[1:9]
+    _, work, cpack, build_dir, repo, version = sys.argv[1:7]
+    port, domain = take_port(), take_domain()
     if os.geteuid() != 0:
         return skip("debootstrap and chroot need root (CI runs scripts/test as root)")
     fresh_directory(work)

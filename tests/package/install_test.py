@@ -12,7 +12,7 @@ a CMake package others build against:
   found in its build, and its one MNACC step equals the installed sim's first
   sample (as tests/law_alone's does).
 
-usage: install_test.py WINDPITCH WORK_DIR CMAKE BUILD_DIR CONSOLE_PORT
+usage: install_test.py WINDPITCH WORK_DIR CMAKE BUILD_DIR
 """
 
 import json
@@ -27,6 +27,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, os.pardir, "common"))
 sys.path.insert(0, os.path.join(HERE, os.pardir, "law_alone"))
 from script_test import fresh_directory, verdict  # noqa: E402
+from test_domains import take_domain, take_port  # noqa: E402
 from law_alone_test import first_sample_differs  # noqa: E402
 
 DDS_PACKAGES = ("fastrtps_DIR", "fastcdr_DIR", "CycloneDDS_DIR")
@@ -45,7 +46,7 @@ def console_serves(windpitch, port, work):
     env = dict(os.environ)
     env.pop("WINDPITCH_CONSOLE_WEB", None)
     log = open(os.path.join(work, "console.log"), "w")
-    console = subprocess.Popen([windpitch, "console", "--port", str(port), "--domain", "139"],
+    console = subprocess.Popen([windpitch, "console", "--port", str(port), "--domain", str(take_domain())],
                                stdout=log, stderr=subprocess.STDOUT, env=env)
     failures = []
     try:
@@ -72,7 +73,8 @@ def console_serves(windpitch, port, work):
 
 
 def main():
-    _, work, cmake, build_dir, port = sys.argv[1:6]
+    _, work, cmake, build_dir = sys.argv[1:5]
+    port = take_port()
     fresh_directory(work)
     failures = []
     staged, prefix = os.path.join(work, "staged"), os.path.join(work, "moved", "prefix")

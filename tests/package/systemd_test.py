@@ -7,7 +7,7 @@ unit's command line, as systemd would run it (%i the instance, %% a %, its
 *_ARGS empty, in a state directory of its own), starts and ends cleanly
 (status 0) when given --duration.
 
-usage: systemd_test.py WINDPITCH WORK_DIR UNITS_DIR DOMAIN
+usage: systemd_test.py WINDPITCH WORK_DIR UNITS_DIR
 """
 
 import glob
@@ -21,12 +21,14 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, os.pardir, "common"))
 from script_test import fresh_directory, skip, verdict  # noqa: E402
+from test_domains import take_domain, take_port  # noqa: E402
 
 INSTANCE = "test"
 
 
 def main():
-    windpitch, work, units, domain = sys.argv[1:5]
+    windpitch, work, units = sys.argv[1:4]
+    domain, port = str(take_domain()), str(take_port())
     analyze = shutil.which("systemd-analyze")
     if analyze is None:
         return skip("no systemd-analyze on this machine (Debian's systemd package)")
@@ -61,7 +63,7 @@ def main():
         words = [w for w in words if not w.startswith("$WINDPITCH_")]
         state = os.path.join(work, "state", unit.split("@")[0])
         os.makedirs(state)
-        extra = ["--port", "18493"] if unit.startswith("windpitch-console") else []  # not 8080 in a test
+        extra = ["--port", port] if unit.startswith("windpitch-console") else []  # not 8080 in a test
         r = subprocess.run([windpitch, *words, *extra, "--duration", "0.5", "--domain", domain], cwd=state,
                            capture_output=True, text=True, timeout=60)
         if r.returncode != 0:

@@ -15,6 +15,7 @@
 
 #include "../common/child_process.hpp"
 #include "../common/vendor_print.hpp"
+#include "common/test_domains.hpp"
 #include "script.hpp"
 #include "windpitch/plant/plant_runtime.hpp"
 
@@ -59,7 +60,7 @@ class LockstepOverDds : public ::testing::TestWithParam<Pair> {};
 
 TEST_P(LockstepOverDds, EqualsTheLibraryDrivenDirectly) {
   const auto [plant_vendor, controller_vendor] = GetParam();
-  const int domain = 50 + static_cast<int>(plant_vendor) * 2 + static_cast<int>(controller_vendor);
+  const int domain = test::take_domain();
   const std::string out = ::testing::TempDir() + "/lockstep_" + std::to_string(domain) + ".txt";
   test::ChildProcess controller({SCRIPTED_CONTROLLER_PATH, bus::to_string(controller_vendor), std::to_string(domain),
                                  std::to_string(kTurbines), std::to_string(kSamples), out});
@@ -99,7 +100,7 @@ std::pair<long, long> late_and_unanswered(const std::string& log, std::uint32_t 
 // bit for bit. A run with a late or missing command proves nothing either
 // way (a loaded machine): it is tried again, up to three times.
 TEST(RealTimeOverDds, WithoutLateCommandsEqualsTheLockstepRun) {
-  const int domain = 58;
+  const int domain = test::take_domain();
   const plant::Scenario s = plant::load_scenario(LOCKSTEP_SCENARIO);
   for (int attempt = 1; attempt <= 3; ++attempt) {
     const std::string out = ::testing::TempDir() + "/realtime_" + std::to_string(domain) + ".txt";

@@ -22,6 +22,7 @@
 
 #include "../common/child_process.hpp"
 #include "../common/plausible_measurement.hpp"
+#include "common/test_domains.hpp"
 #include "windpitch/bus/participant.hpp"
 #include "windpitch/control/law_config.hpp"
 #include "windpitch/study/closed_loop.hpp"
@@ -117,7 +118,7 @@ class AStranger : public ::testing::TestWithParam<Vendors> {};
 
 TEST_P(AStranger, NeverChangesTheLoopAndIsAlarmed) {
   const auto [plant_vendor, controller_vendor] = GetParam();
-  const int domain = 90 + static_cast<int>(plant_vendor);
+  const int domain = test::take_domain();
   const std::string dir = ::testing::TempDir() + "/stranger_" + std::to_string(domain);
   std::filesystem::remove_all(dir);  // no journal of an earlier run for the monitor to take up
   std::filesystem::create_directories(dir);
@@ -218,7 +219,7 @@ TEST_P(AStranger, NeverChangesTheLoopAndIsAlarmed) {
 // the in-process MNACC loop bit for bit (one PI command would change it), the
 // plant never changed controller, and the monitor judged the primary's states.
 TEST(AWeakerStandby, NeverHasACommandApplied) {
-  const int domain = 93;
+  const int domain = test::take_domain();
   const std::string dir = ::testing::TempDir() + "/standby_lockstep";
   std::filesystem::remove_all(dir);  // no journal of an earlier run for the monitor to take up
   std::filesystem::create_directories(dir);

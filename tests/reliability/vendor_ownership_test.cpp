@@ -17,6 +17,7 @@
 
 #include "../common/child_process.hpp"
 #include "ownership_qos.hpp"
+#include "common/test_domains.hpp"
 
 namespace {
 
@@ -29,8 +30,7 @@ class VendorOwnership : public ::testing::TestWithParam<Case> {};
 
 TEST_P(VendorOwnership, HandsOverOnlyAfterTheDeadlineOrLease) {
   const auto [primary_vendor, backup_vendor, sig] = GetParam();
-  const int domain = 200 + static_cast<int>(primary_vendor) * 4 + static_cast<int>(backup_vendor) * 2 +
-                     (sig == SIGKILL ? 1 : 0);
+  const int domain = test::take_domain();
   auto participant = bus::Participant::create({primary_vendor, domain, "ownership_reader", {}});
   const bus::TopicDescriptor& topic = msg::TopicTraits<msg::PitchCommand>::descriptor();
   bus::Reader<msg::PitchCommand> reader(participant->create_raw_reader(topic, test::exclusive_command_qos()));

@@ -21,7 +21,7 @@ participant whose GUID orders first, a GUID DDS Security derives from the
 certificate). Should a vendor fix that, this test fails and the docs and
 `windpitch up --secure`'s refusal of mixed vendors are to be revisited.
 
-usage: across_vendors_test.py WINDPITCH WORK_DIR REPO JSON_PUBLISHER FIRST_DOMAIN
+usage: across_vendors_test.py WINDPITCH WORK_DIR REPO JSON_PUBLISHER
 """
 
 import json
@@ -31,6 +31,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
+from test_domains import take_domain  # noqa: E402
 
 PROBE_S = 12  # a secure match across vendors took 1 to 3 s here; room for a loaded machine
 PAIRS = {  # (writer identity, reader identity, topic, sample)
@@ -63,10 +64,9 @@ def probe(windpitch, publisher, keys, pair, writer_vendor, reader_vendor, domain
 
 
 def main():
-    windpitch, work, repo, publisher, first_domain = sys.argv[1:6]
+    windpitch, work, repo, publisher = sys.argv[1:5]
     fresh_directory(work)
     failures, results = [], []
-    domain = int(first_domain)
     for key in ("ec", "rsa"):
         keys = os.path.join(work, key)
         subprocess.run([os.path.join(repo, "scripts", "make-security"), "--key", key, keys], check=True,
@@ -74,12 +74,12 @@ def main():
         for pair in PAIRS:
             ways = {}
             for writer_vendor, reader_vendor in (("fastdds", "cyclonedds"), ("cyclonedds", "fastdds")):
+                domain = take_domain()
                 got = probe(windpitch, publisher, keys, pair, writer_vendor, reader_vendor, domain, work)
                 if not got["works"] and not got["handshake_failed"]:
                     # Neither outcome the docs describe: measured once more (a loaded machine), and reported.
                     got = dict(probe(windpitch, publisher, keys, pair, writer_vendor, reader_vendor, domain, work),
                                retried=True)
-                domain += 1
                 ways[writer_vendor] = got
                 results.append({"key": key, "pair": pair, "writer": writer_vendor, "reader": reader_vendor, **got})
                 print(f"{key:3s} {pair:20s} writer {writer_vendor:10s} reader {reader_vendor:10s} "

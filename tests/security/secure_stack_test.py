@@ -25,7 +25,7 @@ its own (forged).
 Also: `windpitch up --secure` with mixed vendors is refused (status 2) with
 its reason. Skipped (77) without root (tcpdump needs it; CI runs as root).
 
-usage: secure_stack_test.py WINDPITCH WORK_DIR REPO STRANGER VENDOR DOMAIN PORT
+usage: secure_stack_test.py WINDPITCH WORK_DIR REPO STRANGER VENDOR
 """
 
 import json
@@ -38,6 +38,7 @@ import urllib.request
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, skip, verdict  # noqa: E402
+from test_domains import take_domain, take_port  # noqa: E402
 
 RUN_S = 14            # wall seconds of each `up`
 STRANGERS_AT_S = 3.0  # after discovery and the start-up transient
@@ -170,8 +171,8 @@ def judge_secure(seen, failures):
 
 
 def main():
-    windpitch, work, repo, stranger, vendor, domain, port = sys.argv[1:8]
-    domain, port = int(domain), int(port)
+    windpitch, work, repo, stranger, vendor = sys.argv[1:6]
+    domain, port = take_domain(), take_port()
     if os.geteuid() != 0:
         return skip("capturing loopback traffic (tcpdump) needs root (CI runs scripts/test as root)")
     fresh_directory(work)
