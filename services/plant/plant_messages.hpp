@@ -2,6 +2,8 @@
 // The plant library's signals as IDL samples (fault commands: common/fault_messages.hpp).
 // Plain copies into preallocated samples: nothing allocates.
 
+#include <optional>
+
 #include "windpitch/latency_histogram.hpp"
 #include "windpitch/msg/windpitch.hpp"
 #include "windpitch/plant/plant_runtime.hpp"
@@ -31,6 +33,9 @@ struct CommandCounters {
   LatencyPercentiles round_trip;  // of every command applied since start
   msg::FixedString<15> controller_in_command;  // whose command was applied last
   std::uint64_t controller_changes = 0;
+  // The first sample given no answer of its own in time (none, or a late
+  // answer to the one before): a real-time run equals the lockstep run up to it.
+  std::optional<std::uint64_t> first_untimely_sample;
 };
 void fill_truth(const plant::PlantRuntime& p, std::uint32_t turbine_id, const CommandCounters& counters,
                 msg::PlantTruth& out);

@@ -264,6 +264,8 @@ class PlantService {
     for (Served& s : served_) {
       const std::uint64_t owner = s.arbiter.owner();
       const plant::CommandOffer* chosen = s.arbiter.choose();
+      const bool untimely = chosen == nullptr || s.arbiter.late_applied() != s.counters.late_applied;
+      if (untimely && !s.counters.first_untimely_sample) s.counters.first_untimely_sample = s.runtime->sample();
       s.counters.late_applied = s.arbiter.late_applied();
       s.counters.stood_in = s.arbiter.stood_in();
       if (chosen == nullptr) continue;  // the runtime counts the sample as missed
@@ -354,16 +356,19 @@ class PlantService {
   void report(std::uint64_t samples, std::uint64_t overruns) const {
     for (const Served& s : served_) {
       const auto& g = s.runtime->guard();
+      const std::string first_untimely =
+          s.counters.first_untimely_sample ? std::to_string(*s.counters.first_untimely_sample) : "none";
       log::info(
                    "turbine %u: %llu samples to t = %.2f s, mode %s; commands applied %llu, "
-                   "clamped %llu, rejected %llu, late %llu, late applied %llu; samples without an answer %llu",
+                   "clamped %llu, rejected %llu, late %llu, late applied %llu; samples without an answer %llu; "
+                   "first sample not answered in time %s",
                    s.id, static_cast<unsigned long long>(samples), s.runtime->time_s(),
                    plant::to_string(s.runtime->mode()), static_cast<unsigned long long>(g.applied()),
                    static_cast<unsigned long long>(g.clamped()),
                    static_cast<unsigned long long>(g.rejected() + s.counters.invalid),
                    static_cast<unsigned long long>(s.counters.late),
                    static_cast<unsigned long long>(s.counters.late_applied),
-                   static_cast<unsigned long long>(s.runtime->missed_samples()));
+                   static_cast<unsigned long long>(s.runtime->missed_samples()), first_untimely.c_str());
       const LatencyPercentiles r = s.round_trip.percentiles();
       log::info(
                    "turbine %u: round trip of %llu commands applied [us]: p50 %.1f, p90 %.1f, "

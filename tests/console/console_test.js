@@ -71,7 +71,7 @@ const chartsOf = (page, turbine) => page.evaluate(id => [...document.querySelect
     };
   }), turbine);
 
-async function checkCharts(page, limits, firstShown) {
+async function checkCharts(page, limits, opened, firstShown) {
   await inPage(page, "waiting for the charts to draw", () => {
     const chart = Chart.getChart(document.querySelector("#turbine-1 canvas[data-chart=rotor]"));
     return chart && chart.data.datasets[0].data.length > 20 && chart.data.datasets[1].data.length > 0;
@@ -117,7 +117,9 @@ async function checkCharts(page, limits, firstShown) {
         tip.body.some(l => l === `limit δω_r: ${SPEED_LIMIT.toFixed(4)}`), `hover shows the values (${tip.title}; ${tip.body})`);
   await page.mouse.move(0, 0);
 
-  // The window: 20 s shows 20 s; 10 min shows every sample the page has had.
+  // The window: 20 s shows 20 s; 10 min shows every sample the page has had,
+  // from its first (no older than the page, no newer than the first the test
+  // read from it: the test reads later than the page draws, by seconds under load).
   const span = async () => { const c = (await chartsOf(page, 1))[0]; return c.xMax - c.xMin; };
   await page.selectOption("#window", "20");
   await inPage(page, "waiting for 20 s of samples", from =>
@@ -127,11 +129,10 @@ async function checkCharts(page, limits, firstShown) {
   check(Math.abs(twenty - 20) < 0.2, `the 20 s window shows 20 s (${twenty.toFixed(2)} s)`);
   await page.selectOption("#window", "600");
   await sleep(500);  // timed: the charts' next redraws
-  const shown = Number(await page.locator("#turbine-1 .sim-time").textContent());
-  const tenMinutes = await span();
-  check(tenMinutes > twenty + 1 && Math.abs(tenMinutes - (shown - firstShown)) < 1,
-        `the 10 min window shows every sample since the page opened (${tenMinutes.toFixed(1)} s, ` +
-        `from ${firstShown} s to ${shown} s)`);
+  const tenMinutes = await span(), from = (await chartsOf(page, 1))[0].xMin;
+  check(tenMinutes > twenty + 1 && from >= opened - 0.01 && from <= firstShown,
+        `the 10 min window shows every sample since the page opened (${tenMinutes.toFixed(1)} s from ` +
+        `${from.toFixed(2)} s; opened at ${opened.toFixed(2)} s, first read ${firstShown} s)`);
   await page.selectOption("#window", "60");
 }
 
@@ -174,6 +175,8 @@ async function main() {
   page.on("response", r => { if (r.status() >= 400) failures.push(`the page asked for ${r.url()}: ${r.status()}`); });
   const elsewhere = [];
   page.on("request", r => { if (!r.url().startsWith(`http://127.0.0.1:${port}/`)) elsewhere.push(r.url()); });
+  // The turbine's time as the page opens [s]: the page's first sample is no older.
+  const opened = (await api("/api/state")).turbines.find(t => t.turbine_id === 1)?.truth?.sim_time_s ?? 0;
   await page.goto(`http://127.0.0.1:${port}/`);
   check(await page.evaluate(() => typeof Chart === "function" && Chart.version.startsWith("3.")),
         "the page has Chart.js 3, from the console");
@@ -195,7 +198,7 @@ async function main() {
   }));
   check(samplesPerSecond >= 10, `at least 10 new samples a second on the page (${samplesPerSecond})`);
 
-  await checkCharts(page, await api("/api/limits"), firstShown);
+  await checkCharts(page, await api("/api/limits"), opened, firstShown);
   await checkFaultForm(page);
 
   // The late-joining console lists the alarm raised before it started.

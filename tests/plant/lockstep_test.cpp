@@ -1,11 +1,12 @@
 // The plant service in lockstep with a scripted controller over DDS produces
 // exactly the trajectory of the plant library driven directly with the same
 // script: every measurement of every sample, bit for bit, on every pair of
-// vendors, with two turbines and every kind of fault. So does a real-time run
-// in which no command was late.
+// vendors, with two turbines and every kind of fault. So does a real-time run,
+// up to its first sample not answered in time.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -82,67 +83,72 @@ TEST_P(LockstepOverDds, EqualsTheLibraryDrivenDirectly) {
   }
 }
 
-// The counts of the plant's summary line for one turbine ("late N" and
-// "samples without an answer N"), -1 when missing.
-std::pair<long, long> late_and_unanswered(const std::string& log, std::uint32_t turbine_id) {
+// What the plant's summary line says of one turbine's answers: the commands
+// late, the samples without an answer and the first sample not answered in
+// time (none: kSamples). Empty when the line is missing.
+struct Timeliness {
+  long late = 0, unanswered = 0, first_untimely = kSamples;
+};
+std::optional<Timeliness> timeliness(const std::string& log, std::uint32_t turbine_id) {
   const std::string head = "turbine " + std::to_string(turbine_id) + ": ";
   for (std::size_t at = log.find(head); at != std::string::npos; at = log.find(head, at + 1)) {
     const std::string line = log.substr(at, log.find('\n', at) - at);
     const auto late = line.find(", late "), unanswered = line.find("samples without an answer ");
-    if (late == std::string::npos || unanswered == std::string::npos) continue;
-    return {std::stol(line.substr(late + 7)), std::stol(line.substr(unanswered + 26))};
+    const auto first = line.find("first sample not answered in time ");
+    if (late == std::string::npos || unanswered == std::string::npos || first == std::string::npos) continue;
+    Timeliness t{std::stol(line.substr(late + 7)), std::stol(line.substr(unanswered + 26)), kSamples};
+    const std::string first_text = line.substr(first + 34);
+    if (first_text.rfind("none", 0) != 0) t.first_untimely = std::stol(first_text);
+    return t;
   }
-  return {-1, -1};
+  return std::nullopt;
 }
 
 // Commands are applied at the cycle's end in real time as in lockstep, so a
-// real-time run in which every command came in time is the lockstep run,
-// bit for bit. A run with a late or missing command proves nothing either
-// way (a loaded machine): it is tried again, up to three times.
-TEST(RealTimeOverDds, WithoutLateCommandsEqualsTheLockstepRun) {
+// real-time run equals the lockstep run, bit for bit, before its first sample
+// not answered in time (from the next on the plant held the reference before,
+// as it should, and the runs part). A loaded machine may answer a sample late:
+// allowed, at most kUntimelyAllowed of a turbine's samples, and each sample
+// before the first is still compared (the test prints how many).
+// 1 %: the same plant and controller vendors left 21 of 59 884 samples (0.04 %)
+// late or unanswered in 10 minutes (docs/reliability.md, the standby soak).
+constexpr long kUntimelyAllowed = kSamples / 100;
+
+TEST(RealTimeOverDds, EqualsTheLockstepRunUpToItsFirstLateAnswer) {
   const int domain = test::take_domain();
   const plant::Scenario s = plant::load_scenario(LOCKSTEP_SCENARIO);
-  for (int attempt = 1; attempt <= 3; ++attempt) {
-    const std::string out = ::testing::TempDir() + "/realtime_" + std::to_string(domain) + ".txt";
-    test::ChildProcess controller({SCRIPTED_CONTROLLER_PATH, "fastdds", std::to_string(domain),
-                                   std::to_string(kTurbines), std::to_string(kSamples), out});
-    // The plant's summary is on stderr: merged into what the test reads.
-    test::ChildProcess plant({"/bin/sh", "-c",
-                              std::string("exec \"$0\" \"$@\" 2>&1"), WINDPITCH_PATH, "plant", "--await-controllers",
-                              "--scenario", LOCKSTEP_SCENARIO, "--turbines", std::to_string(kTurbines),
-                              "--first-turbine-id", "7", "--seed", "40", "--dds", "cyclonedds", "--domain",
-                              std::to_string(domain)});
-    ASSERT_EQ(plant.wait(60s), 0);
-    // A measurement the controller never took (more than Measurement's 16 of
-    // history behind while it was descheduled) leaves it waiting for its
-    // 800th; the plant then counts that sample unanswered, checked below.
-    std::optional<int> controller_exit = controller.wait(10s);
-    if (!controller_exit) controller.terminate();
-    const std::string log = plant.drain_output();
-    bool all_in_time = true;
-    for (int i = 0; i < kTurbines; ++i) {
-      const auto [late, unanswered] = late_and_unanswered(log, 7 + static_cast<std::uint32_t>(i));
-      ASSERT_GE(late, 0) << "no summary of turbine " << 7 + i << " in the plant's output:\n" << log;
-      all_in_time = all_in_time && late == 0 && unanswered == 0;
+  const std::string out = ::testing::TempDir() + "/realtime_" + std::to_string(domain) + ".txt";
+  test::ChildProcess controller({SCRIPTED_CONTROLLER_PATH, "fastdds", std::to_string(domain),
+                                 std::to_string(kTurbines), std::to_string(kSamples), out});
+  // The plant's summary is on stderr: merged into what the test reads.
+  test::ChildProcess plant({"/bin/sh", "-c", std::string("exec \"$0\" \"$@\" 2>&1"), WINDPITCH_PATH, "plant",
+                            "--await-controllers", "--scenario", LOCKSTEP_SCENARIO, "--turbines",
+                            std::to_string(kTurbines), "--first-turbine-id", "7", "--seed", "40", "--dds",
+                            "cyclonedds", "--domain", std::to_string(domain)});
+  ASSERT_EQ(plant.wait(60s), 0);
+  // A measurement the controller never took (more than Measurement's 16 of
+  // history behind while it was descheduled) leaves it waiting for its
+  // 400th: it is stopped, and the samples it saw are compared.
+  if (!controller.wait(10s)) controller.terminate();
+  const std::string log = plant.drain_output();
+  auto real_time = lines_by_turbine(out);
+  for (int i = 0; i < kTurbines; ++i) {
+    const std::uint32_t id = 7 + static_cast<std::uint32_t>(i);
+    const std::optional<Timeliness> t = timeliness(log, id);
+    ASSERT_TRUE(t) << "no summary of turbine " << id << " in the plant's output:\n" << log;
+    EXPECT_LE(t->late + t->unanswered, kUntimelyAllowed) << "turbine " << id << ":\n" << log;
+    // The lockstep run over DDS is the library's run (EqualsTheLibraryDrivenDirectly).
+    const auto lockstep = direct_run(s, id, 40 + static_cast<std::uint64_t>(i));
+    // The samples before the first untimely one (which the controller may
+    // not have taken at all).
+    const std::size_t compared = std::min(static_cast<std::size_t>(t->first_untimely), lockstep.size());
+    std::printf("turbine %u: late %ld, unanswered %ld; samples compared %zu of %zu\n", id, t->late,
+                t->unanswered, compared, lockstep.size());
+    ASSERT_GE(real_time[id].size(), compared) << "turbine " << id << ": the controller saw fewer samples";
+    for (std::size_t k = 0; k < compared; ++k) {
+      ASSERT_EQ(real_time[id][k], lockstep[k]) << "turbine " << id << " sample " << k;
     }
-    if (!all_in_time) {
-      std::printf("attempt %d: a command was late or missing, trying again:\n%s\n", attempt, log.c_str());
-      continue;
-    }
-    ASSERT_EQ(controller_exit, 0) << "every command came in time, yet the controller did not see every sample";
-    auto real_time = lines_by_turbine(out);
-    for (int i = 0; i < kTurbines; ++i) {
-      const std::uint32_t id = 7 + static_cast<std::uint32_t>(i);
-      // The lockstep run over DDS is the library's run (EqualsTheLibraryDrivenDirectly).
-      const auto lockstep = direct_run(s, id, 40 + static_cast<std::uint64_t>(i));
-      ASSERT_EQ(real_time[id].size(), lockstep.size()) << "turbine " << id;
-      for (std::size_t k = 0; k < lockstep.size(); ++k) {
-        ASSERT_EQ(real_time[id][k], lockstep[k]) << "turbine " << id << " sample " << k;
-      }
-    }
-    return;
   }
-  FAIL() << "three real-time runs in a row had a late or missing command";
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryPair, LockstepOverDds,

@@ -6,15 +6,18 @@ writing ServiceStatus read by the operator, and the reverse; the plant writing
 Measurement read by a controller) and both ways round (writer on Fast DDS and reader on
 Cyclone, and the reverse). A probe is one tests/common/json_publisher and
 one `windpitch echo --count 1`: it works when the reader gets the sample
-within PROBE_S (12 s). A probe that neither works nor fails at the
-handshake is measured once more, and says so.
+within PROBE_S (12 s), and prints how long it took. One try each: a probe
+that neither works nor is refused by Cyclone fails the test, with both
+participants' logs in WORK_DIR.
 
 Printed as a table and written to WORK_DIR/results.json (docs/security.md
 has it). Asserted, as docs/security.md says: every pair of identities works
 in exactly one of its two vendor assignments, the same for both key types;
-every failure is Cyclone's "Begin handshake reply failed" (it cannot read
-the Diffie-Hellman public key Fast DDS sends when Fast DDS begins the
-handshake); and which way works is decided by the two identities, not by
+every failure is Cyclone's refusal of the Fast DDS identity: "Begin
+handshake reply failed" (it cannot read the Diffie-Hellman public key Fast
+DDS sends when Fast DDS begins the handshake) or, now and then, "Remote
+secure participant ... not allowed" as it discovers the Fast DDS participant
+(the result is printed with each probe); and which way works is decided by the two identities, not by
 which one writes: guest and operator work with the guest on Cyclone whether
 the guest writes or reads (consistent with the handshake being begun by the
 participant whose GUID orders first, a GUID DDS Security derives from the
@@ -28,6 +31,7 @@ import json
 import os
 import subprocess
 import sys
+import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, verdict  # noqa: E402
@@ -39,14 +43,18 @@ PAIRS = {  # (writer identity, reader identity, topic, sample)
     "plant to controller": ("plant", "controller", "Measurement", {"turbine_id": 9, "sample_sequence": 1}),
     "operator to guest": ("operator", "guest", "ServiceStatus", {"service_name": "probe"}),
 }
-HANDSHAKE_FAILED = "Begin handshake reply failed"
-RETRIED = " (measured twice: the first neither worked nor failed at the handshake)"
+# Cyclone's two refusals of a Fast DDS participant: at the handshake (most
+# runs), or of the proxy participant as it is discovered, no local
+# participant matching it (with RSA keys, also logged by probes that work, a
+# later announcement accepted: docs/security.md).
+REFUSALS = ("Begin handshake reply failed", "Remote secure participant")
 
 
 def probe(windpitch, publisher, keys, pair, writer_vendor, reader_vendor, domain, log_dir):
     writer, reader, topic, sample = PAIRS[pair]
-    name = f"{pair.replace(' ', '_')}.{writer_vendor}_to_{reader_vendor}"
+    name = f"{os.path.basename(keys)}.{pair.replace(' ', '_')}.{writer_vendor}_to_{reader_vendor}"
     out_path = os.path.join(log_dir, name + ".writer.log")
+    started = time.monotonic()
     with open(out_path, "w") as out:
         w = subprocess.Popen([publisher, topic, json.dumps(sample), "--dds", writer_vendor, "--domain", str(domain),
                               "--secure", os.path.join(keys, writer), "--for-s", str(PROBE_S + 5)],
@@ -60,7 +68,9 @@ def probe(windpitch, publisher, keys, pair, writer_vendor, reader_vendor, domain
             w.wait(timeout=10)
     open(os.path.join(log_dir, name + ".reader.log"), "w").write(r.stdout + r.stderr)
     logs = open(out_path).read() + r.stdout + r.stderr
-    return {"works": r.returncode == 0 and '"' in r.stdout, "handshake_failed": HANDSHAKE_FAILED in logs}
+    refusal = next((m for m in REFUSALS if m in logs), None)
+    return {"works": r.returncode == 0 and '"' in r.stdout, "refused": refusal,
+            "seconds": round(time.monotonic() - started, 2)}
 
 
 def main():
@@ -76,19 +86,15 @@ def main():
             for writer_vendor, reader_vendor in (("fastdds", "cyclonedds"), ("cyclonedds", "fastdds")):
                 domain = take_domain()
                 got = probe(windpitch, publisher, keys, pair, writer_vendor, reader_vendor, domain, work)
-                if not got["works"] and not got["handshake_failed"]:
-                    # Neither outcome the docs describe: measured once more (a loaded machine), and reported.
-                    got = dict(probe(windpitch, publisher, keys, pair, writer_vendor, reader_vendor, domain, work),
-                               retried=True)
                 ways[writer_vendor] = got
                 results.append({"key": key, "pair": pair, "writer": writer_vendor, "reader": reader_vendor, **got})
                 print(f"{key:3s} {pair:20s} writer {writer_vendor:10s} reader {reader_vendor:10s} "
                       f"{'works' if got['works'] else 'fails'}"
-                      f"{' (Cyclone: ' + HANDSHAKE_FAILED + ')' if got['handshake_failed'] else ''}"
-                      f"{RETRIED * got.get('retried', 0)}", flush=True)
-                if not got["works"] and not got["handshake_failed"]:
-                    failures.append(f"{key} {pair} {writer_vendor} to {reader_vendor}: fails, but not at the "
-                                    "handshake as documented")
+                      f"{' (Cyclone: ' + got['refused'] + ')' if got['refused'] and not got['works'] else ''}"
+                      f" in {got['seconds']:.2f} s", flush=True)
+                if not got["works"] and not got["refused"]:
+                    failures.append(f"{key} {pair} {writer_vendor} to {reader_vendor}: fails, but not by Cyclone's "
+                                    f"refusal as documented (logs: {work}/{key}.{pair.replace(' ', '_')}.*)")
             if sum(w["works"] for w in ways.values()) != 1:
                 failures.append(f"{key} {pair}: works in {sum(w['works'] for w in ways.values())} of its two "
                                 "vendor assignments, not in exactly one (docs/security.md)")
