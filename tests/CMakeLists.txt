@@ -63,6 +63,8 @@ windpitch_script_test(claims_of_the_montecarlo_study sim/claims_test.py ARGS 10
 # tools/analysis's count of the actuator's limits at the samples outside.
 windpitch_script_test(actuator_at_violations_counts_the_study analysis/actuator_at_violations_test.py
                       PROPERTIES LABELS "unit" TIMEOUT 120)
+windpitch_script_test(failover_summary_reads_the_stress_output analysis/failover_summary_test.py
+                      PROPERTIES LABELS "unit" TIMEOUT 60)
 windpitch_script_test(ctrl_c_stops_sim_and_montecarlo_promptly sim/interrupt_test.py PROPERTIES LABELS "unit" TIMEOUT 120)
 windpitch_script_test(tune_writes_a_file_the_controller_accepts sim/tune_test.py PROPERTIES LABELS "unit")
 windpitch_script_test(controller_makes_the_laws_of_its_turbines_at_start controller/prepared_laws_test.py
