@@ -13,6 +13,8 @@ import os
 import re
 import sys
 
+from test_sources import source_lines
+
 HAND_KEPT = re.compile(
     r"""--domain["',\s]+"?[1-9]"""             # "--domain", "42" / --domain 42
     r"""|\bdomain\s*=\s*[1-9]"""                # domain = 42 / kDomain = 42
@@ -25,20 +27,14 @@ SOURCES = (".py", ".cpp", ".hpp", ".c", ".js", ".sh", "CMakeLists.txt")
 
 def main():
     root = sys.argv[1]
-    hand_kept, files = [], 0
-    for folder, dirs, names in os.walk(root):
-        dirs[:] = [d for d in dirs if d not in ("node_modules", "corpus")]
-        for name in names:
-            if not name.endswith(SOURCES) or name == os.path.basename(__file__):
-                continue
-            files += 1
-            path = os.path.join(folder, name)
-            for number, line in enumerate(open(path, errors="replace"), 1):
-                if HAND_KEPT.search(line) and "outside the pool:" not in line:
-                    hand_kept.append(f"{os.path.relpath(path, root)}:{number}: {line.strip()}")
+    hand_kept, files = [], set()
+    for path, number, line in source_lines(root, SOURCES, os.path.basename(__file__)):
+        files.add(path)
+        if HAND_KEPT.search(line) and "outside the pool:" not in line:
+            hand_kept.append(f"{path}:{number}: {line.strip()}")
     for h in hand_kept:
         print("FAIL: a domain or port kept by hand (take it from tests/common/test_pool):", h)
-    print(f"{files} files of tests/ read, {len(hand_kept)} hand-kept domains or ports")
+    print(f"{len(files)} files of tests/ read, {len(hand_kept)} hand-kept domains or ports")
     return 1 if hand_kept or files == 0 else 0
 
 

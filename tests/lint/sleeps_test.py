@@ -11,6 +11,8 @@ import os
 import re
 import sys
 
+from test_sources import source_lines
+
 SLEEP = re.compile(r"time\.sleep\(|sleep_for\(|usleep\(|\bsleep\(")
 SOURCES = (".py", ".cpp", ".hpp", ".c", ".js", ".sh")
 
@@ -18,19 +20,13 @@ SOURCES = (".py", ".cpp", ".hpp", ".c", ".js", ".sh")
 def main():
     root = sys.argv[1]
     unmarked, seen = [], 0
-    for folder, dirs, files in os.walk(root):
-        dirs[:] = [d for d in dirs if d not in ("node_modules", "corpus")]
-        for name in files:
-            if not name.endswith(SOURCES) or name == os.path.basename(__file__):
-                continue
-            path = os.path.join(folder, name)
-            for number, line in enumerate(open(path, errors="replace"), 1):
-                code = line.split("#")[0] if name.endswith((".py", ".sh")) else line.split("//")[0]
-                if not SLEEP.search(code) or "def sleep" in code or "const sleep" in code:
-                    continue
-                seen += 1
-                if "poll" not in line and "timed:" not in line:
-                    unmarked.append(f"{os.path.relpath(path, root)}:{number}: {line.strip()}")
+    for path, number, line in source_lines(root, SOURCES, os.path.basename(__file__)):
+        code = line.split("#")[0] if path.endswith((".py", ".sh")) else line.split("//")[0]
+        if not SLEEP.search(code) or "def sleep" in code or "const sleep" in code:
+            continue
+        seen += 1
+        if "poll" not in line and "timed:" not in line:
+            unmarked.append(f"{path}:{number}: {line.strip()}")
     for u in unmarked:
         print("FAIL: a sleep neither polls nor times a step:", u)
     print(f"{seen} sleeps in tests/, {len(unmarked)} unmarked")
