@@ -29,6 +29,13 @@ set_tests_properties(no_fixed_sleep_waits_for_discovery PROPERTIES LABELS "unit"
 add_test(NAME no_hand_kept_domain_or_port
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lint/pool_numbers_test.py ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(no_hand_kept_domain_or_port PROPERTIES LABELS "unit")
+# The pool passes over a domain a process left from an earlier test is still on.
+add_executable(test_domains_test common/test_domains_test.cpp)
+target_link_libraries(test_domains_test PRIVATE windpitch_test_common GTest::gtest_main windpitch_warnings)
+gtest_discover_tests(test_domains_test PROPERTIES LABELS "unit")
+add_test(NAME pool_passes_over_a_domain_in_use
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/common/test_domains_test.py)
+set_tests_properties(pool_passes_over_a_domain_in_use PROPERTIES LABELS "unit")
 
 add_test(NAME idlgen_rejects_what_breaks_interop
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/idlgen_test.sh ${Python3_EXECUTABLE}

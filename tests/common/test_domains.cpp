@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -60,6 +61,24 @@ int take(const char* kind, std::vector<int> order, const std::function<bool(int)
   throw std::runtime_error(std::string("no free ") + kind + " of " + WINDPITCH_TEST_POOL + " (locks in " + dir + ")");
 }
 
+// The local ports of this network namespace's UDP sockets.
+std::vector<int> bound_udp_ports() {
+  std::vector<int> ports;
+  for (const char* table : {"/proc/net/udp", "/proc/net/udp6"}) {
+    std::ifstream in(table);
+    std::string row;
+    std::getline(in, row);  // the heading
+    while (std::getline(in, row)) {
+      std::istringstream fields(row);
+      std::string slot, local;
+      if (!(fields >> slot >> local)) continue;
+      ports.push_back(std::stoi(local.substr(local.rfind(':') + 1), nullptr, 16));
+    }
+  }
+  return ports;
+}
+
+
 bool bindable(int port) {
   const int s = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (s < 0) return false;
@@ -74,8 +93,23 @@ bool bindable(int port) {
 
 }  // namespace
 
+int socket_on_domain(int domain) {
+  const int first = 7400 + 250 * domain;
+  for (int port : bound_udp_ports()) {
+    if (port >= first && port < first + 250) return port;
+  }
+  return 0;
+}
+
 int take_domain() {
-  return take("domain", pool("domains"), [](int) { return true; });
+  return take("domain", pool("domains"), [](int domain) {
+    const int port = socket_on_domain(domain);
+    if (port != 0) {
+      std::fprintf(stderr, "test_domains: domain %d passed over: UDP port %d in use (a process left from an earlier "
+                           "test?)\n", domain, port);
+    }
+    return port == 0;
+  });
 }
 
 int take_port() { return take("port", pool("ports"), bindable); }

@@ -2,7 +2,9 @@
 tests that ctest runs in parallel, or two checkouts tested on one machine,
 never share one, and no table of them is kept by hand. A lock is held until
 the test's process ends (its file descriptor closes, also on a crash); the
-children it starts are handed the number.
+children it starts are handed the number. A domain some process still has
+a socket on (a child that outlived its test, which no lock shows) is passed
+over, and said so on stderr.
 
     from test_domains import take_domain, take_port
     domain = take_domain()          # an int of the pool (tests/common/test_pool)
@@ -17,6 +19,7 @@ import fcntl
 import os
 import random
 import socket
+import sys
 
 LOCK_DIR = os.environ.get("WINDPITCH_TEST_LOCK_DIR", "/tmp/windpitch-test-locks")
 POOL_FILE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "test_pool")
@@ -55,9 +58,31 @@ def _take(kind, numbers, usable=lambda n: True):
     raise RuntimeError(f"no free {kind} of {POOL_FILE} (locks in {LOCK_DIR})")
 
 
+def _bound_udp_ports():
+    """The local ports of this network namespace's UDP sockets."""
+    ports = set()
+    for table in ("/proc/net/udp", "/proc/net/udp6"):
+        try:
+            rows = open(table).readlines()[1:]
+        except OSError:
+            continue
+        ports.update(int(row.split()[1].rsplit(":", 1)[1], 16) for row in rows)
+    return ports
+
+
+def _quiet(domain):
+    """No socket on the domain's ports (RTPS: 7400 + 250 * domain, 250 of them)."""
+    first = 7400 + 250 * domain
+    used = sorted(p for p in _bound_udp_ports() if first <= p < first + 250)
+    if used:
+        print(f"test_domains: domain {domain} passed over: UDP port(s) {used} in use "
+              "(a process left from an earlier test?)", file=sys.stderr)
+    return not used
+
+
 def take_domain():
-    """A DDS domain no other test holds."""
-    return _take("domain", _pool("domains"))
+    """A DDS domain no other test holds and no process uses."""
+    return _take("domain", _pool("domains"), _quiet)
 
 
 def take_domains(count):
@@ -69,7 +94,7 @@ def take_domains(count):
         taken = []
         for k in range(count):
             try:
-                taken.append(_take("domain", [first + k]))
+                taken.append(_take("domain", [first + k], _quiet))
             except RuntimeError:
                 break
         if len(taken) == count:

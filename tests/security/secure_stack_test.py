@@ -13,7 +13,13 @@ its own (forged).
   open    without --secure: the strangers' commands are applied (the
           controller in command becomes "stranger"), their fault is
           injected and turbine 7 is served, and the capture holds a known
-          plaintext (an alarm's message). The checks below can fail.
+          plaintext (an alarm's message). The checks below can fail. At
+          half speed (20 ms a sample): a stranger's copy of the owner's
+          answer leaves a hop after the owner's, and the plant hands command
+          to a stronger controller only after 100 timely answers in a row;
+          at full speed, in one CI run (703ebe0, beside the benchmarks'
+          smoke run), no stranger made such a run in 8 s. What security
+          refuses does not depend on the speed.
   secure  with --secure: the loop closes (every service alive, the rotor
           regulated, commands applied), the monitor reports and alarms and
           the console shows it; through the strangers' whole time the
@@ -43,6 +49,7 @@ from test_domains import take_domain, take_port  # noqa: E402
 RUN_S = 14            # wall seconds of each `up`
 STRANGERS_AT_S = 3.0  # after discovery and the start-up transient
 STRANGERS_FOR_S = 8.0
+OPEN_SPEED = 0.5      # of the run without security (the module's docstring says why)
 NOMINAL = 162.0 / 95.0
 KNOWN_PLAINTEXT = b"above its limit"  # in the monitor's rotor-speed alarm at the start (Alarm.message)
 
@@ -52,8 +59,8 @@ def api(port):
         return json.load(r)
 
 
-def run(windpitch, stranger, work, name, vendor, domain, port, secure_dir):
-    """One `up` with strangers and a capture; returns what was seen."""
+def run(windpitch, stranger, work, name, vendor, domain, port, secure_dir, speed):
+    """One `up` at `speed` with strangers and a capture; returns what was seen."""
     here = os.path.join(work, name)
     os.makedirs(here)
     first, last = 7400 + 250 * domain, 7400 + 250 * domain + 249
@@ -67,7 +74,8 @@ def run(windpitch, stranger, work, name, vendor, domain, port, secure_dir):
         time.sleep(0.05)  # poll
     secure = ["--secure", secure_dir] if secure_dir else []
     up = subprocess.Popen([windpitch, "up", "--dds", vendor, "--domain", str(domain), "--port", str(port),
-                           "--duration", str(RUN_S), "--run-dir", os.path.join(here, "run"), *secure],
+                           "--duration", str(RUN_S), "--speed", str(speed), "--run-dir", os.path.join(here, "run"),
+                           *secure],
                           stdout=open(os.path.join(here, "up.log"), "w"), stderr=subprocess.STDOUT)
     started = time.monotonic()
     strangers = []
@@ -185,9 +193,9 @@ def main():
     if mixed.returncode != 2 or "mixed DDS vendors cannot be secured" not in mixed.stderr:
         failures.append(f"up --secure with mixed vendors: status {mixed.returncode}, {mixed.stderr.strip()[:200]}")
 
-    opened = run(windpitch, stranger, work, "open", vendor, domain, port, None)
+    opened = run(windpitch, stranger, work, "open", vendor, domain, port, None, OPEN_SPEED)
     judge_open(opened, failures)
-    secured = run(windpitch, stranger, work, "secure", vendor, domain, port, keys)
+    secured = run(windpitch, stranger, work, "secure", vendor, domain, port, keys, 1.0)
     judge_secure(secured, failures)
     for name, seen in (("open", opened), ("secure", secured)):
         print(f"{name:6s} in command {sorted(seen['in_command'])}, faults {sorted(seen['faults'])}, "
