@@ -78,7 +78,6 @@ std::vector<int> bound_udp_ports() {
   return ports;
 }
 
-
 bool bindable(int port) {
   const int s = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (s < 0) return false;

@@ -70,10 +70,14 @@ def _bound_udp_ports():
     return ports
 
 
+def domain_ports(domain):
+    """The UDP ports RTPS gives a domain: 7400 + 250 * domain, 250 of them."""
+    return range(7400 + 250 * domain, 7400 + 250 * domain + 250)
+
+
 def _quiet(domain):
-    """No socket on the domain's ports (RTPS: 7400 + 250 * domain, 250 of them)."""
-    first = 7400 + 250 * domain
-    used = sorted(p for p in _bound_udp_ports() if first <= p < first + 250)
+    """No socket on the domain's ports."""
+    used = sorted(set(domain_ports(domain)) & _bound_udp_ports())
     if used:
         print(f"test_domains: domain {domain} passed over: UDP port(s) {used} in use "
               "(a process left from an earlier test?)", file=sys.stderr)

@@ -20,7 +20,7 @@ def main():
     test_domains._pool = lambda kind: [DOMAIN]  # a pool of that one domain
     failures = []
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
-        s.bind(("127.0.0.1", 7400 + 250 * DOMAIN + 249))
+        s.bind(("127.0.0.1", test_domains.domain_ports(DOMAIN)[-1]))
         try:
             failures.append(f"took domain {test_domains.take_domain()} with a socket on its port {s.getsockname()[1]}")
         except RuntimeError:

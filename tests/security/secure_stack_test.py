@@ -44,7 +44,7 @@ import urllib.request
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "common"))
 from script_test import fresh_directory, skip, verdict  # noqa: E402
-from test_domains import take_domain, take_port  # noqa: E402
+from test_domains import domain_ports, take_domain, take_port  # noqa: E402
 
 RUN_S = 14            # wall seconds of each `up`
 STRANGERS_AT_S = 3.0  # after discovery and the start-up transient
@@ -63,10 +63,10 @@ def run(windpitch, stranger, work, name, vendor, domain, port, secure_dir, speed
     """One `up` at `speed` with strangers and a capture; returns what was seen."""
     here = os.path.join(work, name)
     os.makedirs(here)
-    first, last = 7400 + 250 * domain, 7400 + 250 * domain + 249
+    ports = domain_ports(domain)
     capture_file = os.path.join(here, "loopback.pcap")
     capture = subprocess.Popen(["tcpdump", "-i", "lo", "-U", "-s", "0", "-w", capture_file, "udp", "portrange",
-                                f"{first}-{last}"], stdout=subprocess.DEVNULL,
+                                f"{ports[0]}-{ports[-1]}"], stdout=subprocess.DEVNULL,
                                stderr=open(os.path.join(here, "tcpdump.log"), "w"))
     # Readiness: tcpdump says when it listens.
     tcpdump_log, until = os.path.join(here, "tcpdump.log"), time.monotonic() + 10

@@ -25,6 +25,7 @@
 #include "common/bus_options.hpp"
 #include "../common/plausible_measurement.hpp"
 #include "common/shutdown.hpp"
+#include "common/wall_clock.hpp"
 #include "windpitch/bus/participant.hpp"
 #include "windpitch/latency_histogram.hpp"
 
@@ -41,13 +42,6 @@ auto try_create(const char* what, Make make) -> std::optional<decltype(make())> 
     std::printf("refused: %s: %s\n", what, e.what());
     return std::nullopt;
   }
-}
-
-// From a sample's source timestamp (the writer's CLOCK_REALTIME) to now [s].
-double seconds_since(const bus::SampleInfo& info) {
-  const auto now = std::chrono::system_clock::now().time_since_epoch();
-  return static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(now).count() -
-                             info.source_timestamp_ns) * 1e-9;
 }
 
 }  // namespace
@@ -108,7 +102,10 @@ int main(int argc, char** argv) {
       c.sim_time_s = other.sim_time_s;
       c.pitch_reference_rad = other.pitch_reference_rad;  // the owner's, as if it were its own
       if (commands && commands->write(c)) ++answered;
-      if (other.measurement_sequence == m.sample_sequence) copy_after_measurement.add(seconds_since(measured));
+      if (other.measurement_sequence == m.sample_sequence) {
+        const std::int64_t since_ns = services::wall_time_ns() - measured.source_timestamp_ns;
+        copy_after_measurement.add(static_cast<double>(since_ns) * 1e-9);
+      }
     }
     if (Clock::now() >= next_slow) {
       next_slow += std::chrono::milliseconds(100);
