@@ -26,7 +26,10 @@ its own (forged).
           controller in command is always the controller, no fault is
           active and no turbine but 1 exists, asserted on PlantTruth and
           ControllerState as the console hears them; no stranger heard a
-          Measurement; the capture holds no plaintext of any sample.
+          Measurement; the capture (what is sent to the domain's ports)
+          holds no plaintext of any sample, and not the stray plaintext
+          the test sends from a port of the range to one outside it, as
+          another process's traffic can go.
 
 Also: `windpitch up --secure` with mixed vendors is refused (status 2) with
 its reason. Skipped (77) without root (tcpdump needs it; CI runs as root).
@@ -37,6 +40,7 @@ usage: secure_stack_test.py WINDPITCH WORK_DIR REPO STRANGER VENDOR
 import json
 import os
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -59,19 +63,42 @@ def api(port):
         return json.load(r)
 
 
+def send_stray_plaintext(ports):
+    """The known plaintext sent as another process's traffic shows: from an
+    (ephemeral) port inside the domain's range to one outside it. Not the
+    domain's traffic: the secure run's capture must not hold it."""
+    # The top of the range: participants take its first ports (ids 0 to ~10).
+    for source in reversed(ports[-100:]):
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+            try:
+                s.bind(("127.0.0.1", source))
+            except OSError:
+                continue  # some process's port: the next
+            s.sendto(b"stray: " + KNOWN_PLAINTEXT, ("127.0.0.1", ports[0] - 1))
+            return
+    raise RuntimeError(f"no free port in {ports[-100]}-{ports[-1]} to send the stray plaintext from")
+
+
 def run(windpitch, stranger, work, name, vendor, domain, port, secure_dir, speed):
     """One `up` at `speed` with strangers and a capture; returns what was seen."""
     here = os.path.join(work, name)
     os.makedirs(here)
     ports = domain_ports(domain)
     capture_file = os.path.join(here, "loopback.pcap")
-    capture = subprocess.Popen(["tcpdump", "-i", "lo", "-U", "-s", "0", "-w", capture_file, "udp", "portrange",
-                                f"{ports[0]}-{ports[-1]}"], stdout=subprocess.DEVNULL,
+    # What the domain's participants receive: every RTPS locator of the
+    # domain is a port of its range. Not what is sent from one: a source port
+    # may be any process's ephemeral port, and Linux's (32768-60999) lie in
+    # the ranges of domains 102 and up (a Fast DDS monitor of another test,
+    # domain 86, sent its alarm from port 33772, in domain 105's range).
+    capture = subprocess.Popen(["tcpdump", "-i", "lo", "-U", "-s", "0", "-w", capture_file, "udp", "and", "dst",
+                                "portrange", f"{ports[0]}-{ports[-1]}"], stdout=subprocess.DEVNULL,
                                stderr=open(os.path.join(here, "tcpdump.log"), "w"))
     # Readiness: tcpdump says when it listens.
     tcpdump_log, until = os.path.join(here, "tcpdump.log"), time.monotonic() + 10
     while "listening on" not in open(tcpdump_log).read() and time.monotonic() < until:
         time.sleep(0.05)  # poll
+    if secure_dir:
+        send_stray_plaintext(ports)
     secure = ["--secure", secure_dir] if secure_dir else []
     up = subprocess.Popen([windpitch, "up", "--dds", vendor, "--domain", str(domain), "--port", str(port),
                            "--duration", str(RUN_S), "--speed", str(speed), "--run-dir", os.path.join(here, "run"),
