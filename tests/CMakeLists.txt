@@ -29,6 +29,11 @@ set_tests_properties(no_fixed_sleep_waits_for_discovery PROPERTIES LABELS "unit"
 add_test(NAME no_hand_kept_domain_or_port
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lint/pool_numbers_test.py ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(no_hand_kept_domain_or_port PROPERTIES LABELS "unit")
+# Every case of every GoogleTest binary is a ctest test (none left out by a filter).
+add_test(NAME every_gtest_case_runs
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lint/every_gtest_case_runs_test.py
+                 ${CMAKE_CTEST_COMMAND} ${CMAKE_BINARY_DIR})
+set_tests_properties(every_gtest_case_runs PROPERTIES LABELS "unit")
 # The pool passes over a domain a process left from an earlier test is still on.
 add_executable(test_domains_test common/test_domains_test.cpp)
 target_link_libraries(test_domains_test PRIVATE windpitch_test_common GTest::gtest_main windpitch_warnings)

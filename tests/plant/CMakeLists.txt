@@ -9,7 +9,7 @@ target_compile_definitions(plant_lockstep_test PRIVATE
 target_link_libraries(plant_lockstep_test PRIVATE windpitch_plant windpitch_bus windpitch_test_common GTest::gtest_main
                                                   windpitch_warnings)
 add_dependencies(plant_lockstep_test windpitch scripted_controller)
-gtest_discover_tests(plant_lockstep_test TEST_FILTER "LockstepOverDds.*" PROPERTIES LABELS "multiprocess" TIMEOUT 120)
+gtest_discover_tests(plant_lockstep_test TEST_FILTER "*LockstepOverDds.*" PROPERTIES LABELS "multiprocess" TIMEOUT 120)
 # The real-time run is timed in control periods: alone.
 gtest_discover_tests(plant_lockstep_test TEST_FILTER "RealTimeOverDds.*"
                      PROPERTIES LABELS "multiprocess" TIMEOUT 120 RUN_SERIAL TRUE)
