@@ -16,7 +16,7 @@ struct LoopOptions {
   double realtime_s = 20;  // each real-time run [s]
   long lockstep_samples = 10000;
   long raw_samples = 2000;  // per raw run
-  int domain = 200;         // the first of the domains used, one per run (to 229 with every run)
+  int domain = 71;          // the first of the domains used, one per run (to 100 with every run)
   std::vector<std::string> vendors{"fastdds", "cyclonedds"};
   std::vector<std::string> modes{"100Hz", "1kHz", "lockstep"};  // each with its raw run (lockstep: back to back)
   std::string secure;       // scripts/make-security's directory: single-vendor loops again with DDS Security
@@ -33,7 +33,7 @@ struct JitterOptions {
   double seconds = 20;     // each run [s]
   long period_us = 10000;  // 100 Hz
   int priority = 80;       // SCHED_FIFO priority of the real-time runs
-  int domain = 210;
+  int domain = 71;  // bench defaults lie on 71 to 100, whose ports are clear of Linux's ephemeral range
   std::vector<std::string> vendors{"cyclonedds", "fastdds"};
 };
 int run_jitter_bench(const JitterOptions& o);
@@ -45,7 +45,7 @@ struct FarmOptions {
   std::vector<std::uint32_t> processes{1, 2, 5, 10, 20};     // a plant and a controller process per turbine
   std::string vendor = "cyclonedds";
   int priority = 0;  // SCHED_FIFO priority of plant and controller; 0: the default scheduler
-  int domain = 210;
+  int domain = 71;  // bench defaults lie on 71 to 100, whose ports are clear of Linux's ephemeral range
 };
 int run_farm_bench(const FarmOptions& o);
 

@@ -1,8 +1,31 @@
 #include "bus_options.hpp"
 
 #include <cstdlib>
+#include <fstream>
+
+#include "log.hpp"
 
 namespace windpitch::services {
+namespace {
+
+// Any process's socket may be bound to a port of the kernel's ephemeral
+// range, and one on a discovery port of this domain joins its participant
+// to this domain whatever its own: Cyclone DDS 0.10 reads its transmit
+// socket, and takes in a Fast DDS 2.9 participant of any domain (Fast DDS
+// announces none). Said as the participant is configured (docs/dds-configuration.md).
+void warn_if_ports_ephemeral(int domain_id) {
+  std::ifstream range("/proc/sys/net/ipv4/ip_local_port_range");
+  int first = 0, last = 0;
+  if (!(range >> first >> last)) return;  // not Linux: nothing known
+  const int lowest = 7400 + 250 * domain_id, highest = lowest + 249;  // RTPS port mapping
+  if (highest < first || lowest > last) return;
+  log::warn("DDS domain %d uses UDP ports %d-%d, in this machine's ephemeral port range %d-%d: another process's "
+            "socket may take one and join a participant of another domain to this one; domains 0 to 100 and 215 to "
+            "232 are clear of Linux's default range (docs/dds-configuration.md)",
+            domain_id, lowest, highest, first, last);
+}
+
+}  // namespace
 
 void BusOptions::add_to(CLI::App& app) {
   const char* env_vendor = std::getenv("WINDPITCH_DDS");
@@ -35,6 +58,7 @@ bus::ParticipantConfig BusOptions::participant(const std::string& name) const {
   if (!vendor) throw CLI::ValidationError("--dds", "unknown DDS vendor '" + vendor_name + "'");
   config.vendor = *vendor;
   config.domain_id = domain_id;
+  warn_if_ports_ephemeral(domain_id);
   config.name = name;
   if (!secure_dir.empty()) {
     try {

@@ -16,10 +16,13 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace windpitch::test {
 namespace {
+
+constexpr const char* kEphemeralPortRange = "/proc/sys/net/ipv4/ip_local_port_range";
 
 std::string lock_dir() {
   const char* dir = std::getenv("WINDPITCH_TEST_LOCK_DIR");
@@ -42,6 +45,15 @@ std::vector<int> pool(const std::string& kind) {
     return numbers;
   }
   throw std::runtime_error(std::string(WINDPITCH_TEST_POOL) + ": no " + kind);
+}
+
+// The kernel's ephemeral UDP/TCP ports, first and last (Linux: 32768-60999
+// unless set otherwise).
+std::pair<int, int> ephemeral_ports() {
+  std::ifstream in(kEphemeralPortRange);
+  int first = 0, last = 0;
+  if (!(in >> first >> last)) throw std::runtime_error(std::string("cannot read ") + kEphemeralPortRange);
+  return {first, last};
 }
 
 // The first number of the pool whose lock this process takes (in a random
@@ -92,6 +104,20 @@ bool bindable(int port) {
 
 }  // namespace
 
+std::vector<int> pool_domains() {
+  const auto [first, last] = ephemeral_ports();
+  std::vector<int> domains;
+  for (int domain : pool("domains")) {
+    const int lowest = 7400 + 250 * domain, highest = lowest + 249;
+    if (highest < first || lowest > last) domains.push_back(domain);
+  }
+  if (domains.empty()) {
+    throw std::runtime_error(std::string(WINDPITCH_TEST_POOL) + ": every domain has ports in the ephemeral range " +
+                             std::to_string(first) + "-" + std::to_string(last) + " (" + kEphemeralPortRange + ")");
+  }
+  return domains;
+}
+
 int socket_on_domain(int domain) {
   const int first = 7400 + 250 * domain;
   for (int port : bound_udp_ports()) {
@@ -101,7 +127,7 @@ int socket_on_domain(int domain) {
 }
 
 int take_domain() {
-  return take("domain", pool("domains"), [](int domain) {
+  return take("domain", pool_domains(), [](int domain) {
     const int port = socket_on_domain(domain);
     if (port != 0) {
       std::fprintf(stderr, "test_domains: domain %d passed over: UDP port %d in use (a process left from an earlier "

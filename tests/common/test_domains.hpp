@@ -6,10 +6,20 @@
 // held until the test's process ends; the children it starts are handed the
 // number. A domain some process still has a socket on is passed over.
 
+#include <vector>
+
 namespace windpitch::test {
 
-int take_domain();  // of tests/common/test_pool's domains, no socket on its ports
-int take_port();    // of its ports, nothing listening on 127.0.0.1 when taken
+int take_domain();  // of pool_domains(), no socket on its ports
+int take_port();    // of the pool's ports, nothing listening on 127.0.0.1 when taken
+
+// The domains of tests/common/test_pool whose ports (RTPS: 7400 + 250 *
+// domain, 250 of them) all lie outside the kernel's ephemeral port range
+// (/proc/sys/net/ipv4/ip_local_port_range). Any process's socket may be
+// bound to an ephemeral port, and one on another domain's discovery port
+// joins that domain: Cyclone DDS 0.10 reads its transmit socket, and takes a
+// Fast DDS 2.9 participant in whatever its domain (Fast DDS announces none).
+std::vector<int> pool_domains();
 
 // A UDP port of the domain's (RTPS: 7400 + 250 * domain, 250 of them) some
 // process of this network namespace has a socket on, 0 if none: a child that

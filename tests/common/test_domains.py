@@ -7,7 +7,7 @@ a socket on (a child that outlived its test, which no lock shows) is passed
 over, and said so on stderr.
 
     from test_domains import take_domain, take_port
-    domain = take_domain()          # an int of the pool (tests/common/test_pool)
+    domain = take_domain()          # an int of the pool (tests/common/test_pool) clear of ephemeral ports
     first = take_domains(4)         # the first of 4 consecutive domains of the pool
     port = take_port()              # a TCP port of the pool on 127.0.0.1, free now
 
@@ -75,6 +75,23 @@ def domain_ports(domain):
     return range(7400 + 250 * domain, 7400 + 250 * domain + 250)
 
 
+EPHEMERAL_PORT_RANGE = "/proc/sys/net/ipv4/ip_local_port_range"
+
+
+def pool_domains():
+    """The pool's domains whose ports all lie outside the kernel's ephemeral
+    port range. Any process's socket may be bound to an ephemeral port, and
+    one on another domain's discovery port joins that domain: Cyclone DDS
+    0.10 reads its transmit socket, and takes a Fast DDS 2.9 participant in
+    whatever its domain (Fast DDS announces none)."""
+    first, last = (int(n) for n in open(EPHEMERAL_PORT_RANGE).read().split())
+    domains = [d for d in _pool("domains") if domain_ports(d)[-1] < first or domain_ports(d)[0] > last]
+    if not domains:
+        raise RuntimeError(f"{POOL_FILE}: every domain has ports in the ephemeral range {first}-{last} "
+                           f"({EPHEMERAL_PORT_RANGE})")
+    return domains
+
+
 def _quiet(domain):
     """No socket on the domain's ports."""
     used = sorted(set(domain_ports(domain)) & _bound_udp_ports())
@@ -86,13 +103,13 @@ def _quiet(domain):
 
 def take_domain():
     """A DDS domain no other test holds and no process uses."""
-    return _take("domain", _pool("domains"), _quiet)
+    return _take("domain", pool_domains(), _quiet)
 
 
 def take_domains(count):
     """The first of `count` consecutive DDS domains of the pool, all held (for
     a command that numbers its runs from a first domain)."""
-    numbers = set(_pool("domains"))
+    numbers = set(pool_domains())
     firsts = [n for n in numbers if all(n + k in numbers for k in range(count))]
     for first in random.SystemRandom().sample(firsts, len(firsts)):
         taken = []

@@ -7,6 +7,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <fstream>
+
 #include "common/test_domains.hpp"
 
 namespace {
@@ -26,6 +28,23 @@ TEST(TestDomains, ADomainWithASocketOnItsPortsIsInUse) {
   EXPECT_EQ(windpitch::test::socket_on_domain(domain + 1), 0);  // 231's last port, not 232's (also outside the pool)
   ::close(s);
   EXPECT_EQ(windpitch::test::socket_on_domain(domain), 0);
+}
+
+// No port of a pool domain can be any socket's ephemeral port: one on another
+// domain's discovery port crossed domains (tests/README.md, run 4 on 7d0f66e).
+TEST(TestDomains, NoPortOfAPoolDomainIsEphemeral) {
+  std::ifstream range("/proc/sys/net/ipv4/ip_local_port_range");
+  int first_ephemeral = 0, last_ephemeral = 0;
+  ASSERT_TRUE(range >> first_ephemeral >> last_ephemeral);
+  const std::vector<int> domains = windpitch::test::pool_domains();
+  EXPECT_FALSE(domains.empty());
+  for (int domain : domains) {
+    for (int port = 7400 + 250 * domain; port < 7400 + 250 * domain + 250; ++port) {
+      ASSERT_TRUE(port < first_ephemeral || port > last_ephemeral)
+          << "domain " << domain << " has port " << port << " in the ephemeral range " << first_ephemeral << "-"
+          << last_ephemeral;
+    }
+  }
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """The pool passes over a domain a process still has a socket on (one that
-outlived its test holds no lock), and takes it once the socket is gone.
+outlived its test holds no lock), and takes it once the socket is gone. It
+hands out no domain with a port in the kernel's ephemeral range (a socket
+there crossed domains: tests/README.md, run 4 on 7d0f66e).
 Domain 231 is outside the pool (test_pool says why): no test is on it while
 this one binds its last port. Its own lock directory, so that no other
 test's locks matter."""
@@ -17,8 +19,13 @@ def main():
     os.environ["WINDPITCH_TEST_LOCK_DIR"] = tempfile.mkdtemp(prefix="windpitch-test-locks-")
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     import test_domains
-    test_domains._pool = lambda kind: [DOMAIN]  # a pool of that one domain
     failures = []
+    first, last = (int(n) for n in open("/proc/sys/net/ipv4/ip_local_port_range").read().split())
+    for domain in test_domains.pool_domains():
+        ephemeral = [p for p in range(7400 + 250 * domain, 7650 + 250 * domain) if first <= p <= last]
+        if ephemeral:
+            failures.append(f"the pool holds domain {domain}, whose ports {ephemeral[0]}-{ephemeral[-1]} are ephemeral")
+    test_domains._pool = lambda kind: [DOMAIN]  # a pool of that one domain
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
         s.bind(("127.0.0.1", test_domains.domain_ports(DOMAIN)[-1]))
         try:

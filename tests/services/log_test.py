@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The services' log lines: with time, level and service, filtered by
 --log-level, as text or as JSON lines (--log-format json, or
-WINDPITCH_LOG_FORMAT), the message of each line as it was before. The
+WINDPITCH_LOG_FORMAT), the message of each line as it was before; a
+domain whose ports are ephemeral warned of. The
 monitor is the service (it starts and stops alone): its journal path holds a
 double quote and a backslash, which a JSON line must escape.
 
@@ -37,6 +38,7 @@ def main():
     failures = []
 
     r, journal = monitor(windpitch, work, domain)
+    lines_of_pool_domain = r.stderr
     lines = r.stderr.splitlines()
     if r.returncode != 0 or not lines:
         return verdict([f"the monitor failed ({r.returncode}): {r.stderr}"])
@@ -73,6 +75,18 @@ def main():
             failures.append(f"{shown}: the warning is not logged: {lines}")
         if any(" info " in l for l in lines):
             failures.append(f"{shown}: info lines are logged: {lines}")
+
+    # A domain whose ports lie in the kernel's ephemeral range is warned of, once; no participant is made on it
+    # (its Cyclone configuration does not exist), and the pool's domain of the runs above had no such warning.
+    first, last = (int(n) for n in open("/proc/sys/net/ipv4/ip_local_port_range").read().split())
+    ephemeral = next(d for d in range(1, 233) if first <= 7400 + 250 * d <= last)  # outside the pool: none is made
+    r, _ = monitor(windpitch, work, str(ephemeral), "--dds", "cyclonedds",
+                   env={"CYCLONEDDS_URI": "file:///nonexistent/cyclonedds.xml"})
+    warned = [l for l in r.stderr.splitlines() if f"warning windpitch monitor: DDS domain {ephemeral} uses UDP ports" in l]
+    if len(warned) != 1 or f"ephemeral port range {first}-{last}" not in warned[0] or r.returncode == 0:
+        failures.append(f"domain {ephemeral}: not warned once of its ephemeral ports: status {r.returncode}, {r.stderr!r}")
+    if "ephemeral" in lines_of_pool_domain:
+        failures.append(f"domain {domain} of the pool: warned of ephemeral ports: {lines_of_pool_domain}")
 
     r, _ = monitor(windpitch, work, domain, "--log-level", "loud")
     if r.returncode != 2 or "--log-level" not in r.stderr:
