@@ -64,6 +64,7 @@ add_subdirectory(plant)    # the benchmark turbine simulated: a pure library
 add_subdirectory(control)  # the pitch laws: a pure library, without the simulator
 add_subdirectory(study)    # the laws on the simulated turbine: sim, Monte-Carlo, tuning
 add_subdirectory(monitor)  # the monitor's checks: a pure library
+add_subdirectory(messages) # the IDL's samples to and from the libraries' types, and their checks
 if(WINDPITCH_LIBRARIES_ONLY)
   add_subdirectory(tests/sanitize)  # the services' parts without DDS, their tests, the fuzz targets
 else()

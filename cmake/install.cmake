@@ -67,7 +67,7 @@ constraint monitor and the web console of windpitch, as DDS services on
 Fast DDS or Cyclone DDS; the in-process simulation and Monte-Carlo study;
 a DISCON controller library for OpenFAST.")
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME windpitch-dev)
-set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "windpitch (= ${PROJECT_VERSION}), libyaml-cpp-dev, libeigen3-dev")
+set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "windpitch (= ${PROJECT_VERSION}), libyaml-cpp-dev, libeigen3-dev, nlohmann-json3-dev")
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_DESCRIPTION "Development files: static libraries and headers of windpitch's pitch
 laws, benchmark turbine model, monitor checks and closed-loop study, with no

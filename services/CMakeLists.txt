@@ -5,8 +5,8 @@ add_library(windpitch_services_common STATIC
   common/bus_options.cpp
   common/log.cpp
   common/log_options.cpp
-  common/sample_validation.cpp
   common/periodic.cpp
+  common/plot_run.cpp
   common/progress.cpp
   common/realtime.cpp
   common/run_program.cpp
@@ -29,31 +29,25 @@ add_executable(windpitch
   console/console_requests.cpp
   console/console_service.cpp
   console/console_state.cpp
-  controller/controller_messages.cpp
   controller/controller_service.cpp
   echo/echo.cpp
   health/health_command.cpp
   monitor/alarm_log.cpp
   monitor/input_gate.cpp
-  monitor/monitor_messages.cpp
   operator/alarms_command.cpp
   operator/inject_command.cpp
   monitor/monitor_service.cpp
-  plant/plant_messages.cpp
-  common/fault_messages.cpp
   plant/plant_service.cpp
   record/record_command.cpp
   sim/montecarlo_command.cpp
-  sim/montecarlo_report.cpp
-  sim/openfast_output.cpp
-  sim/run_files.cpp
+  sim/run_choices.cpp
   sim/sim_command.cpp
   sim/tune_command.cpp
   topics/hz_command.cpp
   topics/topics.cpp
   topics/live_topics.cpp
   up/up_command.cpp)
-target_link_libraries(windpitch PRIVATE windpitch_services_common windpitch_plant windpitch_control windpitch_study windpitch_monitor windpitch_discon_host
+target_link_libraries(windpitch PRIVATE windpitch_services_common windpitch_messages windpitch_plant windpitch_control windpitch_study windpitch_monitor windpitch_discon_host
                                         windpitch_warnings)
 # The plotting tool `windpitch sim --plot` runs (WINDPITCH_PLOT_TOOL overrides),
 # with Debian's python3, where apt puts python3-matplotlib.
@@ -72,8 +66,8 @@ target_compile_definitions(windpitch PRIVATE WINDPITCH_CONSOLE_WEB="${CMAKE_CURR
 # .deb), served by the console itself (WINDPITCH_CHART_JS overrides).
 find_file(WINDPITCH_CHART_JS chart.min.js PATHS /usr/share/javascript/chart.js NO_DEFAULT_PATH REQUIRED)
 target_compile_definitions(windpitch PRIVATE WINDPITCH_CHART_JS="${WINDPITCH_CHART_JS}")
-target_compile_definitions(windpitch PRIVATE WINDPITCH_PLOT_TOOL="${PROJECT_SOURCE_DIR}/tools/plot/windpitch_plot.py"
-                                             WINDPITCH_PLOT_PYTHON="${WINDPITCH_PLOT_PYTHON}")
+target_compile_definitions(windpitch_services_common PRIVATE WINDPITCH_PLOT_TOOL="${PROJECT_SOURCE_DIR}/tools/plot/windpitch_plot.py"
+                                                             WINDPITCH_PLOT_PYTHON="${WINDPITCH_PLOT_PYTHON}")
 # `windpitch bench loop` runs the raw DDS ping-pong of bench/ (WINDPITCH_RAW_PINGPONG overrides).
 target_compile_definitions(windpitch PRIVATE WINDPITCH_RAW_PINGPONG="$<TARGET_FILE:windpitch_raw_pingpong>")
 add_dependencies(windpitch windpitch_raw_pingpong)

@@ -4,10 +4,13 @@
 add_library(windpitch_study STATIC
   src/closed_loop.cpp
   src/montecarlo.cpp
+  src/montecarlo_report.cpp
+  src/openfast_output.cpp
   src/parallel_runs.cpp
+  src/run_files.cpp
   src/tune.cpp)
 target_include_directories(windpitch_study PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(windpitch_study PUBLIC windpitch_control windpitch_plant Threads::Threads PRIVATE $<BUILD_INTERFACE:windpitch_warnings>)
+target_link_libraries(windpitch_study PUBLIC windpitch_control windpitch_plant Threads::Threads nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:windpitch_warnings>)
 
 if(WINDPITCH_BUILD_TESTS)
   add_executable(study_test test/guarded_loop_test.cpp test/mnacc_regulation_test.cpp test/mnacc_actuator_duty_test.cpp

@@ -36,15 +36,15 @@ LinkSample links_from(const StreamObservation& o) {
 }
 
 TurbineMonitor::TurbineMonitor(const MonitorLimits& limits, const std::array<AlarmRule, kAlarmKindCount>& rules,
-                               std::uint64_t* occurrences)
+                               std::uint64_t* next_occurrence)
     : limits_(limits),
-      occurrences_(occurrences),
+      next_occurrence_(next_occurrence),
       pm_window_(static_cast<std::size_t>(std::max(1.0, std::round(limits.window_s / limits.sample_time_s)))) {
   for (int k = 0; k < kAlarmKindCount; ++k) trackers_[k] = AlarmTracker(rules[k]);
 }
 
 void TurbineMonitor::observe(AlarmKind kind, const Observation& o, double time_s, AlarmEvents& out) {
-  const AlarmTransition t = trackers_[static_cast<int>(kind)].observe(o, time_s, *occurrences_);
+  const AlarmTransition t = trackers_[static_cast<int>(kind)].observe(o, time_s, *next_occurrence_);
   if (t.changed()) out.events[out.count++] = {kind, t};
 }
 

@@ -8,7 +8,15 @@
 namespace windpitch::plant {
 namespace {
 
-enum Index : std::size_t { kWr, kWg, kTh, kTg, kPsi, kBeta0 };  // blade i: kBeta0 + 2i (pitch), + 1 (rate)
+// Where each state sits in the integrated vector x.
+enum StateIndex : std::size_t {
+  kRotorSpeed,      // omega_r [rad/s]
+  kGeneratorSpeed,  // omega_g [rad/s]
+  kShaftTorsion,    // theta_Delta, the drive train's twist [rad]
+  kGeneratorTorque, // tau_g [N m]
+  kRotorAzimuth,    // psi [rad]
+  kFirstBladePitch  // blade i: pitch [rad] at kFirstBladePitch + 2i, its rate [rad/s] at + 1
+};
 
 }  // namespace
 
@@ -24,27 +32,27 @@ Turbine::Turbine(TurbineConfig config, std::shared_ptr<const turbine::AeroTable>
     throw std::invalid_argument("the sample time must be positive and there must be at least one sub-step");
   }
   const turbine::DriveTrainParameters& d = config_.drivetrain;
-  x_[kWr] = initial.rotor_speed_rad_s;
-  x_[kWg] = initial.generator_speed_rad_s;
+  x_[kRotorSpeed] = initial.rotor_speed_rad_s;
+  x_[kGeneratorSpeed] = initial.generator_speed_rad_s;
   // Start with the shaft twisted as it would be at rest under the initial
   // generator torque, so that no spurious torsional transient rings.
-  x_[kTh] = d.gear_ratio * (d.generator_friction_nm_s_per_rad * initial.generator_speed_rad_s +
+  x_[kShaftTorsion] = d.gear_ratio * (d.generator_friction_nm_s_per_rad * initial.generator_speed_rad_s +
                             initial.generator_torque_nm) /
             (d.efficiency * d.torsion_stiffness_nm_per_rad);
-  x_[kTg] = initial.generator_torque_nm;
-  for (int i = 0; i < 3; ++i) x_[kBeta0 + 2 * i] = initial.pitch_rad;
+  x_[kGeneratorTorque] = initial.generator_torque_nm;
+  for (int i = 0; i < 3; ++i) x_[kFirstBladePitch + 2 * i] = initial.pitch_rad;
   active_ = faults_.at(0.0, d.efficiency);
   update_truth({initial.pitch_rad, initial.pitch_rad, initial.pitch_rad});
 }
 
 double Turbine::aerodynamic_torque(const Vector& x, double hub_wind_m_s, std::array<double, 3>* blade_wind) const {
   const turbine::RotorParameters& r = config_.rotor;
-  const std::array<double, 3> winds = rotor_wind_.blades_m_s(hub_wind_m_s, x[kPsi]);
+  const std::array<double, 3> winds = rotor_wind_.blades_m_s(hub_wind_m_s, x[kRotorAzimuth]);
   if (blade_wind != nullptr) *blade_wind = winds;
   double torque = 0;
   for (int i = 0; i < 3; ++i) {
-    torque += turbine::blade_torque_nm(*aero_, r.air_density_kg_m3, r.radius_m, r.blade_count, x[kWr], winds[i],
-                                       x[kBeta0 + 2 * i]);
+    torque += turbine::blade_torque_nm(*aero_, r.air_density_kg_m3, r.radius_m, r.blade_count, x[kRotorSpeed], winds[i],
+                                       x[kFirstBladePitch + 2 * i]);
   }
   return active_.aero_torque_scale * torque;  // BAPC scales C_q, hence C_p
 }
@@ -53,19 +61,19 @@ Turbine::Vector Turbine::derivative(double time_s, const Vector& x, const std::a
                                     const std::array<ActuatorDynamics, 3>& dynamics,
                                     double torque_reference_nm) const {
   const double ta = aerodynamic_torque(x, wind_->at(time_s), nullptr);
-  const auto r = drivetrain_rates(config_.drivetrain, active_.drivetrain_efficiency, {x[kWr], x[kWg], x[kTh]}, ta,
-                                  x[kTg]);
+  const auto r = drivetrain_rates(config_.drivetrain, active_.drivetrain_efficiency, {x[kRotorSpeed], x[kGeneratorSpeed], x[kShaftTorsion]}, ta,
+                                  x[kGeneratorTorque]);
   Vector dx{};
-  dx[kWr] = r.rotor_acceleration_rad_s2;
-  dx[kWg] = r.generator_acceleration_rad_s2;
-  dx[kTh] = r.torsion_rate_rad_s;
-  dx[kTg] = config_.generator.bandwidth_rad_s * (torque_reference_nm - x[kTg]);
-  dx[kPsi] = x[kWr];
+  dx[kRotorSpeed] = r.rotor_acceleration_rad_s2;
+  dx[kGeneratorSpeed] = r.generator_acceleration_rad_s2;
+  dx[kShaftTorsion] = r.torsion_rate_rad_s;
+  dx[kGeneratorTorque] = config_.generator.bandwidth_rad_s * (torque_reference_nm - x[kGeneratorTorque]);
+  dx[kRotorAzimuth] = x[kRotorSpeed];
   for (int i = 0; i < 3; ++i) {
-    const ActuatorState blade{x[kBeta0 + 2 * i], x[kBeta0 + 2 * i + 1]};
+    const ActuatorState blade{x[kFirstBladePitch + 2 * i], x[kFirstBladePitch + 2 * i + 1]};
     const auto db = actuator_derivative(dynamics[i], active_.actuator[i], blade, reference[i]);
-    dx[kBeta0 + 2 * i] = db[0];
-    dx[kBeta0 + 2 * i + 1] = db[1];
+    dx[kFirstBladePitch + 2 * i] = db[0];
+    dx[kFirstBladePitch + 2 * i + 1] = db[1];
   }
   return dx;
 }
@@ -93,7 +101,7 @@ void Turbine::step(const std::array<double, 3>& reference) {
     }
     hold_limits(next);
     x_ = next;
-    x_[kPsi] = std::fmod(x_[kPsi], kTwoPi);
+    x_[kRotorAzimuth] = std::fmod(x_[kRotorAzimuth], kTwoPi);
   }
   truth_.time_s = t0 + config_.sample_time_s;
   update_truth(reference);
@@ -104,7 +112,7 @@ int Turbine::limits_binding(const Vector& x) const {
   const PitchActuatorParameters& a = config_.actuator;
   int bits = 0;
   for (int i = 0; i < 3; ++i) {
-    const double pitch = x[kBeta0 + 2 * i], rate = x[kBeta0 + 2 * i + 1];
+    const double pitch = x[kFirstBladePitch + 2 * i], rate = x[kFirstBladePitch + 2 * i + 1];
     const int blade = (a.max_rate_rad_s > 0 && rate >= a.max_rate_rad_s) | (a.max_rate_rad_s > 0 && rate <= -a.max_rate_rad_s) << 1 |
                       (pitch <= a.min_pitch_rad) << 2 | (pitch >= a.max_pitch_rad) << 3;
     bits |= blade << (4 * i);
@@ -116,9 +124,9 @@ bool Turbine::limits_change(const Vector& from, const Vector& to) const { return
 
 void Turbine::hold_limits(Vector& x) const {
   for (int i = 0; i < 3; ++i) {
-    const ActuatorState held = apply_limits(config_.actuator, {x[kBeta0 + 2 * i], x[kBeta0 + 2 * i + 1]});
-    x[kBeta0 + 2 * i] = held.pitch_rad;
-    x[kBeta0 + 2 * i + 1] = held.rate_rad_s;
+    const ActuatorState held = apply_limits(config_.actuator, {x[kFirstBladePitch + 2 * i], x[kFirstBladePitch + 2 * i + 1]});
+    x[kFirstBladePitch + 2 * i] = held.pitch_rad;
+    x[kFirstBladePitch + 2 * i + 1] = held.rate_rad_s;
   }
 }
 
@@ -141,16 +149,16 @@ double generator_torque_reference_nm(const TurbineConfig& config, double generat
 }
 
 double Turbine::torque_reference_nm() {
-  return generator_torque_reference_nm(config_, x_[kWg], truth_.electrical_power_w, truth_.partial_load);
+  return generator_torque_reference_nm(config_, x_[kGeneratorSpeed], truth_.electrical_power_w, truth_.partial_load);
 }
 
 void Turbine::update_truth(const std::array<double, 3>& reference) {
   TurbineTruth& t = truth_;
-  t.drivetrain = {x_[kWr], x_[kWg], x_[kTh]};
-  t.azimuth_rad = x_[kPsi];
-  for (int i = 0; i < 3; ++i) t.blades[i] = {x_[kBeta0 + 2 * i], x_[kBeta0 + 2 * i + 1]};
+  t.drivetrain = {x_[kRotorSpeed], x_[kGeneratorSpeed], x_[kShaftTorsion]};
+  t.azimuth_rad = x_[kRotorAzimuth];
+  for (int i = 0; i < 3; ++i) t.blades[i] = {x_[kFirstBladePitch + 2 * i], x_[kFirstBladePitch + 2 * i + 1]};
   t.pitch_reference_rad = reference;
-  t.generator_torque_nm = x_[kTg];
+  t.generator_torque_nm = x_[kGeneratorTorque];
   t.hub_wind_m_s = wind_->at(t.time_s);
   t.aerodynamic_torque_nm = aerodynamic_torque(x_, t.hub_wind_m_s, &t.blade_wind_m_s);
   t.rotor_acceleration_rad_s2 = drivetrain_rates(config_.drivetrain, active_.drivetrain_efficiency, t.drivetrain,

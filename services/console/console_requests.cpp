@@ -4,9 +4,11 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "../common/fault_messages.hpp"
+#include "windpitch/messages/fault_messages.hpp"
 
 namespace windpitch::services {
+using messages::fault_command;
+using messages::to_fault;
 
 using nlohmann::json;
 

@@ -27,8 +27,8 @@
 #include "../common/service_status.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
-#include "../common/sample_validation.hpp"
-#include "controller_messages.hpp"
+#include "windpitch/messages/sample_validation.hpp"
+#include "windpitch/messages/controller_messages.hpp"
 #include "windpitch/config_path.hpp"
 #include "windpitch/latency_histogram.hpp"
 #include "windpitch/control/guarded_law.hpp"
@@ -36,6 +36,9 @@
 #include "windpitch/plant/setup.hpp"
 
 namespace windpitch::services {
+using messages::check_sample;
+using messages::to_msg;
+using messages::fill_state;
 namespace {
 
 using Clock = std::chrono::steady_clock;

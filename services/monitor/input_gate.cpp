@@ -2,9 +2,10 @@
 
 #include <cstdio>
 
-#include "../common/sample_validation.hpp"
+#include "windpitch/messages/sample_validation.hpp"
 
 namespace windpitch::services {
+using messages::check_sample;
 namespace {
 
 // A monitor that fell behind PlantTruth's history (10 s) skips samples; a

@@ -28,16 +28,23 @@
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
 #include "../common/wall_clock.hpp"
-#include "../common/sample_validation.hpp"
+#include "windpitch/messages/sample_validation.hpp"
 #include "alarm_log.hpp"
 #include "input_gate.hpp"
-#include "monitor_messages.hpp"
+#include "windpitch/messages/monitor_messages.hpp"
 #include "windpitch/bus/qos.hpp"
 #include "windpitch/config_path.hpp"
 #include "windpitch/monitor/monitor_config.hpp"
 #include "windpitch/monitor/sample_join.hpp"
 
 namespace windpitch::services {
+using messages::check_sample;
+using messages::state_of;
+using messages::truth_of;
+using messages::fill_alarm;
+using messages::restore_alarm;
+using messages::fill_report;
+using messages::turbine_run_report;
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -73,9 +80,9 @@ constexpr std::chrono::seconds kRediscovery{10};
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-struct Turbine {
-  Turbine(std::uint32_t id, const monitor::MonitorConfig& c, std::uint64_t* occurrences, monitor::Pacing pacing)
-      : turbine_id(id), monitor(c.limits, c.rules, occurrences), gate(c.limits.ranges), join(pacing) {}
+struct WatchedTurbine {
+  WatchedTurbine(std::uint32_t id, const monitor::MonitorConfig& c, std::uint64_t* next_alarm_id, monitor::Pacing pacing)
+      : turbine_id(id), monitor(c.limits, c.rules, next_alarm_id), gate(c.limits.ranges), join(pacing) {}
   std::uint32_t turbine_id;
   monitor::TurbineMonitor monitor;
   InputGate gate;
@@ -148,7 +155,7 @@ class MonitorService {
     // What has arrived is judged before the report: a lockstep run's last
     // samples are not lost to the wait for their ControllerState.
     take_inputs();
-    for (Turbine& t : turbines_) judge_all_waiting(t);
+    for (WatchedTurbine& t : turbines_) judge_all_waiting(t);
     if (!journal_.drain(std::chrono::seconds(5))) {
       log::warn("the alarm journal did not take every transition in 5 s");
     }
@@ -163,10 +170,10 @@ class MonitorService {
   }
 
  private:
-  Turbine* turbine(std::uint32_t id) {
+  WatchedTurbine* turbine(std::uint32_t id) {
     return entry_of_turbine(turbines_, options_.max_turbines, id, [&] {
       log::info("watching turbine %u", id);
-      Turbine t(id, config_, &occurrences_, options_.lockstep ? monitor::Pacing::plant : monitor::Pacing::real_time);
+      WatchedTurbine t(id, config_, &next_alarm_id_, options_.lockstep ? monitor::Pacing::plant : monitor::Pacing::real_time);
       if (const auto judged = judged_until_wall_ns_.find(id); judged != judged_until_wall_ns_.end()) {
         t.judged_until_wall_ns = judged->second;
       }
@@ -178,29 +185,29 @@ class MonitorService {
   void take_inputs() {
     const Clock::time_point now = Clock::now();
     while (measurements_.take(measurement_)) {
-      if (Turbine* t = turbine(measurement_.turbine_id)) t->last_measurement = now;
+      if (WatchedTurbine* t = turbine(measurement_.turbine_id)) t->last_measurement = now;
     }
     // With hot standby every controller answers: only the one in command
     // (as the plant says, PlantTruth.controller_in_command) is judged.
     while (commands_.take(command_)) {
-      Turbine* t = turbine(command_.turbine_id);
+      WatchedTurbine* t = turbine(command_.turbine_id);
       if (t == nullptr) continue;
       t->last_command = now;
       t->controller_seen = true;
       if (in_command(*t, command_.controller_name)) t->join.note_command(command_.pitch_reference_rad);
     }
     while (states_.take(state_)) {
-      Turbine* t = turbine(state_.turbine_id);
+      WatchedTurbine* t = turbine(state_.turbine_id);
       if (t == nullptr) continue;
-      if (refused(*t, t->gate.check_state(state_))) continue;
-      refused(*t, t->gate.controller_refusals(state_));
+      if (alarm_if_refused(*t, t->gate.check_state(state_))) continue;
+      alarm_if_refused(*t, t->gate.controller_refusals(state_));
       t->join.add_state(state_of(state_));  // every controller's: the truth says whose was applied
     }
     while (truths_->take(truth_, &info_)) {
-      Turbine* t = turbine(truth_.turbine_id);
+      WatchedTurbine* t = turbine(truth_.turbine_id);
       if (t == nullptr) continue;
-      if (refused(*t, t->gate.check_truth(truth_, info_.writer, now))) continue;
-      refused(*t, t->gate.plant_refusals(truth_));
+      if (alarm_if_refused(*t, t->gate.check_truth(truth_, info_.writer, now))) continue;
+      alarm_if_refused(*t, t->gate.plant_refusals(truth_));
       if (info_.source_timestamp_ns <= t->judged_until_wall_ns) continue;
       if (truth_.controller_changes > t->controller_changes) t->controller_changed = true;
       t->controller_changes = truth_.controller_changes;
@@ -219,11 +226,11 @@ class MonitorService {
   // console started since sees them), returning or clearing as usual.
   void recover_alarms() {
     const JournalRecovery r = read_alarm_journal(options_.journal);
-    occurrences_ = std::max(occurrences_, r.next_alarm_id);
+    next_alarm_id_ = std::max(next_alarm_id_, r.next_alarm_id);
     judged_until_wall_ns_ = r.judged_until_wall_ns;
     std::size_t taken_up = 0;
     for (const msg::Alarm& a : r.unresolved) {
-      Turbine* t = a.turbine_id == 0 ? nullptr : turbine(a.turbine_id);
+      WatchedTurbine* t = a.turbine_id == 0 ? nullptr : turbine(a.turbine_id);
       if (t == nullptr || !restore_alarm(a, t->monitor)) continue;  // a previous run's journal_failed: its own
       const int k = static_cast<int>(a.kind);
       t->raised_sim_s[k] = a.raised_sim_time_s;
@@ -249,7 +256,7 @@ class MonitorService {
     msg::Alarm a{};
     a.turbine_id = 0;
     a.kind = msg::AlarmKind::ALARM_JOURNAL_FAILED;
-    a.alarm_id = occurrences_++;
+    a.alarm_id = next_alarm_id_++;
     a.severity = msg::AlarmSeverity::SEVERITY_CRITICAL;
     a.state = msg::AlarmState::ALARM_ACTIVE_UNACKED;
     a.value = static_cast<double>(journal_.write_failures());
@@ -260,12 +267,12 @@ class MonitorService {
 
   // Whether `name` is the controller in command of the turbine (any, until
   // the plant has said).
-  static bool in_command(const Turbine& t, const msg::FixedString<15>& name) {
+  static bool in_command(const WatchedTurbine& t, const msg::FixedString<15>& name) {
     return t.controller_name.empty() || t.controller_name == name;
   }
 
   // Raises value_invalid when there is a reason; true if there was.
-  bool refused(Turbine& t, const char* reason) {
+  bool alarm_if_refused(WatchedTurbine& t, const char* reason) {
     if (reason == nullptr) return false;
     publish(t, t.monitor.note_invalid(reason, t.last_sim_time_s));
     return true;
@@ -277,22 +284,22 @@ class MonitorService {
     const Clock::time_point now = Clock::now();
     if (!state_writer_matched_at_ && states_.status().matched_writers > 0) {
       state_writer_matched_at_ = now;
-      for (Turbine& t : turbines_) t.join.state_writer_matched(now);
+      for (WatchedTurbine& t : turbines_) t.join.state_writer_matched(now);
     }
-    for (Turbine& t : turbines_) {
+    for (WatchedTurbine& t : turbines_) {
       while (t.join.take_ready(now, joined_)) judge(t, joined_);
     }
   }
 
-  void judge_oldest(Turbine& t) {
+  void judge_oldest(WatchedTurbine& t) {
     if (t.join.take_oldest(joined_)) judge(t, joined_);
   }
 
-  void judge_all_waiting(Turbine& t) {
+  void judge_all_waiting(WatchedTurbine& t) {
     while (t.join.take_oldest(joined_)) judge(t, joined_);
   }
 
-  void judge(Turbine& t, const monitor::JoinedSample& j) {
+  void judge(WatchedTurbine& t, const monitor::JoinedSample& j) {
     publish(t, t.monitor.check_sample(j.truth.plant, j.controller));
     t.last_sim_time_s = j.truth.plant.time_s;
     t.loop = j.truth.loop;
@@ -304,7 +311,7 @@ class MonitorService {
     const bus::ReaderStatus plant = measurements_.status(), controller = commands_.status();
     if (plant.alive_writers > 0) plant_seen_ = true;
     if (controller.alive_writers > 0) controller_seen_ = true;
-    for (Turbine& t : turbines_) {
+    for (WatchedTurbine& t : turbines_) {
       monitor::StreamObservation o;
       o.deadline_s = std::chrono::duration<double>(stream_deadline_).count();
       o.since_measurement_s = std::chrono::duration<double>(now - t.last_measurement).count();
@@ -326,15 +333,15 @@ class MonitorService {
   void acknowledge(const msg::AlarmAck& a) {
     const int kind = static_cast<int>(a.kind);
     if (kind < 0 || kind >= monitor::kAlarmKindCount) return;
-    for (Turbine& t : turbines_) {
+    for (WatchedTurbine& t : turbines_) {
       if (t.turbine_id == a.turbine_id) publish(t, t.monitor.acknowledge(static_cast<AlarmKind>(kind), a.alarm_id, 0));
     }
   }
 
-  void publish(Turbine& t, const monitor::AlarmEvents& events) { publish(t, events, t.last_sim_time_s); }
+  void publish(WatchedTurbine& t, const monitor::AlarmEvents& events) { publish(t, events, t.last_sim_time_s); }
 
   // Journals and publishes each transition, at simulation time sim_time_s.
-  void publish(Turbine& t, const monitor::AlarmEvents& events, double sim_time_s) {
+  void publish(WatchedTurbine& t, const monitor::AlarmEvents& events, double sim_time_s) {
     for (int i = 0; i < events.count; ++i) {
       const monitor::AlarmEvent& e = events.events[i];
       const int k = static_cast<int>(e.kind);
@@ -351,14 +358,14 @@ class MonitorService {
     }
   }
 
-  void publish_report(Turbine& t) {
+  void publish_report(WatchedTurbine& t) {
     fill_report(t.turbine_id, t.monitor, t.loop, report_);
     reports_.write(report_);
   }
 
   void write_run_report() {
     nlohmann::json turbines = nlohmann::json::array();
-    for (const Turbine& t : turbines_) turbines.push_back(turbine_run_report(t.turbine_id, t.monitor, t.raised_count));
+    for (const WatchedTurbine& t : turbines_) turbines.push_back(turbine_run_report(t.turbine_id, t.monitor, t.raised_count));
     const nlohmann::json report = {{"monitor", options_.name},
                                    {"vendor", bus::to_string(participant_->vendor())},
                                    {"wall_time_s", seconds_since(started_)},
@@ -388,8 +395,8 @@ class MonitorService {
   AlarmJournal journal_;
   StatusAnnouncer status_;
   std::chrono::nanoseconds stream_deadline_;
-  std::vector<Turbine> turbines_;
-  std::uint64_t occurrences_ = 1;
+  std::vector<WatchedTurbine> turbines_;
+  std::uint64_t next_alarm_id_ = 1;
   std::map<std::uint32_t, std::int64_t> judged_until_wall_ns_;  // from the journal, per turbine
   bool journal_failed_raised_ = false;
   std::uint64_t samples_ = 0;

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "../common/bus_options.hpp"
-#include "../common/fault_messages.hpp"
+#include "windpitch/messages/fault_messages.hpp"
 #include "../common/operator_name.hpp"
 #include "../common/seconds.hpp"
 #include "../common/subcommands.hpp"
@@ -21,6 +21,9 @@
 #include "windpitch/units.hpp"
 
 namespace windpitch::services {
+using messages::to_msg;
+using messages::fault_command;
+using messages::to_fault;
 namespace {
 
 struct InjectOptions {

@@ -22,15 +22,15 @@
 #include "../common/allocation_watch.hpp"
 #include "../common/bus_options.hpp"
 #include "../common/realtime.hpp"
-#include "../common/fault_messages.hpp"
+#include "windpitch/messages/fault_messages.hpp"
 #include "../common/per_turbine.hpp"
 #include "../common/periodic.hpp"
-#include "../common/sample_validation.hpp"
+#include "windpitch/messages/sample_validation.hpp"
 #include "../common/seconds.hpp"
 #include "../common/service_status.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
-#include "plant_messages.hpp"
+#include "windpitch/messages/plant_messages.hpp"
 #include "windpitch/config_path.hpp"
 #include "windpitch/latency_histogram.hpp"
 #include "windpitch/plant/command_arbiter.hpp"
@@ -38,6 +38,12 @@
 #include "windpitch/units.hpp"
 
 namespace windpitch::services {
+using messages::check_sample;
+using messages::to_fault_kind;
+using messages::to_fault;
+using messages::fill_measurement;
+using messages::CommandCounters;
+using messages::fill_truth;
 namespace {
 
 using Clock = std::chrono::steady_clock;

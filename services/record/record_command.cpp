@@ -27,16 +27,26 @@
 
 #include "../common/bus_options.hpp"
 #include "../common/log.hpp"
-#include "../common/sample_validation.hpp"
+#include "windpitch/messages/controller_messages.hpp"
+#include "windpitch/messages/plant_messages.hpp"
+#include "windpitch/messages/sample_validation.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
-#include "../sim/run_files.hpp"
+#include "../common/plot_run.hpp"
+#include "windpitch/study/run_files.hpp"
 #include "windpitch/bus/participant.hpp"
 #include "windpitch/config_path.hpp"
 #include "windpitch/msg/enum_names.hpp"
 #include "windpitch/power_metric.hpp"
 
 namespace windpitch::services {
+using study::write_timeseries_header;
+using study::write_timeseries_row;
+using study::run_summary_json;
+using messages::check_sample;
+using messages::controller_output_of;
+using messages::plant_mode_of;
+using messages::turbine_truth_of;
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -56,34 +66,7 @@ constexpr std::size_t kRing = 2048;  // samples of one turbine waiting for their
 // the paper's length (1000 s at 100 Hz); a longer recording grows them.
 constexpr std::uint64_t kReservedSamples = 100000;
 
-plant::PlantMode plant_mode(msg::PlantMode m) {
-  switch (m) {
-    case msg::PlantMode::PLANT_HOLDING: return plant::PlantMode::holding;
-    case msg::PlantMode::PLANT_SAFE_FEATHERING: return plant::PlantMode::safe_feathering;
-    default: return plant::PlantMode::normal;
-  }
-}
 
-plant::TurbineTruth truth_of(const msg::PlantTruth& m) {
-  plant::TurbineTruth t;
-  t.time_s = m.sim_time_s;
-  t.drivetrain.rotor_speed_rad_s = m.rotor_speed_rad_s;
-  t.drivetrain.generator_speed_rad_s = m.generator_speed_rad_s;
-  t.drivetrain.torsion_angle_rad = m.torsion_angle_rad;
-  t.rotor_acceleration_rad_s2 = m.rotor_acceleration_rad_s2;
-  for (int i = 0; i < 3; ++i) {
-    t.blades[i].pitch_rad = m.pitch_rad[i];
-    t.blades[i].rate_rad_s = m.pitch_rate_rad_s[i];
-    t.pitch_reference_rad[i] = m.pitch_reference_applied_rad[i];
-    t.blade_wind_m_s[i] = m.blade_wind_m_s[i];
-  }
-  t.generator_torque_nm = m.generator_torque_nm;
-  t.aerodynamic_torque_nm = m.aerodynamic_torque_nm;
-  t.electrical_power_w = m.electrical_power_w;
-  t.hub_wind_m_s = m.hub_wind_m_s;
-  t.faults.active_mask = m.active_faults;
-  return t;
-}
 
 // The law's name as windpitch sim gives it ("mnacc" for LAW_MNACC).
 std::string law_name(msg::ControlLaw law) {
@@ -93,33 +76,6 @@ std::string law_name(msg::ControlLaw law) {
   return name;
 }
 
-// The law's output as its ControllerState says; NaN without one.
-control::ControllerOutput output_of(const msg::ControllerState* s) {
-  control::ControllerOutput o;
-  if (s == nullptr) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    o.pitch_reference_rad = {nan, nan, nan};
-    control::ControllerSignals& c = o.signals;
-    for (double* v : {&c.e1_rad_s, &c.e1_upper_rad_s, &c.e1_lower_rad_s, &c.e2_rad_s2, &c.e2_upper_rad_s2,
-                      &c.e2_lower_rad_s2, &c.alpha1_rad_s2, &c.alpha2_rad_s3, &c.nussbaum_argument, &c.nussbaum_gain,
-                      &c.theta_f_estimate, &c.rotor_acceleration_estimate_rad_s2, &c.actuator_offset_estimate_rad}) {
-      *v = nan;
-    }
-    return o;
-  }
-  for (int i = 0; i < 3; ++i) o.pitch_reference_rad[i] = s->pitch_reference_rad[i];
-  control::ControllerSignals& c = o.signals;
-  c.has_constraints = s->has_constraints;
-  c.e1_rad_s = s->e1_rad_s, c.e1_upper_rad_s = s->e1_upper_rad_s, c.e1_lower_rad_s = s->e1_lower_rad_s;
-  c.e2_rad_s2 = s->e2_rad_s2, c.e2_upper_rad_s2 = s->e2_upper_rad_s2, c.e2_lower_rad_s2 = s->e2_lower_rad_s2;
-  c.alpha1_rad_s2 = s->alpha1_rad_s2, c.alpha2_rad_s3 = s->alpha2_rad_s3;
-  c.nussbaum_argument = s->nussbaum_argument, c.nussbaum_gain = s->nussbaum_gain;
-  c.theta_f_estimate = s->theta_f_estimate;
-  c.rotor_acceleration_estimate_rad_s2 = s->rotor_acceleration_estimate_rad_s2;
-  c.actuator_offset_estimate_rad = s->actuator_offset_estimate_rad;
-  c.output_saturated = s->output_saturated;
-  return o;
-}
 
 // One turbine's recording: its samples joined in sequence order.
 class TurbineRecording {
@@ -208,10 +164,10 @@ class TurbineRecording {
       if (!complete) ++without_state_;
       if (written_ == 0) first_ = next_;
       if (complete && law_.empty()) law_ = law_name(s.state.law);
-      const plant::TurbineTruth truth = truth_of(s.truth);
-      const control::ControllerOutput out = output_of(complete ? &s.state : nullptr);
+      const plant::TurbineTruth truth = turbine_truth_of(s.truth);
+      const control::ControllerOutput out = controller_output_of(complete ? &s.state : nullptr);
       const double pm = power_metric_percent(truth.electrical_power_w, turbine_.turbine.generator.rated_power_w);
-      const study::SampleRecord r{written_, truth.time_s, &truth, nullptr, &out, plant_mode(s.truth.mode), pm,
+      const study::SampleRecord r{written_, truth.time_s, &truth, nullptr, &out, plant_mode_of(s.truth.mode), pm,
                                   out.signals.has_constraints ? out.signals.alpha1_rad_s2 : 0.0};
       write_timeseries_row(csv_, r);
       statistics_.add(r, complete, complete && s.state.law_status != msg::LawStatus::LAW_STATUS_OK);

@@ -15,13 +15,21 @@
 #include "../common/progress.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
-#include "montecarlo_report.hpp"
-#include "run_files.hpp"
+#include "windpitch/study/montecarlo_report.hpp"
+#include "run_choices.hpp"
+#include "windpitch/study/run_files.hpp"
 #include "windpitch/config_path.hpp"
 #include "windpitch/control/law_config.hpp"
 #include "windpitch/study/parallel_runs.hpp"
 
 namespace windpitch::services {
+using study::write_timeseries_header;
+using study::write_timeseries_row;
+using study::StudyDescription;
+using study::runs_csv;
+using study::table_csv;
+using study::table_json;
+using study::table_markdown;
 namespace {
 
 struct MonteCarloOptions {

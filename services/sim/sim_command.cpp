@@ -13,8 +13,10 @@
 #include "../common/progress.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
-#include "openfast_output.hpp"
-#include "run_files.hpp"
+#include "windpitch/study/openfast_output.hpp"
+#include "run_choices.hpp"
+#include "../common/plot_run.hpp"
+#include "windpitch/study/run_files.hpp"
 #include "windpitch/config_path.hpp"
 #include "windpitch/study/closed_loop.hpp"
 #include "windpitch/control/law_config.hpp"
@@ -22,6 +24,11 @@
 #include "windpitch/units.hpp"
 
 namespace windpitch::services {
+using study::write_timeseries_header;
+using study::write_timeseries_row;
+using study::run_summary_json;
+using study::write_openfast_header;
+using study::write_openfast_row;
 namespace {
 
 struct SimOptions {

@@ -20,5 +20,5 @@ endfunction()
 windpitch_fuzz(fuzz_yaml_configs LIBRARIES windpitch_plant windpitch_control windpitch_monitor)
 windpitch_fuzz(fuzz_sample_validation LIBRARIES windpitch_plant windpitch_control)
 windpitch_fuzz(fuzz_console_requests
-               SOURCES ${services_dir}/console/console_requests.cpp ${services_dir}/common/fault_messages.cpp
-               LIBRARIES windpitch_plant windpitch_msg nlohmann_json::nlohmann_json)
+               SOURCES ${services_dir}/console/console_requests.cpp
+               LIBRARIES windpitch_messages nlohmann_json::nlohmann_json)

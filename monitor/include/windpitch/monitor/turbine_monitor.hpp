@@ -126,10 +126,10 @@ struct TurbineReport {
 
 class TurbineMonitor {
  public:
-  // `occurrences` numbers the alarms raised (shared by the turbines of one
+  // `next_occurrence` is the id the next alarm raised takes (shared by the turbines of one
   // monitor, so that an alarm id is unique in its run); not owned.
   TurbineMonitor(const MonitorLimits& limits, const std::array<AlarmRule, kAlarmKindCount>& rules,
-                 std::uint64_t* occurrences);
+                 std::uint64_t* next_occurrence);
 
   // One sample of the plant (sim time); the controller's signals of it.
   AlarmEvents check_sample(const PlantSample& plant, const ControllerSample& controller);
@@ -159,7 +159,7 @@ class TurbineMonitor {
 
   MonitorLimits limits_;
   std::array<AlarmTracker, kAlarmKindCount> trackers_;
-  std::uint64_t* occurrences_;
+  std::uint64_t* next_occurrence_;
   RunningStatistics pm_;
   WindowStatistics pm_window_;
   double last_time_s_ = 0, last_pm_ = 0;

@@ -8,7 +8,7 @@
 #include "windpitch/control/pitch_law.hpp"
 #include "windpitch/msg/windpitch.hpp"
 
-namespace windpitch::services {
+namespace windpitch::messages {
 
 // Fills every per-step field of `out` (law, vendor and name are the
 // service's, set once).
@@ -17,4 +17,7 @@ void fill_state(const msg::Measurement& answered, const control::ControllerOutpu
 
 msg::LawStatus to_msg(control::LawStatus status);
 
-}  // namespace windpitch::services
+// The law's output as a ControllerState says; NaN everywhere without one.
+control::ControllerOutput controller_output_of(const msg::ControllerState* s);
+
+}  // namespace windpitch::messages

@@ -1,12 +1,12 @@
 #pragma once
-// What `windpitch sim` and `windpitch montecarlo` share: the law's parameter
-// file for a noise set, the command delay option, and the time series' CSV.
+// What `windpitch sim` and `windpitch montecarlo` choose alike from their
+// command lines: the law (built in, or a DISCON library), its parameter file
+// for a noise set, and the command delay.
 
-#include <cstdio>
+#include <memory>
 #include <string>
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "windpitch/study/closed_loop.hpp"
 #include "windpitch/plant/setup.hpp"
@@ -38,18 +38,7 @@ std::unique_ptr<control::PitchLaw> make_run_law(const LawChoice& choice, const s
 // --command-delay: the scenario's command_delay_samples, overridden.
 void add_command_delay_option(CLI::App& cmd, int& samples);
 
-// What summary.json says of a run's samples on `turbine` (windpitch sim and
-// windpitch record; each adds what it knows of the run).
-nlohmann::json run_summary_json(const study::RunSummary& s, const study::RunLimits& limits,
-                                const plant::TurbineSetup& turbine);
 
-// The paper's figures for the run in `dir` (and Figure 10 against
-// `compare_dir` if given), by tools/plot with python3-matplotlib; its status.
-int plot_run(const std::string& dir, const std::string& compare_dir);
 
-// One row per sample; the header first. The writer returns false on a failed
-// write.
-void write_timeseries_header(std::FILE* f);
-bool write_timeseries_row(std::FILE* f, const study::SampleRecord& r);
 
 }  // namespace windpitch::services

@@ -1,9 +1,9 @@
-#include "sample_validation.hpp"
+#include "windpitch/messages/sample_validation.hpp"
 
 #include <cmath>
 #include <limits>
 
-namespace windpitch::services {
+namespace windpitch::messages {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -107,4 +107,4 @@ SampleCheck check_sample(const msg::AlarmAck& a) {
   return c;
 }
 
-}  // namespace windpitch::services
+}  // namespace windpitch::messages

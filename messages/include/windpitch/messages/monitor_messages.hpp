@@ -13,7 +13,7 @@
 #include "windpitch/monitor/turbine_monitor.hpp"
 #include "windpitch/msg/windpitch.hpp"
 
-namespace windpitch::services {
+namespace windpitch::messages {
 
 monitor::StateOfSample state_of(const msg::ControllerState& s);
 monitor::TruthOfSample truth_of(const msg::PlantTruth& p);
@@ -35,4 +35,4 @@ void fill_report(std::uint32_t turbine_id, const monitor::TurbineMonitor& m, con
 nlohmann::json turbine_run_report(std::uint32_t turbine_id, const monitor::TurbineMonitor& m,
                                   const std::array<std::uint64_t, monitor::kAlarmKindCount>& raised_count);
 
-}  // namespace windpitch::services
+}  // namespace windpitch::messages

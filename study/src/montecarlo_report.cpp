@@ -1,4 +1,4 @@
-#include "montecarlo_report.hpp"
+#include "windpitch/study/montecarlo_report.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,7 +6,7 @@
 
 #include "windpitch/units.hpp"
 
-namespace windpitch::services {
+namespace windpitch::study {
 namespace {
 
 using study::BestAverageWorst;
@@ -227,4 +227,4 @@ std::string table_markdown(const StudyDescription& d, const std::vector<StudyRun
   return out.str();
 }
 
-}  // namespace windpitch::services
+}  // namespace windpitch::study

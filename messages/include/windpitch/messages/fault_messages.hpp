@@ -7,7 +7,7 @@
 #include "windpitch/msg/windpitch.hpp"
 #include "windpitch/plant/faults.hpp"
 
-namespace windpitch::services {
+namespace windpitch::messages {
 
 plant::FaultKind to_fault_kind(msg::FaultKind kind);
 msg::FaultKind to_msg(plant::FaultKind kind);
@@ -20,4 +20,4 @@ msg::FaultCommand fault_command(std::uint32_t turbine_id, msg::FaultKind kind, b
 // The library fault a FaultCommand asks for (its start is "now": 0).
 plant::Fault to_fault(const msg::FaultCommand& command);
 
-}  // namespace windpitch::services
+}  // namespace windpitch::messages

@@ -1,8 +1,8 @@
-#include "fault_messages.hpp"
+#include "windpitch/messages/fault_messages.hpp"
 
 #include <limits>
 
-namespace windpitch::services {
+namespace windpitch::messages {
 
 plant::FaultKind to_fault_kind(msg::FaultKind kind) {
   switch (kind) {
@@ -56,4 +56,4 @@ msg::FaultCommand fault_command(std::uint32_t turbine_id, msg::FaultKind kind, b
   return c;
 }
 
-}  // namespace windpitch::services
+}  // namespace windpitch::messages

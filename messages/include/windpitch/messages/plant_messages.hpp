@@ -1,5 +1,5 @@
 #pragma once
-// The plant library's signals as IDL samples (fault commands: common/fault_messages.hpp).
+// The plant library's signals as IDL samples and back (fault commands: fault_messages.hpp).
 // Plain copies into preallocated samples: nothing allocates.
 
 #include <optional>
@@ -8,7 +8,7 @@
 #include "windpitch/msg/windpitch.hpp"
 #include "windpitch/plant/plant_runtime.hpp"
 
-namespace windpitch::services {
+namespace windpitch::messages {
 
 void fill_measurement(const plant::PlantRuntime& p, const plant::MeasuredSignals& m, std::uint32_t turbine_id,
                       msg::Measurement& out);
@@ -40,4 +40,9 @@ struct CommandCounters {
 void fill_truth(const plant::PlantRuntime& p, std::uint32_t turbine_id, const CommandCounters& counters,
                 msg::PlantTruth& out);
 
-}  // namespace windpitch::services
+// A PlantTruth as the plant library's truth, and its mode (what `windpitch
+// record` writes as `windpitch sim` does).
+plant::TurbineTruth turbine_truth_of(const msg::PlantTruth& m);
+plant::PlantMode plant_mode_of(msg::PlantMode m);
+
+}  // namespace windpitch::messages

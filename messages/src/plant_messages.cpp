@@ -1,7 +1,7 @@
-#include "plant_messages.hpp"
+#include "windpitch/messages/plant_messages.hpp"
 
 
-namespace windpitch::services {
+namespace windpitch::messages {
 
 // PlantTruth.active_faults carries the library's fault bits as they are.
 #define WINDPITCH_SAME_FAULT(lib, idl) \
@@ -69,4 +69,33 @@ void fill_truth(const plant::PlantRuntime& p, std::uint32_t turbine_id, const Co
   out.samples_unanswered = p.missed_samples();
 }
 
-}  // namespace windpitch::services
+plant::PlantMode plant_mode_of(msg::PlantMode m) {
+  switch (m) {
+    case msg::PlantMode::PLANT_HOLDING: return plant::PlantMode::holding;
+    case msg::PlantMode::PLANT_SAFE_FEATHERING: return plant::PlantMode::safe_feathering;
+    default: return plant::PlantMode::normal;
+  }
+}
+
+plant::TurbineTruth turbine_truth_of(const msg::PlantTruth& m) {
+  plant::TurbineTruth t;
+  t.time_s = m.sim_time_s;
+  t.drivetrain.rotor_speed_rad_s = m.rotor_speed_rad_s;
+  t.drivetrain.generator_speed_rad_s = m.generator_speed_rad_s;
+  t.drivetrain.torsion_angle_rad = m.torsion_angle_rad;
+  t.rotor_acceleration_rad_s2 = m.rotor_acceleration_rad_s2;
+  for (int i = 0; i < 3; ++i) {
+    t.blades[i].pitch_rad = m.pitch_rad[i];
+    t.blades[i].rate_rad_s = m.pitch_rate_rad_s[i];
+    t.pitch_reference_rad[i] = m.pitch_reference_applied_rad[i];
+    t.blade_wind_m_s[i] = m.blade_wind_m_s[i];
+  }
+  t.generator_torque_nm = m.generator_torque_nm;
+  t.aerodynamic_torque_nm = m.aerodynamic_torque_nm;
+  t.electrical_power_w = m.electrical_power_w;
+  t.hub_wind_m_s = m.hub_wind_m_s;
+  t.faults.active_mask = m.active_faults;
+  return t;
+}
+
+}  // namespace windpitch::messages

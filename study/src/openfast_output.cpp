@@ -1,10 +1,10 @@
-#include "openfast_output.hpp"
+#include "windpitch/study/openfast_output.hpp"
 
 #include <ctime>
 
 #include "windpitch/units.hpp"
 
-namespace windpitch::services {
+namespace windpitch::study {
 namespace {
 
 // OpenFAST's names and units (ElastoDyn, InflowWind, ServoDyn output lists).
@@ -33,4 +33,4 @@ bool write_openfast_row(std::FILE* f, const study::SampleRecord& r) {
                       t.electrical_power_w / 1e3, t.generator_torque_nm / 1e3) > 0;
 }
 
-}  // namespace windpitch::services
+}  // namespace windpitch::study

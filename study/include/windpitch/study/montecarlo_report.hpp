@@ -10,7 +10,7 @@
 
 #include "windpitch/study/montecarlo.hpp"
 
-namespace windpitch::services {
+namespace windpitch::study {
 
 struct StudyDescription {
   std::string law, scenario_file, scenario_name;
@@ -35,4 +35,4 @@ nlohmann::json table_json(const StudyDescription& d, const std::vector<study::St
 std::string table_markdown(const StudyDescription& d, const std::vector<study::StudyRun>& plan,
                            const std::vector<study::RunSummary>& results, std::uint64_t samples);
 
-}  // namespace windpitch::services
+}  // namespace windpitch::study

@@ -10,9 +10,9 @@
 
 #include "windpitch/study/closed_loop.hpp"
 
-namespace windpitch::services {
+namespace windpitch::study {
 
 void write_openfast_header(std::FILE* f, const std::string& description);
 bool write_openfast_row(std::FILE* f, const study::SampleRecord& r);
 
-}  // namespace windpitch::services
+}  // namespace windpitch::study

@@ -10,7 +10,7 @@
 #include "windpitch/sample_check.hpp"
 #include "windpitch/turbine/physical_ranges.hpp"
 
-namespace windpitch::services {
+namespace windpitch::messages {
 
 SampleCheck check_sample(const msg::Measurement& m, const turbine::PhysicalRanges& r);
 SampleCheck check_sample(const msg::PitchCommand& c, const turbine::PhysicalRanges& r);
@@ -19,4 +19,4 @@ SampleCheck check_sample(const msg::ControllerState& s, const turbine::PhysicalR
 SampleCheck check_sample(const msg::FaultCommand& f);
 SampleCheck check_sample(const msg::AlarmAck& a);
 
-}  // namespace windpitch::services
+}  // namespace windpitch::messages

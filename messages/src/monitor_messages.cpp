@@ -1,8 +1,8 @@
-#include "monitor_messages.hpp"
+#include "windpitch/messages/monitor_messages.hpp"
 
-#include "../plant/plant_messages.hpp"
+#include "windpitch/messages/plant_messages.hpp"
 
-namespace windpitch::services {
+namespace windpitch::messages {
 namespace {
 
 monitor::ControllerName name_of(const msg::FixedString<15>& name) {
@@ -148,4 +148,4 @@ nlohmann::json turbine_run_report(std::uint32_t turbine_id, const monitor::Turbi
           {"alarms_active_at_exit", r.active_alarms}};
 }
 
-}  // namespace windpitch::services
+}  // namespace windpitch::messages
