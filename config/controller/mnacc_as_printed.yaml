@@ -31,7 +31,7 @@ warm_up_samples: 0
 theta_initial: 0.0
 zeta1_leak_per_s: 0.0      # eq. 34 as printed
 output: as_printed         # eq. 18: beta_ref = N(zeta_1) alpha_2
-actuator_observer_pole_rad_s: 0.0
+actuator_observer: off
 guard: false
 chi_max: 0.99              # unused without the guard
 min_reference_deg: -2.0    # the blade's range (benchmark.md)
@@ -39,7 +39,7 @@ max_reference_deg: 90.0
 torque_pitch_bound_nm_per_rad: 5.0e7   # L of eq. 10 (not given by the paper; docs/mnacc.md)
 max_generator_torque_nm: 3.3e4         # T_g,max of eq. 10 (likewise)
 regressed_rotor_speed: false  # e1 = omega_r,s - omega_r,d (eq. 11)
-rotor_observer_pole_rad_s: 0.0
+rotor_observer: off
 rotor_speed_gp:            # "a Gaussian regression of omega_r,s" (eq. 11)
   window: 60
   length_scale_s: 0.4

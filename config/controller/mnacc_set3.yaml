@@ -8,8 +8,8 @@
 inherits: mnacc.yaml
 kappa2: 12.0                        # the observer's estimate lags less than the regression: more gain on e2
 actuator_observer_pole_rad_s: 11.0  # slower: the pitch sensors are ten times noisier than Set 1's
+rotor_observer: speed_and_torque_rate  # the wind's torque and its rate: a ramp of it followed without lag (docs/mnacc.md)
 rotor_observer_pole_rad_s: 3.0      # triple pole; faster passes more noise into e2, and more travel (docs/mnacc.md)
-rotor_observer_torque_rate: true    # the wind's torque and its rate: a ramp of it followed without lag (docs/mnacc.md)
 nominal_torque_pitch_slope_at_wind_m_s: 17.84  # K = dT_a/dbeta at the full-load point of the mean wind, from the C_q table (-5.86e5 N m/deg at 11.2 deg)
 pitch_gp:
   noise_std: 0.035                  # 2 deg (not used while the observer runs)
@@ -23,6 +23,7 @@ rotor_acceleration_limit_rad_s2: 0.035
 # 2's bias at 300 s) is found by a likelihood-ratio test on the measured
 # pitch, not waited for at the observer's 11 rad/s (docs/mnacc.md, "The
 # offset-return detector").
+offset_return: glrt                     # off: the observer alone finds the end
 offset_return_threshold: 20             # log-likelihood ratio; 15 to 20 measured (docs/mnacc.md)
 offset_return_window_s: 0.4             # onsets tested: the last 0.4 s
 offset_return_pitch_noise_deg: 1.155    # the collective of three 2 deg sensors: 2 / sqrt(3)

@@ -109,16 +109,11 @@ void check_law(const YamlMap& top, const std::string& expected) {
 
 std::string default_law_file(const std::string& law) { return "controller/" + law + ".yaml"; }
 
-MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConstants& turbine, const std::string& law,
-                           SpeedFilterSettings* speed_filter) {
-  const YamlMap top = YamlMap::load_file(path);
-  check_law(top, law);
-  const SpeedFilterSettings filter = read_speed_filter(top, turbine.sample_time_s);
-  if (speed_filter) {
-    *speed_filter = filter;
-  } else if (filter.any()) {
-    top.fail("speed_filter", "is applied by the law factory (windpitch sim, montecarlo, controller), not here");
-  }
+namespace {
+
+// Every key of MNACC's file, each checked alone (its type and range);
+// read_mnacc's keys against each other in check_mnacc.
+MnaccParameters read_mnacc(const YamlMap& top, const turbine::TurbineConstants& turbine) {
   MnaccParameters p;
   p.kappa1 = top.number("kappa1", positive());
   p.kappa2 = top.number("kappa2", positive());
@@ -142,36 +137,32 @@ MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConsta
              : output == "integrating"  ? MnaccOutput::integrating
                                         : MnaccOutput::model_incremental;
   p.integrating_rate_per_s = top.number_or("integrating_rate_per_s", 0.0, at_least(0));
+  p.actuator_observer = top.choice_or("actuator_observer", "off", {"off", "input_offset"}) == "input_offset"
+                            ? ActuatorObserverMode::input_offset
+                            : ActuatorObserverMode::off;
   p.actuator_observer_pole_rad_s = top.number_or("actuator_observer_pole_rad_s", 0.0, at_least(0));
   p.actuator_offset_limit_rad = top.number_or("actuator_offset_limit_deg", 40.0, positive()) * kRadPerDeg;
   OffsetReturnSettings& r = p.offset_return;
+  r.enabled = top.choice_or("offset_return", "off", {"off", "glrt"}) == "glrt";
   r.threshold = top.number_or("offset_return_threshold", 0.0, at_least(0));
-  const double window_s = top.number_or("offset_return_window_s", 0.4, positive());
+  const double window_samples = top.number_or("offset_return_window_s", 0.4, positive()) / turbine.sample_time_s;
+  r.window_samples = std::isfinite(window_samples) ? static_cast<int>(std::lround(std::min(window_samples, 1e6))) : 0;
   r.pitch_noise_rad = top.number_or("offset_return_pitch_noise_deg", 0.0, at_least(0)) * kRadPerDeg;
   r.min_offset_rad = top.number_or("offset_return_min_offset_deg", 0.0, at_least(0)) * kRadPerDeg;
   r.offset_smoothing_s = top.number_or("offset_return_offset_smoothing_s", 1.0, at_least(0));
-  if (r.threshold > 0) {
-    if (p.actuator_observer_pole_rad_s <= 0) {
-      top.fail("offset_return_threshold", "needs the actuator observer (actuator_observer_pole_rad_s > 0)");
-    }
-    const double samples = window_s / turbine.sample_time_s;
-    r.window_samples = std::isfinite(samples) ? static_cast<int>(std::lround(std::min(samples, 1e6))) : 0;
-    if (r.window_samples < 2 || r.window_samples > kMaxOffsetReturnWindow) {
-      top.fail("offset_return_window_s", "must be 2 to " + std::to_string(kMaxOffsetReturnWindow) + " samples");
-    }
-    if (r.pitch_noise_rad <= 0) top.fail("offset_return_pitch_noise_deg", "the test needs the pitch's noise");
-  }
   p.guard = top.boolean_or("guard", true);
   p.chi_max = top.number("chi_max", {0.0, 1.0, true});
   p.min_reference_rad = top.number("min_reference_deg", between(-180, 180)) * kRadPerDeg;
   p.max_reference_rad = top.number("max_reference_deg", between(-180, 180)) * kRadPerDeg;
   p.reference_rate_limit_rad_s = top.number_or("reference_rate_limit_deg_s", 0.0, at_least(0)) * kRadPerDeg;
-  if (p.max_reference_rad <= p.min_reference_rad) top.fail("max_reference_deg", "must be above min_reference_deg");
   p.rotor_speed_gp = read_gp(top.map("rotor_speed_gp"));
   p.regressed_rotor_speed = top.boolean_or("regressed_rotor_speed", false);
   p.pitch_gp = read_gp(top.map("pitch_gp"));
+  const std::string rotor_observer = top.choice_or("rotor_observer", "off", {"off", "speed", "speed_and_torque_rate"});
+  p.rotor_observer = rotor_observer == "speed"                   ? RotorObserverMode::speed
+                     : rotor_observer == "speed_and_torque_rate" ? RotorObserverMode::speed_and_torque_rate
+                                                                 : RotorObserverMode::off;
   p.rotor_observer_pole_rad_s = top.number_or("rotor_observer_pole_rad_s", 0.0, at_least(0));
-  p.rotor_observer_torque_rate = top.boolean_or("rotor_observer_torque_rate", false);
   // K: a number, or dT_a/dbeta at the full-load point of a wind [m/s] from the turbine's C_q table.
   p.nominal_torque_pitch_slope_nm_per_rad =
       top.has("nominal_torque_pitch_slope_at_wind_m_s")
@@ -181,15 +172,6 @@ MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConsta
                                     .torque_pitch_slope_nm_per_rad;
                               })
           : top.number_or("nominal_torque_pitch_slope_nm_per_deg", 0.0, between(-1e8, 0)) / kRadPerDeg;
-  if (p.rotor_observer_torque_rate && p.rotor_observer_pole_rad_s <= 0) {
-    top.fail("rotor_observer_torque_rate", "needs the rotor-speed observer (rotor_observer_pole_rad_s > 0)");
-  }
-  if (p.rotor_observer_pole_rad_s > 0 && p.output != MnaccOutput::model_incremental) {
-    top.fail("rotor_observer_pole_rad_s", "needs output: model_incremental (the observer uses its actuator model)");
-  }
-  if (p.rotor_observer_pole_rad_s > 0 && p.nominal_torque_pitch_slope_nm_per_rad == 0) {
-    top.fail("nominal_torque_pitch_slope_nm_per_deg", "the rotor-speed observer needs dT_a/dbeta (negative)");
-  }
   const turbine::DriveTrainParameters& d = turbine.drivetrain;
   p.plant = mnacc_plant_constants(d.rotor_inertia_kg_m2, d.generator_inertia_kg_m2, d.torsion_damping_nm_s_per_rad,
                                   d.rotor_friction_nm_s_per_rad, d.generator_friction_nm_s_per_rad, d.gear_ratio,
@@ -208,6 +190,50 @@ MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConsta
   p.plant.min_pitch_rad = turbine.min_pitch_rad;
   p.plant.max_pitch_rad = turbine.max_pitch_rad;
   p.rotor_speed_reference_rad_s = turbine::nominal_rotor_speed_rad_s(d, turbine.generator);
+  return p;
+}
+
+// What each mode needs of the other keys; a refusal names the key to mend.
+void check_mnacc(const YamlMap& top, const MnaccParameters& p) {
+  if (p.max_reference_rad <= p.min_reference_rad) top.fail("max_reference_deg", "must be above min_reference_deg");
+  const bool actuator_observer = p.actuator_observer != ActuatorObserverMode::off;
+  if (actuator_observer && p.actuator_observer_pole_rad_s <= 0) {
+    top.fail("actuator_observer_pole_rad_s", "actuator_observer: input_offset needs its pole (> 0)");
+  }
+  const OffsetReturnSettings& r = p.offset_return;
+  if (r.enabled) {
+    if (!actuator_observer) top.fail("offset_return", "needs the actuator observer (actuator_observer: input_offset)");
+    if (r.threshold <= 0) top.fail("offset_return_threshold", "offset_return: glrt needs its threshold (> 0)");
+    if (r.window_samples < 2 || r.window_samples > kMaxOffsetReturnWindow) {
+      top.fail("offset_return_window_s", "must be 2 to " + std::to_string(kMaxOffsetReturnWindow) + " samples");
+    }
+    if (r.pitch_noise_rad <= 0) top.fail("offset_return_pitch_noise_deg", "the test needs the pitch's noise");
+  }
+  if (p.rotor_observer != RotorObserverMode::off) {
+    if (p.rotor_observer_pole_rad_s <= 0) top.fail("rotor_observer_pole_rad_s", "the rotor-speed observer needs its pole (> 0)");
+    if (p.output != MnaccOutput::model_incremental) {
+      top.fail("rotor_observer", "needs output: model_incremental (the observer uses its actuator model)");
+    }
+    if (p.nominal_torque_pitch_slope_nm_per_rad == 0) {
+      top.fail("nominal_torque_pitch_slope_nm_per_deg", "the rotor-speed observer needs dT_a/dbeta (negative)");
+    }
+  }
+}
+
+}  // namespace
+
+MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConstants& turbine, const std::string& law,
+                           SpeedFilterSettings* speed_filter) {
+  const YamlMap top = YamlMap::load_file(path);
+  check_law(top, law);
+  const SpeedFilterSettings filter = read_speed_filter(top, turbine.sample_time_s);
+  if (speed_filter) {
+    *speed_filter = filter;
+  } else if (filter.any()) {
+    top.fail("speed_filter", "is applied by the law factory (windpitch sim, montecarlo, controller), not here");
+  }
+  const MnaccParameters p = read_mnacc(top, turbine);
+  check_mnacc(top, p);
   top.finish();
   return p;
 }

@@ -34,7 +34,7 @@ Mnacc::Mnacc(const MnaccParameters& p, double sample_time_s)
   // det(sI - A + LC) = s^3 + (2 z w + l1) s^2 + (w^2 + 2 z w l1 + l2) s +
   // w^2 l3, set to (s + p)^3.
   const double pole = p.actuator_observer_pole_rad_s;
-  if (pole > 0) {
+  if (p.actuator_observer == ActuatorObserverMode::input_offset) {
     const double wn = p.plant.actuator_natural_frequency_rad_s, z = p.plant.actuator_damping_ratio;
     observer_gain_[0] = 3 * pole - 2 * z * wn;
     observer_gain_[1] = 3 * pole * pole - wn * wn - 2 * z * wn * observer_gain_[0];
@@ -135,7 +135,7 @@ void Mnacc::advance_actuator_model(double reference, double measured_pitch, bool
   last_model_sample_ = {true, model_, observed_, input_offset_, measured_pitch, dt, at_range_limit};
   model_input_ = reference;
   const double asked = reference + input_offset_;
-  const bool observed = p_.actuator_observer_pole_rad_s > 0;
+  const bool observed = p_.actuator_observer == ActuatorObserverMode::input_offset;
   advance_actuator(c, asked, observed ? c.min_pitch_rad : p_.min_reference_rad,
                    observed ? c.max_pitch_rad : p_.max_reference_rad, 0, 0, dt, model_);
   if (!observed) return;
@@ -176,7 +176,7 @@ double Mnacc::shaft_torque(const ControllerInput& in) const {
   return p_.plant.gear_ratio / p_.plant.drivetrain_efficiency * in.generator_torque_nm;
 }
 
-// The rotor-speed observer (rotor_observer_pole_rad_s): predict with the
+// The rotor-speed observer (rotor_observer): predict with the
 // model, correct by the measured speed's innovation; its error obeys
 // s^2 + l1 s + l2 / J = (s + p)^2, or, with d's rate r as a third state
 // (d' = r, r' = 0), s^3 + l1 s^2 + l2 s / J + l3 / J = (s + p)^3.
@@ -184,7 +184,7 @@ void Mnacc::advance_rotor_observer(const ControllerInput& in, double dt) {
   const double pole = p_.rotor_observer_pole_rad_s, inertia = p_.plant.drivetrain_inertia_kg_m2;
   observed_rotor_speed_ += dt * observed_rotor_acceleration(in);
   const double innovation = in.rotor_speed_rad_s - observed_rotor_speed_;
-  if (p_.rotor_observer_torque_rate) {
+  if (p_.rotor_observer == RotorObserverMode::speed_and_torque_rate) {
     unknown_torque_ += dt * unknown_torque_rate_;
     observed_rotor_speed_ += dt * 3 * pole * innovation;
     unknown_torque_ += dt * 3 * pole * pole * inertia * innovation;
@@ -199,7 +199,8 @@ void Mnacc::advance_rotor_observer(const ControllerInput& in, double dt) {
 // the blade when it moves against the law's model (a bias that ends), not
 // the model's, which waits for the offset estimate (docs/mnacc.md).
 double Mnacc::observed_rotor_acceleration(const ControllerInput& in) const {
-  const double pitch = p_.actuator_observer_pole_rad_s > 0 ? observed_.pitch_rad : model_.pitch_rad;
+  const double pitch =
+      p_.actuator_observer == ActuatorObserverMode::input_offset ? observed_.pitch_rad : model_.pitch_rad;
   return (unknown_torque_ + p_.nominal_torque_pitch_slope_nm_per_rad * pitch - shaft_torque(in)) /
          p_.plant.drivetrain_inertia_kg_m2;
 }
@@ -208,7 +209,7 @@ double Mnacc::observed_rotor_acceleration(const ControllerInput& in) const {
 // regressions of the measured signals, or, with the rotor-speed observer,
 // the observer's and the actuator model's, which carry no sensor noise.
 Mnacc::Estimates Mnacc::estimate(const ControllerInput& in, double measured_pitch, double dt) {
-  if (p_.rotor_observer_pole_rad_s > 0) {
+  if (p_.rotor_observer != RotorObserverMode::off) {
     advance_rotor_observer(in, dt);
     const MnaccPlantConstants& c = p_.plant;
     const double wn = c.actuator_natural_frequency_rad_s, z = c.actuator_damping_ratio;
@@ -253,6 +254,38 @@ double Mnacc::bounded_reference(double unclamped, double dt) const {
   return std::clamp(ranged, reference_ - step, reference_ + step);
 }
 
+// While the acceleration estimate fills its window: hold the pitch (the
+// printed law's output holds 0), then start the constraints from the errors.
+ControllerOutput Mnacc::warm_up_step(double time_s, double pitch, double e1, double acceleration) {
+  ControllerOutput out;
+  out.signals.rotor_acceleration_estimate_rad_s2 = acceleration;
+  out.signals.e1_rad_s = e1;
+  const double hold = p_.output == MnaccOutput::as_printed ? 0.0 : pitch;
+  out.pitch_reference_rad = {hold, hold, hold};
+  reference_ = hold;
+  model_input_ = hold;
+  sent_.remember(hold);
+  if (--warm_up_left_ == 0) start_constraints(time_s, e1, acceleration);
+  return out;
+}
+
+// zeta_1 and theta_F over one sample; `outside`: saturated or past a bound
+// with the guard on; `recovering`: the rotor speed error shrinks.
+void Mnacc::adapt(const AdaptationTerms& a, bool outside, bool recovering, double dt) {
+  const double adapted = std::abs(a.e2) > p_.zeta1_dead_zone_rad_s2 ? a.e2 * a.sec2_e2 * a.alpha2 : 0.0;
+  double zeta_rate = adapted - p_.zeta1_leak_per_s * (zeta1_ - p_.zeta1_initial);
+  if (p_.guard) {
+    zeta_rate = std::clamp(zeta_rate, -p_.zeta1_rate_limit_per_s, p_.zeta1_rate_limit_per_s);
+    // Past a bound or saturated, search for the gain's sign only while the
+    // rotor speed error grows: if it shrinks, the sign is right already.
+    if (outside && recovering) zeta_rate = 0;
+  }
+  zeta1_ += dt * zeta_rate;
+  const double decay = std::exp(-p_.sigma_f2 * dt);
+  const double drive = !outside ? p_.sigma_f1 * a.phi * a.phi * a.e2 * a.e2 * a.sec2_e2 * a.sec2_e2 : 0.0;
+  theta_ = theta_ * decay + drive / p_.sigma_f2 * (1 - decay);
+}
+
 ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   ControllerOutput out;
   ControllerSignals& s = out.signals;
@@ -263,17 +296,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   const Estimates x = estimate(in, pitch, dt);
   const double rotor_speed = x.rotor_speed_rad_s, acceleration = x.rotor_acceleration_rad_s2;
   const double e1 = rotor_speed - p_.rotor_speed_reference_rad_s;
-  if (warm_up_left_ > 0) {
-    s.rotor_acceleration_estimate_rad_s2 = acceleration;
-    s.e1_rad_s = e1;
-    const double hold = p_.output == MnaccOutput::as_printed ? 0.0 : pitch;
-    out.pitch_reference_rad = {hold, hold, hold};
-    reference_ = hold;
-    model_input_ = hold;
-    sent_.remember(hold);
-    if (--warm_up_left_ == 0) start_constraints(in.time_s, e1, acceleration);
-    return out;
-  }
+  if (warm_up_left_ > 0) return warm_up_step(in.time_s, pitch, e1, acceleration);
   const double t = in.time_s - start_s_;
   const double e1_upper = e1_bound_.upper(t), e1_lower = e1_bound_.lower(t);
   s.constraint_breached = e1 >= e1_upper || e1 <= e1_lower;
@@ -312,19 +335,7 @@ ControllerOutput Mnacc::step(const ControllerInput& in, double dt) {
   // grow while the output is saturated or an error is past its bound, where
   // sec^2 means nothing (docs/mnacc.md, pitfall 4).
   const bool outside = p_.guard && (s.output_saturated || s.constraint_breached);
-  const double adapted = std::abs(e2) > p_.zeta1_dead_zone_rad_s2 ? e2 * sec2_e2 * alpha2 : 0.0;
-  double zeta_rate = adapted - p_.zeta1_leak_per_s * (zeta1_ - p_.zeta1_initial);
-  if (p_.guard) {
-    zeta_rate = std::clamp(zeta_rate, -p_.zeta1_rate_limit_per_s, p_.zeta1_rate_limit_per_s);
-    // Past a bound or saturated, search for the gain's sign only while the
-    // rotor speed error grows: if it shrinks, the sign is right already.
-    const bool recovering = (rotor_speed - p_.rotor_speed_reference_rad_s) * acceleration < 0;
-    if (outside && recovering) zeta_rate = 0;
-  }
-  zeta1_ += dt * zeta_rate;
-  const double decay = std::exp(-p_.sigma_f2 * dt);
-  const double drive = !outside ? p_.sigma_f1 * phi * phi * e2 * e2 * sec2_e2 * sec2_e2 : 0.0;
-  theta_ = theta_ * decay + drive / p_.sigma_f2 * (1 - decay);
+  adapt({e2, sec2_e2, alpha2, phi}, outside, (rotor_speed - p_.rotor_speed_reference_rad_s) * acceleration < 0, dt);
 
   s.e1_rad_s = rotor_speed - p_.rotor_speed_reference_rad_s;
   s.has_constraints = true;

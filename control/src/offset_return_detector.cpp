@@ -9,6 +9,7 @@ namespace windpitch::control {
 OffsetReturnDetector::OffsetReturnDetector(const MnaccPlantConstants& plant, const OffsetReturnSettings& settings)
     : plant_(plant), settings_(settings) {
   if (!enabled()) return;
+  if (!(settings.threshold > 0)) throw std::invalid_argument("the offset-return detector's threshold must be above 0");
   if (settings.window_samples < 2 || settings.window_samples > kMaxOffsetReturnWindow) {
     throw std::invalid_argument("the offset-return detector's window must be 2 to " +
                                 std::to_string(kMaxOffsetReturnWindow) + " samples");

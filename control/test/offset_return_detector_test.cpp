@@ -30,6 +30,7 @@ MnaccPlantConstants actuator() {
 
 OffsetReturnSettings settings() {
   OffsetReturnSettings s;
+  s.enabled = true;
   s.threshold = 20;
   s.window_samples = 40;
   s.pitch_noise_rad = kNoise;
@@ -129,6 +130,9 @@ TEST(OffsetReturnDetector, RefusesAWindowItCannotHold) {
   EXPECT_THROW(OffsetReturnDetector(actuator(), s), std::invalid_argument);
   s = settings();
   s.pitch_noise_rad = 0;
+  EXPECT_THROW(OffsetReturnDetector(actuator(), s), std::invalid_argument);
+  s = settings();
+  s.threshold = 0;
   EXPECT_THROW(OffsetReturnDetector(actuator(), s), std::invalid_argument);
 }
 

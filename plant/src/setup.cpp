@@ -17,102 +17,125 @@ ActuatorCondition read_condition(const YamlMap& m) {
   return c;
 }
 
-void read_turbine_body(const YamlMap& top, TurbineSetup& s) {
+// The turbine file's `rotor:` section.
+void read_rotor(const YamlMap& m, TurbineSetup& s) {
   TurbineConfig& t = s.turbine;
-  {
-    const YamlMap m = top.map("rotor");
-    t.rotor.radius_m = m.number("radius_m", positive());
-    t.rotor.air_density_kg_m3 = m.number("air_density_kg_m3", positive());
-    t.wind_geometry.rotor_radius_m = t.rotor.radius_m;
-    t.wind_geometry.hub_height_m = m.number("hub_height_m", positive());
-    m.finish();
-  }
-  {
-    const YamlMap m = top.map("drivetrain");
-    turbine::DriveTrainParameters& d = t.drivetrain;
-    d.rotor_inertia_kg_m2 = m.number("rotor_inertia_kg_m2", positive());
-    d.generator_inertia_kg_m2 = m.number("generator_inertia_kg_m2", positive());
-    d.torsion_stiffness_nm_per_rad = m.number("torsion_stiffness_nm_per_rad", positive());
-    d.torsion_damping_nm_s_per_rad = m.number("torsion_damping_nm_s_per_rad", at_least(0));
-    d.rotor_friction_nm_s_per_rad = m.number("rotor_friction_nm_s_per_rad", at_least(0));
-    d.generator_friction_nm_s_per_rad = m.number("generator_friction_nm_s_per_rad", at_least(0));
-    d.gear_ratio = m.number("gear_ratio", positive());
-    d.efficiency = m.number("efficiency", {0.0, 1.0, true});
-    m.finish();
-  }
-  {
-    const YamlMap m = top.map("generator");
-    turbine::GeneratorParameters& g = t.generator;
-    g.bandwidth_rad_s = m.number("bandwidth_rad_s", positive());
-    g.efficiency = m.number("efficiency", {0.0, 1.0, true});
-    g.rated_power_w = m.number("rated_power_w", positive());
-    g.nominal_speed_rad_s = m.number("nominal_speed_rad_s", positive());
-    t.torque_mode = m.choice_or("torque_mode", "constant_nominal", {"constant_nominal", "constant_power"}) ==
-                            "constant_power"
-                        ? GeneratorTorqueMode::constant_power
-                        : GeneratorTorqueMode::constant_nominal;
-    s.sensors.generator_efficiency = g.efficiency;
-    t.region_switch.enabled = m.boolean_or("region_switch", true);
-    t.region_switch.hysteresis_rad_s = m.number_or("region_switch_hysteresis_rad_s", 15.0, positive());
-    t.region_switch.k_opt_nm_s2 = m.number_or("partial_load_gain_nm_s2", 1.2171, positive());
-    m.finish();
-  }
-  {
-    const YamlMap m = top.map("pitch_actuator");
-    PitchActuatorParameters& a = t.actuator;
-    a.normal = read_condition(m.map("normal"));
-    a.hydraulic_leak = read_condition(m.map("hydraulic_leak"));
-    a.high_air_content = read_condition(m.map("high_air_content"));
-    a.min_pitch_rad = m.number("min_pitch_deg", between(-90, 90)) * kRadPerDeg;
-    a.max_pitch_rad = m.number("max_pitch_deg", between(-90, 90)) * kRadPerDeg;
-    if (a.max_pitch_rad <= a.min_pitch_rad) m.fail("max_pitch_deg", "must be above min_pitch_deg");
-    a.max_rate_rad_s = m.number("max_rate_deg_s", at_least(0)) * kRadPerDeg;
-    a.fault_model = m.choice_or("fault_model", "paper", {"paper", "benchmark"}) == "paper" ? ActuatorFaultModel::paper
-                                                                                         : ActuatorFaultModel::benchmark;
-    m.finish();
-  }
-  {
-    const YamlMap m = top.map("pitch_reference");
-    s.reference_limits.min_rad = m.number("min_deg", between(-180, 180)) * kRadPerDeg;
-    s.reference_limits.max_rad = m.number("max_deg", between(-180, 180)) * kRadPerDeg;
-    if (s.reference_limits.max_rad <= s.reference_limits.min_rad) m.fail("max_deg", "must be above min_deg");
-    m.finish();
-  }
-  {
-    const YamlMap m = top.map("wind_field");
-    RotorWindParameters& w = t.wind_geometry;
-    w.shear = m.boolean_or("shear", true);
-    w.shear_exponent = m.number("shear_exponent", between(0, 1));
-    w.tower_shadow = m.boolean_or("tower_shadow", true);
-    w.tower_radius_m = m.number("tower_radius_m", positive());
-    w.tower_distance_m = m.number("tower_distance_m", positive());
-    w.blade_root_radius_m = m.number("blade_root_radius_m", at_least(0));
-    m.finish();
-  }
-  {
-    const YamlMap m = top.map("sensors");
-    s.sensors.anemometer_offset_m_s = m.number("anemometer_offset_m_s");
-    s.sensors.noise.wind_m_s = m.number_or("anemometer_noise_m_s", 0.0, at_least(0));
-    m.finish();
-  }
-  {
-    const YamlMap m = top.map("simulation");
-    t.sample_time_s = m.number("sample_time_s", {0.0, 1.0, true});
-    t.substeps = static_cast<int>(m.integer("substeps", between(1, 1000)));
-    t.substeps_at_limits = static_cast<int>(m.integer("substeps_at_limits", between(1, 1000)));
-    m.finish();
-  }
-  {
-    const YamlMap m = top.map("supervision");
-    SupervisionSettings& v = s.supervision;
-    v.hold_after_s = m.number("hold_after_s", positive());
-    v.feather_after_s = m.number("feather_after_s", positive());
-    if (v.feather_after_s < v.hold_after_s) m.fail("feather_after_s", "must not be below hold_after_s");
-    v.feather_rate_rad_s = m.number("feather_rate_deg_s", positive()) * kRadPerDeg;
-    v.feather_pitch_rad = m.number("feather_pitch_deg", between(-90, 90)) * kRadPerDeg;
-    v.resume_after_s = m.number("resume_after_s", positive());
-    m.finish();
-  }
+  t.rotor.radius_m = m.number("radius_m", positive());
+  t.rotor.air_density_kg_m3 = m.number("air_density_kg_m3", positive());
+  t.wind_geometry.rotor_radius_m = t.rotor.radius_m;
+  t.wind_geometry.hub_height_m = m.number("hub_height_m", positive());
+  m.finish();
+}
+
+// The turbine file's `drivetrain:` section.
+void read_drivetrain(const YamlMap& m, TurbineSetup& s) {
+  TurbineConfig& t = s.turbine;
+  turbine::DriveTrainParameters& d = t.drivetrain;
+  d.rotor_inertia_kg_m2 = m.number("rotor_inertia_kg_m2", positive());
+  d.generator_inertia_kg_m2 = m.number("generator_inertia_kg_m2", positive());
+  d.torsion_stiffness_nm_per_rad = m.number("torsion_stiffness_nm_per_rad", positive());
+  d.torsion_damping_nm_s_per_rad = m.number("torsion_damping_nm_s_per_rad", at_least(0));
+  d.rotor_friction_nm_s_per_rad = m.number("rotor_friction_nm_s_per_rad", at_least(0));
+  d.generator_friction_nm_s_per_rad = m.number("generator_friction_nm_s_per_rad", at_least(0));
+  d.gear_ratio = m.number("gear_ratio", positive());
+  d.efficiency = m.number("efficiency", {0.0, 1.0, true});
+  m.finish();
+}
+
+// The turbine file's `generator:` section.
+void read_generator(const YamlMap& m, TurbineSetup& s) {
+  TurbineConfig& t = s.turbine;
+  turbine::GeneratorParameters& g = t.generator;
+  g.bandwidth_rad_s = m.number("bandwidth_rad_s", positive());
+  g.efficiency = m.number("efficiency", {0.0, 1.0, true});
+  g.rated_power_w = m.number("rated_power_w", positive());
+  g.nominal_speed_rad_s = m.number("nominal_speed_rad_s", positive());
+  t.torque_mode = m.choice_or("torque_mode", "constant_nominal", {"constant_nominal", "constant_power"}) ==
+                          "constant_power"
+                      ? GeneratorTorqueMode::constant_power
+                      : GeneratorTorqueMode::constant_nominal;
+  s.sensors.generator_efficiency = g.efficiency;
+  t.region_switch.enabled = m.boolean_or("region_switch", true);
+  t.region_switch.hysteresis_rad_s = m.number_or("region_switch_hysteresis_rad_s", 15.0, positive());
+  t.region_switch.k_opt_nm_s2 = m.number_or("partial_load_gain_nm_s2", 1.2171, positive());
+  m.finish();
+}
+
+// The turbine file's `pitch_actuator:` section.
+void read_pitch_actuator(const YamlMap& m, TurbineSetup& s) {
+  TurbineConfig& t = s.turbine;
+  PitchActuatorParameters& a = t.actuator;
+  a.normal = read_condition(m.map("normal"));
+  a.hydraulic_leak = read_condition(m.map("hydraulic_leak"));
+  a.high_air_content = read_condition(m.map("high_air_content"));
+  a.min_pitch_rad = m.number("min_pitch_deg", between(-90, 90)) * kRadPerDeg;
+  a.max_pitch_rad = m.number("max_pitch_deg", between(-90, 90)) * kRadPerDeg;
+  if (a.max_pitch_rad <= a.min_pitch_rad) m.fail("max_pitch_deg", "must be above min_pitch_deg");
+  a.max_rate_rad_s = m.number("max_rate_deg_s", at_least(0)) * kRadPerDeg;
+  a.fault_model = m.choice_or("fault_model", "paper", {"paper", "benchmark"}) == "paper" ? ActuatorFaultModel::paper
+                                                                                       : ActuatorFaultModel::benchmark;
+  m.finish();
+}
+
+// The turbine file's `pitch_reference:` section.
+void read_pitch_reference(const YamlMap& m, TurbineSetup& s) {
+  s.reference_limits.min_rad = m.number("min_deg", between(-180, 180)) * kRadPerDeg;
+  s.reference_limits.max_rad = m.number("max_deg", between(-180, 180)) * kRadPerDeg;
+  if (s.reference_limits.max_rad <= s.reference_limits.min_rad) m.fail("max_deg", "must be above min_deg");
+  m.finish();
+}
+
+// The turbine file's `wind_field:` section.
+void read_wind_field(const YamlMap& m, TurbineSetup& s) {
+  TurbineConfig& t = s.turbine;
+  RotorWindParameters& w = t.wind_geometry;
+  w.shear = m.boolean_or("shear", true);
+  w.shear_exponent = m.number("shear_exponent", between(0, 1));
+  w.tower_shadow = m.boolean_or("tower_shadow", true);
+  w.tower_radius_m = m.number("tower_radius_m", positive());
+  w.tower_distance_m = m.number("tower_distance_m", positive());
+  w.blade_root_radius_m = m.number("blade_root_radius_m", at_least(0));
+  m.finish();
+}
+
+// The turbine file's `sensors:` section.
+void read_sensors(const YamlMap& m, TurbineSetup& s) {
+  s.sensors.anemometer_offset_m_s = m.number("anemometer_offset_m_s");
+  s.sensors.noise.wind_m_s = m.number_or("anemometer_noise_m_s", 0.0, at_least(0));
+  m.finish();
+}
+
+// The turbine file's `simulation:` section.
+void read_simulation(const YamlMap& m, TurbineSetup& s) {
+  TurbineConfig& t = s.turbine;
+  t.sample_time_s = m.number("sample_time_s", {0.0, 1.0, true});
+  t.substeps = static_cast<int>(m.integer("substeps", between(1, 1000)));
+  t.substeps_at_limits = static_cast<int>(m.integer("substeps_at_limits", between(1, 1000)));
+  m.finish();
+}
+
+// The turbine file's `supervision:` section.
+void read_supervision(const YamlMap& m, TurbineSetup& s) {
+  SupervisionSettings& v = s.supervision;
+  v.hold_after_s = m.number("hold_after_s", positive());
+  v.feather_after_s = m.number("feather_after_s", positive());
+  if (v.feather_after_s < v.hold_after_s) m.fail("feather_after_s", "must not be below hold_after_s");
+  v.feather_rate_rad_s = m.number("feather_rate_deg_s", positive()) * kRadPerDeg;
+  v.feather_pitch_rad = m.number("feather_pitch_deg", between(-90, 90)) * kRadPerDeg;
+  v.resume_after_s = m.number("resume_after_s", positive());
+  m.finish();
+}
+
+void read_turbine_body(const YamlMap& top, TurbineSetup& s) {
+  read_rotor(top.map("rotor"), s);
+  read_drivetrain(top.map("drivetrain"), s);
+  read_generator(top.map("generator"), s);
+  read_pitch_actuator(top.map("pitch_actuator"), s);
+  read_pitch_reference(top.map("pitch_reference"), s);
+  read_wind_field(top.map("wind_field"), s);
+  read_sensors(top.map("sensors"), s);
+  read_simulation(top.map("simulation"), s);
+  read_supervision(top.map("supervision"), s);
   const std::string table = top.path("aero_table");
   // csv: lambda rows, pitch columns (cq_table.csv); rosco: ROSCO's Cp_Ct_Cq.*.txt.
   const bool rosco = top.choice_or("aero_table_format", "csv", {"csv", "rosco"}) == "rosco";

@@ -177,7 +177,7 @@ TEST(MnaccOnTheBenchmark, HoldsItsConstraintsThroughTheSimultaneousFaultsBetterT
 // The actuator observer finds Table 2's 10 deg bias (200 to 300 s).
 TEST(MnaccOnTheBenchmark, TheActuatorObserverEstimatesTheBias) {
   const control::MnaccParameters p = shipped();
-  ASSERT_GT(p.actuator_observer_pole_rad_s, 0.0);
+  ASSERT_EQ(p.actuator_observer, control::ActuatorObserverMode::input_offset);
   const Outcome r = simulate("mnacc", &p, 26000, "single_fault");
   // Within three times the estimate's sample-to-sample noise, about 0.5 deg
   // (the pitch sensors' 0.2 deg through a 40 rad/s observer; docs/mnacc.md).
@@ -207,7 +207,7 @@ TEST(MnaccOnTheBenchmark, StartingWithTheWrongSignOfTheGainStillRegulates) {
 // rotor speed regressed instead loses the rotor.
 TEST(MnaccOnTheBenchmark, RegulatesNoiseSet3WithTheRotorSpeedObserver) {
   control::MnaccParameters p = shipped("mnacc_set3.yaml");
-  ASSERT_GT(p.rotor_observer_pole_rad_s, 0.0);
+  ASSERT_EQ(p.rotor_observer, control::RotorObserverMode::speed_and_torque_rate);
   const Outcome observed = simulate("mnacc", &p, 100000, "single_fault", "", 3);
   ASSERT_TRUE(observed.summary.finite);
   EXPECT_LT(observed.peak_rotor_speed_after_start, kRotorSpeedLimit);
@@ -216,7 +216,7 @@ TEST(MnaccOnTheBenchmark, RegulatesNoiseSet3WithTheRotorSpeedObserver) {
   EXPECT_EQ(observed.summary.constraint_violation_samples, 0u);
   EXPECT_LT(observed.acceleration_error_at_bias_end_rad_s2, 0.05);
 
-  p.rotor_observer_pole_rad_s = 0;
+  p.rotor_observer = control::RotorObserverMode::off;
   const Outcome regressed = simulate("mnacc", &p, 100000, "single_fault", "", 3);
   EXPECT_GT(regressed.peak_rotor_speed_after_start, kRotorSpeedLimit);
 }
@@ -249,11 +249,11 @@ void expect_outside_only_in(const study::RunSummary& r, double from_s, double to
 TEST(MnaccOffsetReturn, KeepsSet3InsideItsConstraintsWhereTheBiasEnds) {
   for (std::uint64_t seed : {38u, 83u}) {
     control::MnaccParameters p = shipped("mnacc_set3.yaml");
-    ASSERT_GT(p.offset_return.threshold, 0.0);
+    ASSERT_TRUE(p.offset_return.enabled);
     const study::RunSummary with = run_set3(p, study::StudyCase::c2, seed);
     ASSERT_EQ(with.samples, 100000u);
     EXPECT_EQ(with.constraint_violation_samples, 0u) << "seed " << seed;
-    p.offset_return.threshold = 0;
+    p.offset_return.enabled = false;
     expect_outside_only_in(run_set3(p, study::StudyCase::c2, seed), 300.0, 303.0, seed);
   }
 }
@@ -292,9 +292,11 @@ TEST(MnaccLawFile, RefusesAnOffsetReturnDetectorWithoutWhatItNeeds) {
     return "";
   };
   EXPECT_EQ(refusal(""), "");
-  const std::string no_observers =
-      "actuator_observer_pole_rad_s: 0\nrotor_observer_pole_rad_s: 0\nrotor_observer_torque_rate: false\n";
-  EXPECT_NE(refusal(no_observers).find("offset_return_threshold"), std::string::npos);
+  const std::string no_observers = "actuator_observer: off\nrotor_observer: off\n";
+  EXPECT_NE(refusal(no_observers).find("offset_return"), std::string::npos);
+  EXPECT_NE(refusal(no_observers).find("actuator_observer: input_offset"), std::string::npos);
+  EXPECT_NE(refusal("offset_return_threshold: 0\n").find("offset_return_threshold"), std::string::npos);
+  EXPECT_NE(refusal("actuator_observer_pole_rad_s: 0\n").find("actuator_observer_pole_rad_s"), std::string::npos);
   EXPECT_NE(refusal("offset_return_pitch_noise_deg: 0\n").find("offset_return_pitch_noise_deg"), std::string::npos);
   EXPECT_NE(refusal("offset_return_window_s: 5\n").find("offset_return_window_s"), std::string::npos);
 }
@@ -395,12 +397,13 @@ TEST(MnaccLawFile, ConstantsDerivedFromTheTurbineFileReproduceTheBenchmarksNumbe
 }
 
 // The observer's file errors name the key: it needs the actuator model
-// (model_incremental) and a negative dT_a/dbeta; its torque rate needs it.
+// (model_incremental), a negative dT_a/dbeta and its pole.
 TEST(MnaccLawFile, RefusesARotorObserverWithoutWhatItNeeds) {
   const plant::Scenario s = plant::load_scenario(WINDPITCH_CONFIG_DIR "/scenarios/fault_free.yaml");
   const std::string path = ::testing::TempDir() + "observer.yaml";
   const auto refusal = [&](const std::string& extra) -> std::string {
-    std::ofstream(path) << "inherits: " WINDPITCH_CONFIG_DIR "/controller/mnacc.yaml\nrotor_observer_pole_rad_s: 5\n"
+    std::ofstream(path) << "inherits: " WINDPITCH_CONFIG_DIR "/controller/mnacc.yaml\nrotor_observer: speed\n"
+                        << "rotor_observer_pole_rad_s: 5\n"
                         << extra;
     try {
       control::load_mnacc(path, plant::turbine_constants(s.turbine));
@@ -415,10 +418,10 @@ TEST(MnaccLawFile, RefusesARotorObserverWithoutWhatItNeeds) {
   EXPECT_NE(refusal("nominal_torque_pitch_slope_nm_per_deg: -5.9e5\noutput: incremental\n").find("model_incremental"),
             std::string::npos);
   EXPECT_EQ(refusal("nominal_torque_pitch_slope_nm_per_deg: -5.9e5\n"), "");
-  EXPECT_NE(refusal("nominal_torque_pitch_slope_nm_per_deg: -5.9e5\nrotor_observer_pole_rad_s: 0\n"
-                    "rotor_observer_torque_rate: true\n")
-                .find("rotor_observer_torque_rate"),
+  EXPECT_NE(refusal("nominal_torque_pitch_slope_nm_per_deg: -5.9e5\nrotor_observer_pole_rad_s: 0\n")
+                .find("rotor_observer_pole_rad_s"),
             std::string::npos);
+  EXPECT_NE(refusal("rotor_observer: always\n").find("rotor_observer"), std::string::npos);
 }
 
 }  // namespace

@@ -50,6 +50,12 @@ namespace windpitch::control {
 
 enum class MnaccOutput { incremental, as_printed, integrating, model_incremental };
 
+// MNACC's optional features, each named by its mode as ROSCO names its
+// *_Mode flags; each mode's parameters are read whatever the mode and
+// checked against it (law_config.cpp).
+enum class ActuatorObserverMode { off, input_offset };
+enum class RotorObserverMode { off, speed, speed_and_torque_rate };
+
 struct MnaccParameters {
   double kappa1 = 0.1, kappa2 = 4.0;       // design gains (Section 8.1)
   double sigma_f1 = 10, sigma_f2 = 10;     // adaptation of theta_F (eq. 21)
@@ -81,11 +87,12 @@ struct MnaccParameters {
   // delta_omega_r [rad/s]: not used by the law itself; Algorithm 1 (tune) and
   // the monitor check the rotor against it.
   double rotor_speed_limit_rad_s = 1.736;
-  // model_incremental: the triple pole [rad/s] of an observer that corrects
-  // the actuator model with the measured pitch and estimates the actuator's
-  // input offset (eq. 5's bias, and an effectiveness loss as the offset it
-  // makes), which the reference then cancels. 0: no observer, the model runs
-  // open loop on the references.
+  // model_incremental: an observer that corrects the actuator model with the
+  // measured pitch and estimates the actuator's input offset (eq. 5's bias,
+  // and an effectiveness loss as the offset it makes), which the reference
+  // then cancels; its triple pole [rad/s]. Off: the model runs open loop on
+  // the references.
+  ActuatorObserverMode actuator_observer = ActuatorObserverMode::off;
   double actuator_observer_pole_rad_s = 0;
   // |input offset| at most this [rad], and frozen while the reference is at
   // its range's limit: an actuator whose gain has reversed (eq. 49 under
@@ -93,9 +100,9 @@ struct MnaccParameters {
   // without end. Not frozen under the rate bound, where the model still
   // follows what the actuator is given (docs/mnacc.md).
   double actuator_offset_limit_rad = deg_to_rad(40);
-  // With the observer: the test that the offset has gone back to 0 (a fault
-  // that ends), which then takes the observer there at once
-  // (offset_return_detector.hpp). Off unless its threshold is set.
+  // With the actuator observer: the test that the offset has gone back to 0
+  // (a fault that ends), which then takes the observer there at once
+  // (offset_return_detector.hpp; its mode is `offset_return.enabled`).
   OffsetReturnSettings offset_return;
   double min_reference_rad = deg_to_rad(-45);
   double max_reference_rad = deg_to_rad(90);
@@ -110,19 +117,19 @@ struct MnaccParameters {
   // amplifies the measurement noise (sec^2), and one noisy sample throws
   // alpha_1 to its limit and the reference across its range.
   bool regressed_rotor_speed = false;
-  // The double (with the torque rate, triple) pole [rad/s] of an observer of
-  // omega_r and an unknown torque d on the drive train as one mass,
+  // An observer of omega_r and an unknown torque d on the drive train as one
+  // mass (speed), and of d's rate too (speed_and_torque_rate, so that a ramp
+  // of the wind's torque is followed without lag); its double (triple) pole
+  // [rad/s]:
   // J omega_r' = d + K beta_hat - (N_g / eta) T_g,s,
   // with beta_hat the actuator observer's estimate of the blade's pitch (the
   // actuator model's, without the observer) and K a nominal dT_a/dbeta:
   // omega_r and its acceleration then come from it, not from the regression,
   // and the pitch's effect on the acceleration shows at once instead of after
-  // the regression's lag. 0: none.
+  // the regression's lag.
+  RotorObserverMode rotor_observer = RotorObserverMode::off;
   double rotor_observer_pole_rad_s = 0;
   double nominal_torque_pitch_slope_nm_per_rad = 0;  // K [N m/rad], negative in full load
-  // The unknown torque's rate as a third state (a triple pole), so that a
-  // ramp of the wind's torque is followed without lag.
-  bool rotor_observer_torque_rate = false;
   GpSettings pitch_gp{20, 0.2, 0.02, 0.0035, 2};
   MnaccPlantConstants plant;
 };
@@ -149,6 +156,12 @@ class Mnacc final : public PitchLaw {
   template <class T>
   T sec2_of_error(T e, T delta) const;
   void start_constraints(double time_s, double e1, double acceleration);
+  ControllerOutput warm_up_step(double time_s, double pitch, double e1, double acceleration);
+  // What the adaptive laws of one sample are driven by (eqs. 34, 21).
+  struct AdaptationTerms {
+    double e2, sec2_e2, alpha2, phi;
+  };
+  void adapt(const AdaptationTerms& a, bool outside, bool recovering, double dt);
   Dual applied_alpha1(double e1, double acceleration, double t) const;
   void advance_actuator_model(double reference, double measured_pitch, bool at_range_limit, double dt);
   void follow_applied_reference(double applied_rad);

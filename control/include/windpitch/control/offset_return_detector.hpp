@@ -29,7 +29,8 @@
 namespace windpitch::control {
 
 struct OffsetReturnSettings {
-  double threshold = 0;         // log-likelihood ratio to decide at [-]; <= 0: the test is off
+  bool enabled = false;         // `offset_return: glrt` (off: the observer alone finds the end)
+  double threshold = 0;         // log-likelihood ratio to decide at [-], > 0
   int window_samples = 40;      // onsets tested: this many latest samples, at most kMaxOffsetReturnWindow
   double pitch_noise_rad = 0;   // the measured collective pitch's standard deviation [rad]
   double min_offset_rad = 0;    // tested only while |offset estimate| is at least this [rad]
@@ -45,7 +46,7 @@ class OffsetReturnDetector {
  public:
   OffsetReturnDetector(const MnaccPlantConstants& plant, const OffsetReturnSettings& settings);
 
-  bool enabled() const { return settings_.threshold > 0; }
+  bool enabled() const { return settings_.enabled; }
   // One sample: the collective pitch measured now [rad], the observer's
   // prediction of it before its correction and its offset estimate [rad],
   // and the reference the actuator is given until the next sample [rad].

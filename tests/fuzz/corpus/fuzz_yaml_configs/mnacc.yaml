@@ -28,9 +28,10 @@ zeta1_rate_limit_per_s: 0.1  # with the guard: |d zeta_1/dt| at most this (docs/
 # healthy actuator model; incremental: beta_s + N alpha_2; as_printed: N alpha_2;
 # integrating: d beta_ref/dt = (w_n / 2 zeta) N alpha_2 (docs/mnacc.md)
 output: model_incremental
-# The model_incremental reading's actuator observer (docs/mnacc.md): the triple
-# pole [rad/s] of the observer that estimates the actuator's input offset from
-# the measured pitch (0: none), and the estimate's limit.
+# The model_incremental reading's actuator observer (docs/mnacc.md): off, or
+# input_offset, an observer that estimates the actuator's input offset from
+# the measured pitch; its triple pole [rad/s], and the estimate's limit.
+actuator_observer: input_offset
 actuator_observer_pole_rad_s: 40.0
 actuator_offset_limit_deg: 20.0
 guard: true                # hold |e_i / delta_i| below chi_max; no adaptation while saturated
@@ -40,7 +41,7 @@ max_reference_deg: 90.0
 torque_pitch_bound_nm_per_rad: 5.0e7   # L of eq. 10: |dT_a/dbeta| <= L in full load
 max_generator_torque_nm: 3.3e4         # T_g,max of eq. 10
 regressed_rotor_speed: true  # e1 from the regression's omega_r (its posterior mean), not the raw sample
-rotor_observer_pole_rad_s: 0.0  # > 0: omega_r and its acceleration from a drive-train observer instead (mnacc_set3.yaml)
+rotor_observer: off  # speed, speed_and_torque_rate: omega_r and its acceleration from a drive-train observer instead (mnacc_set3.yaml)
 rotor_speed_gp:            # the Gaussian-process regression of omega_r,s
   window: 60              # 0.6 s: noise gain 0.0084 rad/s^2 for sigma 0.002, lag about 0.07 s
   length_scale_s: 0.4
