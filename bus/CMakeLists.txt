@@ -27,3 +27,11 @@ if(NOT WINDPITCH_CYCLONE_SECURITY_DIR)
   message(FATAL_ERROR "Cyclone DDS's security plugins (libdds_security_auth.so) not found: install cyclonedds-dev")
 endif()
 target_compile_definitions(windpitch_bus PRIVATE WINDPITCH_CYCLONE_SECURITY_DIR="${WINDPITCH_CYCLONE_SECURITY_DIR}")
+
+if(WINDPITCH_BUILD_TESTS)
+  # Unit tests of the generated types, the QoS table and discovery's parsing
+  # (the test helpers of tests/common hand out their DDS domains).
+  add_executable(bus_unit_test test/msg_test.cpp test/topic_qos_test.cpp test/discovery_test.cpp)
+  target_link_libraries(bus_unit_test PRIVATE windpitch_bus windpitch_test_common GTest::gtest_main windpitch_warnings)
+  gtest_discover_tests(bus_unit_test PROPERTIES LABELS "unit")
+endif()

@@ -47,7 +47,7 @@ add_test(NAME idlgen_rejects_what_breaks_interop
                  ${PROJECT_SOURCE_DIR}/tools/idlgen/windpitch_idlgen.py ${PROJECT_SOURCE_DIR}/idl/windpitch.idl)
 set_tests_properties(idlgen_rejects_what_breaks_interop PROPERTIES LABELS "unit")
 add_subdirectory(plant)
-add_subdirectory(control)
+add_subdirectory(controller)
 add_subdirectory(monitor)
 add_subdirectory(console)
 add_subdirectory(reliability)
@@ -66,7 +66,7 @@ endfunction()
 
 # The laws built on their own, with core/ alone, and one MNACC step.
 windpitch_script_test(the_laws_build_without_the_simulator law_alone/law_alone_test.py ARGS ${CMAKE_COMMAND}
-                      PROPERTIES LABELS "unit" TIMEOUT 300)
+                      PROPERTIES LABELS "slow" TIMEOUT 300)
 windpitch_script_test(montecarlo_reduced_study sim/montecarlo_test.py PROPERTIES LABELS "unit")
 # What docs/results.md claims of the study, on 10 full-length runs per cell of
 # MNACC and both baselines (`ctest -R claims`); both cores.
@@ -148,7 +148,7 @@ foreach(kind address,undefined thread)
   add_test(NAME sanitizers_${tree}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run.sh ${kind} ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/sanitize_${tree})
-  set_tests_properties(sanitizers_${tree} PROPERTIES LABELS "unit" TIMEOUT 1200 RUN_SERIAL TRUE)
+  set_tests_properties(sanitizers_${tree} PROPERTIES LABELS "slow" TIMEOUT 1200 RUN_SERIAL TRUE)
 endforeach()
 
 # docker-compose on a real engine: builds the image, so it runs alone and long.
@@ -252,10 +252,10 @@ windpitch_script_test(every_command_prints_the_projects_version package/version_
                       PROPERTIES LABELS "unit" TIMEOUT 60)
 windpitch_script_test(installed_windpitch_runs_and_its_cmake_package_builds package/install_test.py
                       ARGS ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
-                      PROPERTIES LABELS "unit" TIMEOUT 300)
+                      PROPERTIES LABELS "slow" TIMEOUT 300)
 windpitch_script_test(deb_installs_and_runs_on_a_fresh_debian package/deb_test.py
                       ARGS ${CMAKE_CPACK_COMMAND} ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION}
-                      PROPERTIES LABELS "multiprocess" TIMEOUT 900 SKIP_RETURN_CODE 77)
+                      PROPERTIES LABELS "slow" TIMEOUT 900 SKIP_RETURN_CODE 77)
 windpitch_script_test(service_logs_have_time_level_and_service services/log_test.py
                       PROPERTIES LABELS "unit" TIMEOUT 120)
 # windpitch record of a lockstep run (two turbines) equals the in-process sim.

@@ -10,11 +10,6 @@ gtest_discover_tests(interop_test PROPERTIES LABELS "multiprocess;interop" TIMEO
 add_executable(locator_probe locator_probe.cpp)
 target_link_libraries(locator_probe PRIVATE fastrtps fastcdr nlohmann_json::nlohmann_json windpitch_warnings)
 
-# Unit tests of the generated types and the QoS table.
-add_executable(bus_unit_test msg_test.cpp topic_qos_test.cpp discovery_test.cpp)
-target_link_libraries(bus_unit_test PRIVATE windpitch_bus windpitch_test_common GTest::gtest_main windpitch_warnings)
-gtest_discover_tests(bus_unit_test PROPERTIES LABELS "unit")
-
 # Multi-process tests of the default configuration, of `windpitch echo` and
 # of a writer's own history depth.
 foreach(t loopback_test echo_test writer_history_test)

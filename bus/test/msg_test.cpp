@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <type_traits>
 
-#include "../common/distinct_sample.hpp"
+#include "common/distinct_sample.hpp"
 #include "windpitch/msg/windpitch.hpp"
 
 namespace {
