@@ -21,10 +21,6 @@ target_link_libraries(windpitch_services_common PUBLIC windpitch_bus CLI11::CLI1
 add_executable(windpitch
   main.cpp
   bench/bench_command.cpp
-  bench/bench_farm.cpp
-  bench/bench_jitter.cpp
-  bench/bench_loop.cpp
-  bench/bench_process.cpp
   console/console_access.cpp
   console/console_requests.cpp
   console/console_service.cpp
@@ -47,7 +43,7 @@ add_executable(windpitch
   topics/topics.cpp
   topics/live_topics.cpp
   up/up_command.cpp)
-target_link_libraries(windpitch PRIVATE windpitch_services_common windpitch_messages windpitch_plant windpitch_control windpitch_study windpitch_monitor windpitch_discon_host
+target_link_libraries(windpitch PRIVATE windpitch_services_common windpitch_bench windpitch_messages windpitch_plant windpitch_control windpitch_study windpitch_monitor windpitch_discon_host
                                         windpitch_warnings)
 # The plotting tool `windpitch sim --plot` runs (WINDPITCH_PLOT_TOOL overrides),
 # with Debian's python3, where apt puts python3-matplotlib.
@@ -68,6 +64,3 @@ find_file(WINDPITCH_CHART_JS chart.min.js PATHS /usr/share/javascript/chart.js N
 target_compile_definitions(windpitch PRIVATE WINDPITCH_CHART_JS="${WINDPITCH_CHART_JS}")
 target_compile_definitions(windpitch_services_common PRIVATE WINDPITCH_PLOT_TOOL="${PROJECT_SOURCE_DIR}/tools/plot/windpitch_plot.py"
                                                              WINDPITCH_PLOT_PYTHON="${WINDPITCH_PLOT_PYTHON}")
-# `windpitch bench loop` runs the raw DDS ping-pong of bench/ (WINDPITCH_RAW_PINGPONG overrides).
-target_compile_definitions(windpitch PRIVATE WINDPITCH_RAW_PINGPONG="$<TARGET_FILE:windpitch_raw_pingpong>")
-add_dependencies(windpitch windpitch_raw_pingpong)

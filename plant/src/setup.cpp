@@ -272,6 +272,12 @@ void set_actuator_fault_model(Scenario& s, const std::string& model) {
   s.turbine.turbine.actuator.fault_model = model == "paper" ? ActuatorFaultModel::paper : ActuatorFaultModel::benchmark;
 }
 
+void apply_overrides(const ScenarioOverrides& o, Scenario& s) {
+  if (o.noise_set >= 0) s.noise_set = o.noise_set;
+  if (!o.actuator_fault_model.empty()) set_actuator_fault_model(s, o.actuator_fault_model);
+  if (o.command_delay_samples >= 0) s.command_delay_samples = o.command_delay_samples;
+}
+
 std::shared_ptr<const WindSeries> make_wind(const Scenario& s, double sample_time_s) {
   WindSeries series = WindSeries::constant(s.wind.constant_m_s);
   switch (s.wind.kind) {

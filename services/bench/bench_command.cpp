@@ -4,7 +4,7 @@
 
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
-#include "bench_commands.hpp"
+#include "windpitch/bench/bench_runs.hpp"
 
 namespace windpitch::services {
 namespace {
@@ -16,7 +16,7 @@ void add_domain(CLI::App* cmd, int& domain, const char* what) {
 }
 
 void add_loop(CLI::App* bench, int& exit_code) {
-  auto o = std::make_shared<bench::LoopOptions>();
+  auto o = std::make_shared<windpitch::bench::LoopOptions>();
   CLI::App* cmd = bench->add_subcommand(
       "loop", "The closed loop's round trip, plant and controller in their own processes, against raw DDS");
   cmd->add_option("--out", o->out, "Where loop.json and each process's log go")->capture_default_str();
@@ -41,19 +41,19 @@ void add_loop(CLI::App* bench, int& exit_code) {
                   "(its plant/ and controller/)")
       ->check(CLI::ExistingDirectory);
   cmd->callback([o, &exit_code] {
-    const int runs = bench::loop_bench_runs(*o);
+    const int runs = windpitch::bench::loop_bench_runs(*o);
     if (o->domain + runs - 1 > 232) {
       throw CLI::ValidationError("--domain", std::to_string(runs) + " runs need domains " +
                                                  std::to_string(o->domain) + " to " +
                                                  std::to_string(o->domain + runs - 1) + "; the last domain is 232");
     }
     install_stop_handlers();
-    exit_code = bench::run_loop_bench(*o);
+    exit_code = windpitch::bench::run_loop_bench(*o);
   });
 }
 
 void add_jitter(CLI::App* bench, int& exit_code) {
-  auto o = std::make_shared<bench::JitterOptions>();
+  auto o = std::make_shared<windpitch::bench::JitterOptions>();
   CLI::App* cmd = bench->add_subcommand(
       "jitter", "Wake-up jitter and the loop at 100 Hz with and without SCHED_FIFO, locked memory and a CPU each, "
                 "against a bare clock_nanosleep loop and cyclictest");
@@ -71,12 +71,12 @@ void add_jitter(CLI::App* bench, int& exit_code) {
       ->capture_default_str();
   cmd->callback([o, &exit_code] {
     install_stop_handlers();
-    exit_code = bench::run_jitter_bench(*o);
+    exit_code = windpitch::bench::run_jitter_bench(*o);
   });
 }
 
 void add_farm(CLI::App* bench, int& exit_code) {
-  auto o = std::make_shared<bench::FarmOptions>();
+  auto o = std::make_shared<windpitch::bench::FarmOptions>();
   CLI::App* cmd = bench->add_subcommand(
       "farm", "The loop at 100 Hz for 1 to 200 turbines in one plant and one controller process, and for one "
               "process pair per turbine");
@@ -106,12 +106,12 @@ void add_farm(CLI::App* bench, int& exit_code) {
                                                  "; the last domain is 232");
     }
     install_stop_handlers();
-    exit_code = bench::run_farm_bench(*o);
+    exit_code = windpitch::bench::run_farm_bench(*o);
   });
 }
 
 void add_wakeup(CLI::App* bench, int& exit_code) {
-  auto o = std::make_shared<bench::WakeupOptions>();
+  auto o = std::make_shared<windpitch::bench::WakeupOptions>();
   CLI::App* cmd = bench->add_subcommand(
       "wakeup", "A bare clock_nanosleep loop on absolute deadlines: how late it wakes after each");
   cmd->add_option("--seconds", o->seconds, "Length of the run [s]")->check(CLI::PositiveNumber)->capture_default_str();
@@ -119,7 +119,7 @@ void add_wakeup(CLI::App* bench, int& exit_code) {
   o->realtime.add_to(*cmd);
   cmd->callback([o, &exit_code] {
     install_stop_handlers();
-    exit_code = bench::run_wakeup(*o);
+    exit_code = windpitch::bench::run_wakeup(*o);
   });
 }
 

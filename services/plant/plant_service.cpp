@@ -56,8 +56,7 @@ struct PlantOptions {
   std::uint32_t turbines = 1;
   std::uint32_t first_turbine_id = 1;
   std::int64_t seed = -1;            // noise seed of the first turbine; -1: the scenario's
-  int noise_set = -1;                // Table 4 set; -1: the scenario's
-  std::string actuator_fault_model;  // empty: the scenario's
+  plant::ScenarioOverrides overrides;
   bool lockstep = false;
   bool await_controllers = false;    // real time: start when the controllers have matched
   double command_timeout_s = 1.0;    // lockstep: longest wait for an answer
@@ -126,8 +125,7 @@ class PlantService {
 
   static plant::Scenario load(const PlantOptions& o) {
     plant::Scenario s = plant::load_scenario(config_file(o.scenario));
-    if (o.noise_set >= 0) s.noise_set = o.noise_set;
-    if (!o.actuator_fault_model.empty()) plant::set_actuator_fault_model(s, o.actuator_fault_model);
+    plant::apply_overrides(o.overrides, s);
     return s;
   }
 
@@ -436,10 +434,10 @@ void add_plant_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--first-turbine-id", o->first_turbine_id, "turbine_id of the first turbine")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Noise seed of the first turbine (+1 for each next one); default: the scenario's");
-  cmd->add_option("--noise-set", o->noise_set, "Sensor noise of the paper's Table 4: 0 (none), 1, 2 or 3; default: "
+  cmd->add_option("--noise-set", o->overrides.noise_set, "Sensor noise of the paper's Table 4: 0 (none), 1, 2 or 3; default: "
                                                "the scenario's")
       ->check(CLI::Range(0, 3));
-  cmd->add_option("--actuator-fault-model", o->actuator_fault_model,
+  cmd->add_option("--actuator-fault-model", o->overrides.actuator_fault_model,
                   "paper (eqs. 6, 49 as printed) or benchmark (the benchmark's blend); default: the scenario's")
       ->check(CLI::IsMember({"paper", "benchmark"}));
   cmd->add_flag("--lockstep", o->lockstep, "Wait for the answer to each measurement before stepping (deterministic)");

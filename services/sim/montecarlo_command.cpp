@@ -35,8 +35,7 @@ namespace {
 struct MonteCarloOptions {
   LawChoice law;  // its law_config is one file for every set; default: law_file_for
   std::string scenario = "scenarios/single_fault.yaml";
-  std::string actuator_fault_model;
-  int command_delay_samples = -1;  // < 0: the scenario's
+  plant::ScenarioOverrides overrides;  // its noise set is each run's
   std::vector<int> sets{1, 2, 3};
   std::vector<std::string> cases{"C1", "C2"};
   int runs = 100;
@@ -100,8 +99,7 @@ int run(const MonteCarloOptions& o) {
   for (const std::string& c : o.cases) cases.push_back(study::study_case_from_string(c));
   const plant::Scenario base = [&] {
     plant::Scenario s = plant::load_scenario(config_file(o.scenario));
-    if (!o.actuator_fault_model.empty()) plant::set_actuator_fault_model(s, o.actuator_fault_model);
-    if (o.command_delay_samples >= 0) s.command_delay_samples = o.command_delay_samples;
+    plant::apply_overrides(o.overrides, s);
     return s;
   }();
   // Every law file is read once here, so a mistake stops the study before it starts.
@@ -183,9 +181,9 @@ void add_montecarlo_command(CLI::App& app, int& exit_code) {
       "montecarlo", "The paper's Table 5: runs of a scenario with their own noise seeds, per noise set and case");
   add_law_options(*cmd, o->law);
   cmd->add_option("--scenario", o->scenario, "Scenario file (a path, or relative to config/)")->capture_default_str();
-  cmd->add_option("--actuator-fault-model", o->actuator_fault_model, "paper or benchmark (default: the scenario's)")
+  cmd->add_option("--actuator-fault-model", o->overrides.actuator_fault_model, "paper or benchmark (default: the scenario's)")
       ->check(CLI::IsMember({"paper", "benchmark"}));
-  add_command_delay_option(*cmd, o->command_delay_samples);
+  add_command_delay_option(*cmd, o->overrides.command_delay_samples);
   cmd->add_option("--runs", o->runs, "Runs per set and case")->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->add_option("--sets", o->sets, "Table 4 noise sets")
       ->check(CLI::Range(0, 3))

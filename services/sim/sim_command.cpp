@@ -35,9 +35,7 @@ struct SimOptions {
   std::string scenario = "scenarios/single_fault.yaml";
   LawChoice law;
   std::int64_t seed = -1;
-  int noise_set = -1;
-  std::string actuator_fault_model;  // empty: the scenario's
-  int command_delay_samples = -1;    // < 0: the scenario's
+  plant::ScenarioOverrides overrides;
   double duration_s = 0;
   std::string out_dir;
   int every = 1;
@@ -49,9 +47,7 @@ struct SimOptions {
 
 int run(const SimOptions& o) {
   plant::Scenario scenario = plant::load_scenario(config_file(o.scenario));
-  if (o.noise_set >= 0) scenario.noise_set = o.noise_set;
-  if (!o.actuator_fault_model.empty()) plant::set_actuator_fault_model(scenario, o.actuator_fault_model);
-  if (o.command_delay_samples >= 0) scenario.command_delay_samples = o.command_delay_samples;
+  plant::apply_overrides(o.overrides, scenario);
   const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.noise_seed;
   const std::string law_file = o.law.discon() ? "" : law_file_for(o.law.law, scenario.noise_set, o.law.law_config);
   if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
@@ -132,12 +128,12 @@ void add_sim_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--scenario", o->scenario, "Scenario file (a path, or relative to config/)")->capture_default_str();
   add_law_options(*cmd, o->law);
   cmd->add_option("--seed", o->seed, "Noise seed (default: the scenario's)");
-  cmd->add_option("--noise-set", o->noise_set, "Table 4 noise set 0-3 (default: the scenario's)")
+  cmd->add_option("--noise-set", o->overrides.noise_set, "Table 4 noise set 0-3 (default: the scenario's)")
       ->check(CLI::Range(0, 3));
-  cmd->add_option("--actuator-fault-model", o->actuator_fault_model,
+  cmd->add_option("--actuator-fault-model", o->overrides.actuator_fault_model,
                   "paper (eqs. 6, 49 as printed) or benchmark (the benchmark's blend); default: the scenario's")
       ->check(CLI::IsMember({"paper", "benchmark"}));
-  add_command_delay_option(*cmd, o->command_delay_samples);
+  add_command_delay_option(*cmd, o->overrides.command_delay_samples);
   cmd->add_option("--duration", o->duration_s, "Simulated seconds (default: the scenario's)");
   CLI::Option* out = cmd->add_option("--out", o->out_dir, "Write DIR/timeseries.csv and DIR/summary.json");
   cmd->add_flag("--openfast-out", o->openfast_out,

@@ -78,6 +78,17 @@ turbine::TurbineConstants turbine_constants(const TurbineSetup& setup);
 // with the key actuator_fault_model.
 void set_actuator_fault_model(Scenario& scenario, const std::string& model);
 
+// What a command line may change of a scenario file (`windpitch plant`,
+// `sim`, `montecarlo`); each one unset keeps the file's. The duration and
+// the seed are not here: the scenario's turbulent wind is drawn for the
+// file's duration, whatever a run simulates of it.
+struct ScenarioOverrides {
+  int noise_set = -1;                // Table 4's set, 0 to 3; < 0: the file's
+  std::string actuator_fault_model;  // "paper" or "benchmark"; empty: the file's
+  int command_delay_samples = -1;    // < 0: the file's
+};
+void apply_overrides(const ScenarioOverrides& overrides, Scenario& scenario);
+
 // The scenario's wind over its whole duration, sampled every dt [s].
 std::shared_ptr<const WindSeries> make_wind(const Scenario& scenario, double sample_time_s);
 

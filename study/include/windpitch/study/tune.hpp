@@ -11,7 +11,11 @@
 // into its constraint e_1 may go before the rotor acceleration limit binds
 // (docs/results.md).
 
+#include <string>
+#include <vector>
+
 #include "windpitch/control/mnacc.hpp"
+#include "windpitch/plant/setup.hpp"
 
 namespace windpitch::study {
 
@@ -30,5 +34,31 @@ struct OpSolution {
 
 // OP: maximise kappa_1 > 0 subject to A_1(kappa_1) < acceleration_limit.
 OpSolution solve_op(const control::MnaccParameters& p, double e1_initial_rad_s, double chi, double acceleration_limit_rad_s2);
+
+// Algorithm 1 whole, for the law `p` on `scenario`'s turbine from its x(0).
+struct Algorithm1Limits {
+  double chi = 0.7;                           // OP's supremum over |e_1| <= chi delta_1(t)
+  double rotor_speed_limit_rad_s = 0;         // delta_omega_r; <= 0: the law file's
+  double rotor_acceleration_limit_rad_s2 = 0; // delta_domega_r; <= 0: the law file's
+};
+struct Algorithm1 {
+  Algorithm1Limits limits;      // with the law file's where not given
+  OpSolution op;                // step 1.1 at limits.chi
+  std::vector<std::pair<double, OpSolution>> op_against_chi;  // how kappa_1* depends on chi
+  // Step 1.2, from x(0): e_1(0) [rad/s], omega_r'(0) and e_2(0) [rad/s^2].
+  double e1_initial = 0, acceleration_initial = 0, e2_initial = 0;
+  double e1_a_upper = 0, e1_a_lower = 0, e2_a_upper = 0, e2_a_lower = 0;  // eq. 40's a of each constraint
+  // The first time [s] from which omega_r,d + upper_1(t) stays below
+  // delta_omega_r (0 if it always does; infinity if never).
+  double inside_limit_from_s = 0;
+  control::MnaccParameters tuned;  // `p` with kappa_1* (when op.feasible)
+};
+Algorithm1 run_algorithm1(const control::MnaccParameters& p, const plant::Scenario& scenario, Algorithm1Limits limits);
+
+// The parameter file `windpitch tune` writes: it inherits `law_file` and sets
+// kappa_1*, with the derivation in its comments; `command` is the command
+// line that made it.
+std::string tuned_law_file(const Algorithm1& a, const std::string& law_file, const std::string& scenario_name,
+                           const std::string& command);
 
 }  // namespace windpitch::study

@@ -14,12 +14,14 @@
 #include <string>
 #include <vector>
 
-#include "../common/progress.hpp"
-#include "../common/shutdown.hpp"
-#include "bench_commands.hpp"
-#include "bench_process.hpp"
+#include "common/progress.hpp"
+#include "common/shutdown.hpp"
+#include "windpitch/bench/bench_runs.hpp"
+#include "windpitch/bench/bench_process.hpp"
 
-namespace windpitch::services::bench {
+namespace windpitch::bench {
+using services::Progress;
+using services::stop_requested;
 namespace {
 
 namespace fs = std::filesystem;
@@ -154,4 +156,4 @@ class FarmBench {
 
 int run_farm_bench(const FarmOptions& o) { return FarmBench(o).run(); }
 
-}  // namespace windpitch::services::bench
+}  // namespace windpitch::bench

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "../common/realtime.hpp"
+#include "common/realtime.hpp"
 
-namespace windpitch::services::bench {
+namespace windpitch::bench {
 
 struct LoopOptions {
   std::string out = "out/bench/loop";
@@ -52,8 +52,8 @@ int run_farm_bench(const FarmOptions& o);
 struct WakeupOptions {
   double seconds = 20;
   long period_us = 10000;
-  RealtimeOptions realtime;
+  services::RealtimeOptions realtime;
 };
 int run_wakeup(const WakeupOptions& o);
 
-}  // namespace windpitch::services::bench
+}  // namespace windpitch::bench

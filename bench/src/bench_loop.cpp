@@ -12,7 +12,7 @@
 // one core) and peak resident memory of each process, the controller's
 // compute time. A table on stdout, everything as JSON in --out.
 
-#include "bench_commands.hpp"
+#include "windpitch/bench/bench_runs.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -22,12 +22,14 @@
 #include <string>
 #include <vector>
 
-#include "../common/progress.hpp"
-#include "../common/shutdown.hpp"
-#include "bench_process.hpp"
+#include "common/progress.hpp"
+#include "common/shutdown.hpp"
+#include "windpitch/bench/bench_process.hpp"
 #include "windpitch/config_path.hpp"
 
-namespace windpitch::services::bench {
+namespace windpitch::bench {
+using services::Progress;
+using services::stop_requested;
 namespace {
 
 namespace fs = std::filesystem;
@@ -300,4 +302,4 @@ int loop_bench_runs(const LoopOptions& o) {
 
 int run_loop_bench(const LoopOptions& o) { return LoopBench(o).run(); }
 
-}  // namespace windpitch::services::bench
+}  // namespace windpitch::bench

@@ -1,4 +1,4 @@
-#include "bench_process.hpp"
+#include "windpitch/bench/bench_process.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -21,7 +21,7 @@
 
 extern char** environ;
 
-namespace windpitch::services::bench {
+namespace windpitch::bench {
 
 namespace fs = std::filesystem;
 
@@ -136,9 +136,9 @@ void use_loopback_configuration() {
 
 std::string self() { return fs::read_symlink("/proc/self/exe").string(); }
 
-}  // namespace windpitch::services::bench
+}  // namespace windpitch::bench
 
-namespace windpitch::services::bench {
+namespace windpitch::bench {
 
 RunningLoop start_closed_loop(const ClosedLoop& spec) {
   RunningLoop r{spec, {}, {}, {}};
@@ -221,4 +221,4 @@ nlohmann::json finish_closed_loop(const RunningLoop& running) {
 
 nlohmann::json run_closed_loop(const ClosedLoop& spec) { return finish_closed_loop(start_closed_loop(spec)); }
 
-}  // namespace windpitch::services::bench
+}  // namespace windpitch::bench

@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace windpitch::services::bench {
+namespace windpitch::bench {
 
 // A child with stdout and stderr in a file. Its peak resident memory is
 // sampled from /proc (VmHWM) every 100 ms while it runs: the rusage of
@@ -89,4 +89,4 @@ RunningLoop start_closed_loop(const ClosedLoop& spec);
 nlohmann::json finish_closed_loop(const RunningLoop& running);
 nlohmann::json run_closed_loop(const ClosedLoop& spec);
 
-}  // namespace windpitch::services::bench
+}  // namespace windpitch::bench

@@ -15,14 +15,17 @@
 #include <string>
 #include <vector>
 
-#include "../common/periodic.hpp"
-#include "../common/progress.hpp"
-#include "../common/shutdown.hpp"
-#include "bench_commands.hpp"
-#include "bench_process.hpp"
+#include "common/periodic.hpp"
+#include "common/progress.hpp"
+#include "common/shutdown.hpp"
+#include "windpitch/bench/bench_runs.hpp"
+#include "windpitch/bench/bench_process.hpp"
 #include "windpitch/latency_histogram.hpp"
 
-namespace windpitch::services::bench {
+namespace windpitch::bench {
+using services::Progress;
+using services::stop_requested;
+using services::PeriodicSchedule;
 namespace {
 
 namespace fs = std::filesystem;
@@ -200,4 +203,4 @@ int run_wakeup(const WakeupOptions& o) {
   return stop_requested() ? 130 : 0;
 }
 
-}  // namespace windpitch::services::bench
+}  // namespace windpitch::bench
