@@ -94,6 +94,36 @@ void write_file(const std::string& path, const std::string& text) {
   if (!f.flush()) throw std::runtime_error("cannot write " + path);
 }
 
+// Every law file is read once, before the study starts, so that a mistake
+// stops it there; the file of each noise set.
+std::map<int, std::string> read_law_files(const MonteCarloOptions& o, const plant::Scenario& base) {
+  std::map<int, std::string> law_files;
+  for (int set : o.sets) {
+    law_files[set] = o.law.discon() ? o.law.discon_infile : law_file_for(o.law.law, set, o.law.law_config);
+    make_run_law(o.law, law_files[set], plant::turbine_constants(base.turbine), o.out_dir + "/discon/check");
+  }
+  return law_files;
+}
+
+// runs.csv of every run, and Table 5 of those that completed (all, unless
+// interrupted) as CSV, JSON and Markdown; returns the Markdown.
+std::string write_reports(const std::string& dir, const StudyDescription& d, const std::vector<study::StudyRun>& plan,
+                          const std::vector<study::RunSummary>& results, std::uint64_t samples) {
+  write_file(dir + "/runs.csv", runs_csv(plan, results, samples));
+  std::vector<study::StudyRun> table_plan;
+  std::vector<study::RunSummary> table_results;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    if (d.interrupted && results[i].samples != samples) continue;
+    table_plan.push_back(plan[i]);
+    table_results.push_back(results[i]);
+  }
+  write_file(dir + "/table.csv", table_csv(table_plan, table_results));
+  write_file(dir + "/table.json", table_json(d, table_plan, table_results, samples).dump(2) + "\n");
+  const std::string markdown = table_markdown(d, table_plan, table_results, samples);
+  write_file(dir + "/table.md", markdown);
+  return markdown;
+}
+
 int run(const MonteCarloOptions& o) {
   std::vector<study::StudyCase> cases;
   for (const std::string& c : o.cases) cases.push_back(study::study_case_from_string(c));
@@ -102,12 +132,7 @@ int run(const MonteCarloOptions& o) {
     plant::apply_overrides(o.overrides, s);
     return s;
   }();
-  // Every law file is read once here, so a mistake stops the study before it starts.
-  std::map<int, std::string> law_files;
-  for (int set : o.sets) {
-    law_files[set] = o.law.discon() ? o.law.discon_infile : law_file_for(o.law.law, set, o.law.law_config);
-    make_run_law(o.law, law_files[set], plant::turbine_constants(base.turbine), o.out_dir + "/discon/check");
-  }
+  const std::map<int, std::string> law_files = read_law_files(o, base);
   const double dt = base.turbine.turbine.sample_time_s;
   const double duration = o.duration_s > 0 ? o.duration_s : base.duration_s;
   const auto samples = static_cast<std::uint64_t>(std::llround(duration / dt));
@@ -149,19 +174,7 @@ int run(const MonteCarloOptions& o) {
   d.wall_time_s = wall;
   d.law_files = law_files;
   d.interrupted = interrupted;
-  write_file(o.out_dir + "/runs.csv", runs_csv(plan, results, samples));
-  // Interrupted: the tables are of the runs that completed.
-  std::vector<study::StudyRun> table_plan;
-  std::vector<study::RunSummary> table_results;
-  for (std::size_t i = 0; i < plan.size(); ++i) {
-    if (interrupted && results[i].samples != samples) continue;
-    table_plan.push_back(plan[i]);
-    table_results.push_back(results[i]);
-  }
-  write_file(o.out_dir + "/table.csv", table_csv(table_plan, table_results));
-  write_file(o.out_dir + "/table.json", table_json(d, table_plan, table_results, samples).dump(2) + "\n");
-  const std::string markdown = table_markdown(d, table_plan, table_results, samples);
-  write_file(o.out_dir + "/table.md", markdown);
+  const std::string markdown = write_reports(o.out_dir, d, plan, results, samples);
   std::fputs(markdown.c_str(), stdout);
   std::printf("\n%zu runs in %.0f s on %u threads; %s/{runs.csv,table.csv,table.json,table.md}%s\n",
               done, wall, jobs, o.out_dir.c_str(),

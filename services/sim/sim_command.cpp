@@ -45,6 +45,74 @@ struct SimOptions {
   study::RunLimits limits;
 };
 
+// The run's files as it goes: timeseries.csv with --out, timeseries.out
+// (OpenFAST's text layout) with --openfast-out; closed when done.
+struct SeriesFiles {
+  std::FILE* csv = nullptr;
+  std::FILE* openfast = nullptr;
+  SeriesFiles(const SimOptions& o, const std::string& title) {
+    if (!o.out_dir.empty()) {
+      csv = open(o.out_dir + "/timeseries.csv");
+      write_timeseries_header(csv);
+    }
+    if (o.openfast_out) {
+      openfast = open(o.out_dir + "/timeseries.out");
+      write_openfast_header(openfast, title);
+    }
+  }
+  SeriesFiles(const SeriesFiles&) = delete;
+  SeriesFiles& operator=(const SeriesFiles&) = delete;
+  ~SeriesFiles() { close(); }
+  void write(const study::SampleRecord& r) const {
+    if (csv != nullptr) write_timeseries_row(csv, r);
+    if (openfast != nullptr) write_openfast_row(openfast, r);
+  }
+  void close() {
+    for (std::FILE** f : {&csv, &openfast}) {
+      if (*f != nullptr) std::fclose(*f);
+      *f = nullptr;
+    }
+  }
+  static std::FILE* open(const std::string& path) {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    if (f == nullptr) throw std::runtime_error("cannot write " + path);
+    return f;
+  }
+};
+
+// summary.json: the run's statistics, what was run, and what a DISCON
+// library said along the way (a held sample, a bridge's late command).
+nlohmann::json sim_summary(const SimOptions& o, const plant::Scenario& scenario, std::uint64_t seed,
+                           const study::RunSummary& s, std::uint64_t samples, double wall_s,
+                           const control::PitchLaw& law) {
+  nlohmann::json summary = run_summary_json(s, o.limits, scenario.turbine);
+  summary.update({{"scenario", scenario.name}, {"law", o.law.label()}, {"single_precision", o.law.single_precision},
+                  {"noise_set", scenario.noise_set}, {"noise_seed", seed}, {"completed", s.samples == samples},
+                  {"interrupted", s.interrupted}, {"wall_time_s", wall_s}});
+  if (const auto* d = dynamic_cast<const discon::DisconLaw*>(&law)) {
+    summary["discon_warnings"] = d->warnings();
+    summary["discon_last_message"] = d->last_message();
+    if (d->warnings() > 0) {
+      std::fprintf(stderr, "windpitch sim: the DISCON library warned %llu time(s); the last: %s\n",
+                   static_cast<unsigned long long>(d->warnings()), d->last_message());
+    }
+  }
+  return summary;
+}
+
+void print_summary_line(const std::string& title, const study::RunSummary& s, double dt, double wall_s) {
+  std::printf(
+      "%s: PM max %.3f %% mean %.3f %% std %.3f %%, constraint violations %llu (with the law's alpha_1 "
+      "%llu, estimated %llu), "
+      "peak rotor speed %.4f rad/s, %.0f s in %.1f s%s\n",
+      title.c_str(), s.pm_max_percent, s.pm_mean_percent, s.pm_std_percent,
+      static_cast<unsigned long long>(s.constraint_violation_samples),
+      static_cast<unsigned long long>(s.violation_samples_with_laws_alpha1),
+      static_cast<unsigned long long>(s.estimated_constraint_violation_samples), s.peak_rotor_speed_rad_s,
+      static_cast<double>(s.samples) * dt, wall_s,
+      !s.finite ? " (STOPPED: a signal stopped being finite)" : s.interrupted ? " (INTERRUPTED: not complete)" : "");
+}
+
 int run(const SimOptions& o) {
   plant::Scenario scenario = plant::load_scenario(config_file(o.scenario));
   plant::apply_overrides(o.overrides, scenario);
@@ -58,29 +126,14 @@ int run(const SimOptions& o) {
   const auto samples = static_cast<std::uint64_t>(std::llround(duration / dt));
   plant::PlantRuntime plant(scenario, plant::make_wind(scenario, dt), seed);
 
-  std::FILE* csv = nullptr;
-  if (!o.out_dir.empty()) {
-    std::filesystem::create_directories(o.out_dir);
-    csv = std::fopen((o.out_dir + "/timeseries.csv").c_str(), "w");
-    if (csv == nullptr) throw std::runtime_error("cannot write " + o.out_dir + "/timeseries.csv");
-    write_timeseries_header(csv);
-  }
-  std::FILE* out = nullptr;  // OpenFAST's text layout, with --openfast-out
-  if (o.openfast_out) {
-    out = std::fopen((o.out_dir + "/timeseries.out").c_str(), "w");
-    if (out == nullptr) throw std::runtime_error("cannot write " + o.out_dir + "/timeseries.out");
-    write_openfast_header(out, scenario.name + ", " + o.law.label() + ", noise seed " + std::to_string(seed));
-  }
+  SeriesFiles files(o, scenario.name + ", " + o.law.label() + ", noise seed " + std::to_string(seed));
   Progress progress("sim " + scenario.name + " " + o.law.label(), samples);
   const auto started = std::chrono::steady_clock::now();
   AllocationWatch allocations;  // from the 200th sample on: none (tests/alloc; a DISCON library's too)
   const study::RunSummary s = study::run_closed_loop(
       plant, *law, samples, o.limits, [&](const study::SampleRecord& r) {
         if (r.sample == 200) allocations.start(r.sample);
-        if (r.sample % static_cast<std::uint64_t>(o.every) == 0) {
-          if (csv != nullptr) write_timeseries_row(csv, r);
-          if (out != nullptr) write_openfast_row(out, r);
-        }
+        if (r.sample % static_cast<std::uint64_t>(o.every) == 0) files.write(r);
         if (r.sample % 1000 == 0) progress.update(r.sample);
       },
       [] { return stop_requested(); });
@@ -88,33 +141,11 @@ int run(const SimOptions& o) {
   progress.update(s.samples);
   progress.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  if (csv != nullptr) std::fclose(csv);
-  if (out != nullptr) std::fclose(out);
+  files.close();
 
-  nlohmann::json summary = run_summary_json(s, o.limits, scenario.turbine);
-  summary.update({{"scenario", scenario.name}, {"law", o.law.label()}, {"single_precision", o.law.single_precision},
-                  {"noise_set", scenario.noise_set}, {"noise_seed", seed}, {"completed", s.samples == samples},
-                  {"interrupted", s.interrupted}, {"wall_time_s", wall}});
-  if (const auto* d = dynamic_cast<const discon::DisconLaw*>(law.get())) {
-    // What the library said along the way (a held sample, a bridge's late command).
-    summary["discon_warnings"] = d->warnings();
-    summary["discon_last_message"] = d->last_message();
-    if (d->warnings() > 0) {
-      std::fprintf(stderr, "windpitch sim: the DISCON library warned %llu time(s); the last: %s\n",
-                   static_cast<unsigned long long>(d->warnings()), d->last_message());
-    }
-  }
+  const nlohmann::json summary = sim_summary(o, scenario, seed, s, samples, wall, *law);
   if (!o.out_dir.empty()) std::ofstream(o.out_dir + "/summary.json") << summary.dump(2) << "\n";
-  std::printf(
-      "%s %s seed %llu: PM max %.3f %% mean %.3f %% std %.3f %%, constraint violations %llu (with the law's alpha_1 "
-      "%llu, estimated %llu), "
-      "peak rotor speed %.4f rad/s, %.0f s in %.1f s%s\n",
-      scenario.name.c_str(), o.law.label().c_str(), static_cast<unsigned long long>(seed), s.pm_max_percent, s.pm_mean_percent,
-      s.pm_std_percent, static_cast<unsigned long long>(s.constraint_violation_samples),
-      static_cast<unsigned long long>(s.violation_samples_with_laws_alpha1),
-      static_cast<unsigned long long>(s.estimated_constraint_violation_samples), s.peak_rotor_speed_rad_s,
-      static_cast<double>(s.samples) * dt, wall,
-      !s.finite ? " (STOPPED: a signal stopped being finite)" : s.interrupted ? " (INTERRUPTED: not complete)" : "");
+  print_summary_line(scenario.name + " " + o.law.label() + " seed " + std::to_string(seed), s, dt, wall);
   if (s.interrupted) return 130;  // as a shell reports a command stopped by SIGINT
   if (o.plot && plot_run(o.out_dir, o.compare_dir) != 0) return 6;
   return s.finite && s.samples == samples ? 0 : 4;
