@@ -165,6 +165,7 @@ RunningLoop start_closed_loop(const ClosedLoop& spec) {
     plant.insert(plant.end(), {"--await-controllers", "--speed", std::to_string(spec.speed), "--duration",
                                std::to_string(spec.seconds * spec.speed)});
   }
+  plant.insert(plant.end(), {"--report", spec.log_prefix + "_plant.json"});
   plant.insert(plant.end(), spec.plant_args.begin(), spec.plant_args.end());
   r.plant = spawn(plant, spec.log_prefix + "_plant.log");
   return r;
@@ -172,15 +173,26 @@ RunningLoop start_closed_loop(const ClosedLoop& spec) {
 
 namespace {
 
-int monitored_turbines(const std::string& report_path) {
-  std::ifstream in(report_path);
-  if (!in) return -1;
+// A service's run report (--report); null when it is missing or not JSON.
+nlohmann::json read_report(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return nullptr;
   try {
-    const nlohmann::json report = nlohmann::json::parse(in);
-    return report.contains("turbines") ? static_cast<int>(report["turbines"].size()) : -1;
+    return nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception&) {
-    return -1;
+    return nullptr;
   }
+}
+
+int monitored_turbines(const std::string& report_path) {
+  const nlohmann::json report = read_report(report_path);
+  return report.is_object() && report.contains("turbines") ? static_cast<int>(report["turbines"].size()) : -1;
+}
+
+// {p50, p90, p99, p999, max} of a report's percentiles [us]; null without them.
+nlohmann::json report_percentiles(const nlohmann::json& p) {
+  if (!p.is_object() || p.value("count", 0) == 0) return nullptr;
+  return {{"p50", p["p50"]}, {"p90", p["p90"]}, {"p99", p["p99"]}, {"p999", p["p99.9"]}, {"max", p["max"]}};
 }
 
 }  // namespace
@@ -190,11 +202,13 @@ nlohmann::json finish_closed_loop(const RunningLoop& running) {
   const Ended p = finish(running.plant);
   const Ended c = finish(running.controller, true);
   const Ended m = spec.monitor ? finish(running.monitor, true) : Ended{0, 0, 0, {}};
-  const auto all = numbers(p.output, R"(all \d+ turbine\(s\): round trip of \d+ commands applied \[us\]: )" +
-                                         kPercentiles + R"(; late (\d+), samples without an answer (\d+))");
-  const auto first = numbers(p.output, R"(late applied (\d+); samples)");
-  const auto overruns = numbers(p.output, R"((\d+) deadline overrun)");
-  const auto rate = numbers(p.output, R"((\d+) samples in ([\d.]+) s of loop)");
+  // The plant's figures from its run report; -1 where it wrote none.
+  const nlohmann::json plant = read_report(spec.log_prefix + "_plant.json");
+  const bool reported = plant.is_object();
+  const nlohmann::json none = nlohmann::json::object();
+  const nlohmann::json& all = reported ? plant["all"] : none;
+  const double samples = reported ? plant["samples"].get<double>() : 0.0;
+  const double loop_s = reported ? plant["loop_s"].get<double>() : 0.0;
   const auto compute = numbers(c.output, R"(compute time of \d+ steps \[us\]: p50 ([\d.]+), p99 ([\d.]+), max ([\d.]+))");
   nlohmann::json cpu = {{"plant", p.cpu_percent}, {"controller", c.cpu_percent}};
   nlohmann::json rss = {{"plant", p.max_rss_kib}, {"controller", c.max_rss_kib}};
@@ -204,14 +218,14 @@ nlohmann::json finish_closed_loop(const RunningLoop& running) {
   }
   return {{"status", std::max({p.status, c.status, m.status})},
           {"turbines", spec.turbines},
-          {"round_trip_us", percentiles_us(all)},
-          {"samples", rate.empty() ? 0.0 : rate[0]},
-          {"steps_per_s", rate.size() < 2 ? 0.0 : rate[0] / std::max(rate[1], 1e-9)},
-          {"late", all.size() < 7 ? -1.0 : all[5]},
-          {"unanswered", all.size() < 7 ? -1.0 : all[6]},
-          {"late_applied", first.empty() ? -1.0 : first[0]},
-          {"overruns", overruns.empty() ? 0.0 : overruns[0]},
-          {"wakeup_us", percentiles_us(numbers(p.output, R"(woke after \d+ deadlines by \[us\]: )" + kPercentiles))},
+          {"round_trip_us", report_percentiles(all.value("round_trip_us", none))},
+          {"samples", samples},
+          {"steps_per_s", samples / std::max(loop_s, 1e-9)},
+          {"late", all.value("late", -1.0)},
+          {"unanswered", all.value("samples_without_answer", -1.0)},
+          {"late_applied", reported && !plant["turbines"].empty() ? plant["turbines"][0]["late_applied"].get<double>() : -1.0},
+          {"overruns", reported ? plant.value("deadline_overruns", 0.0) : 0.0},
+          {"wakeup_us", report_percentiles(reported ? plant.value("wakeup_lateness_us", none) : none)},
           {"cpu_percent", cpu},
           {"max_rss_kib", rss},
           {"compute_us", compute.size() < 3 ? nlohmann::json(nullptr)

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -36,6 +37,7 @@
 #include "windpitch/plant/command_arbiter.hpp"
 #include "windpitch/plant/setup.hpp"
 #include "windpitch/units.hpp"
+#include <nlohmann/json.hpp>
 
 namespace windpitch::services {
 using messages::check_sample;
@@ -62,6 +64,7 @@ struct PlantOptions {
   double command_timeout_s = 1.0;    // lockstep: longest wait for an answer
   double speed = 1.0;                // real time: this many times faster
   double duration_s = 0;             // 0: the scenario's
+  std::string report;                // the run report (JSON) written at the end; empty: none
   double wait_for_peers_s = 30.0;    // lockstep: how long to wait for a controller at start
   std::int32_t truth_readers = 0;    // lockstep: also wait for this many PlantTruth readers (a monitor)
   std::int32_t controllers = 1;      // lockstep: wait for this many PitchCommand writers (hot standby: 2)
@@ -174,6 +177,7 @@ class PlantService {
     log::info("%llu samples in %.3f s of loop (%.0f samples/s)",
                  static_cast<unsigned long long>(k), loop_s, static_cast<double>(k) / std::max(loop_s, 1e-9));
     report(k, schedule.overruns());
+    if (!options_.report.empty()) write_run_report(k, schedule.overruns(), loop_s);
     // Let reliable readers (a monitor, a recorder) receive the last samples.
     measurements_.wait_for_acknowledgments(std::chrono::seconds(2));
     truths_.wait_for_acknowledgments(std::chrono::seconds(2));
@@ -403,6 +407,43 @@ class PlantService {
     }
   }
 
+  static nlohmann::json percentiles_us(const LatencyPercentiles& r) {
+    return {{"count", r.count}, {"p50", r.p50_s * 1e6}, {"p90", r.p90_s * 1e6}, {"p99", r.p99_s * 1e6},
+            {"p99.9", r.p999_s * 1e6}, {"max", r.max_s * 1e6}};
+  }
+
+  // What the log's last lines say, as one JSON object for the programs that
+  // watch the plant (windpitch bench, the tests): nothing parses log lines.
+  void write_run_report(std::uint64_t samples, std::uint64_t overruns, double loop_s) const {
+    nlohmann::json turbines = nlohmann::json::array();
+    std::uint64_t late = 0, unanswered = 0;
+    for (const Served& s : served_) {
+      const auto& g = s.runtime->guard();
+      late += s.counters.late;
+      unanswered += s.runtime->missed_samples();
+      turbines.push_back(
+          {{"turbine_id", s.id}, {"samples", samples}, {"time_s", s.runtime->time_s()},
+           {"mode", plant::to_string(s.runtime->mode())}, {"commands_applied", g.applied()},
+           {"commands_clamped", g.clamped()}, {"commands_rejected", g.rejected() + s.counters.invalid},
+           {"late", s.counters.late}, {"late_applied", s.counters.late_applied},
+           {"samples_without_answer", s.runtime->missed_samples()},
+           {"first_untimely_sample", s.counters.first_untimely_sample ? nlohmann::json(*s.counters.first_untimely_sample)
+                                                                      : nlohmann::json()},
+           {"round_trip_us", percentiles_us(s.round_trip.percentiles())}});
+    }
+    nlohmann::json report{{"service", options_.name}, {"lockstep", options_.lockstep}, {"samples", samples},
+                          {"loop_s", loop_s}, {"turbines", turbines},
+                          {"all", {{"round_trip_us", percentiles_us(all_round_trips_.percentiles())},
+                                   {"late", late}, {"samples_without_answer", unanswered}}}};
+    if (!options_.lockstep) {
+      report["wakeup_lateness_us"] = percentiles_us(wakeup_lateness_.percentiles());
+      report["deadline_overruns"] = overruns;
+    }
+    std::ofstream out(options_.report);
+    out << report.dump(2) << "\n";
+    if (!out.flush()) log::error("cannot write the run report %s", options_.report.c_str());
+  }
+
   PlantOptions options_;
   plant::Scenario scenario_;
   std::unique_ptr<bus::Participant> participant_;
@@ -477,6 +518,8 @@ void add_plant_command(CLI::App& app, int& exit_code) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
+  cmd->add_option("--report", o->report,
+                  "Write the run's figures (per turbine: commands, late, unanswered, round trip) here as JSON at the end");
   o->bus.add_to(*cmd);
   o->realtime.add_to(*cmd);
   o->bus.add_batch_writes_to(*cmd);

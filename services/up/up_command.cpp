@@ -221,7 +221,7 @@ int run(const UpOptions& o) {
       // strongest is in command from the first sample on.
       {"plant", common("plant", {"--scenario", o.scenario, "--turbines", std::to_string(o.turbines), "--speed",
                                  std::to_string(o.speed), "--await-controllers", "--wait-for-controllers",
-                                 o.standby ? "2" : "1"})},
+                                 o.standby ? "2" : "1", "--report", o.run_dir + "/plant-report.json"})},
   };
   std::vector<std::string> order{"monitor", "console", "controller", "plant"};
   if (o.standby) order.insert(order.begin() + 3, "standby");
@@ -295,7 +295,7 @@ void add_up_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--speed", o->speed, "Simulation speed (1: real time)")->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "Wall-clock seconds to run (0: until Ctrl-C)");
-  cmd->add_option("--run-dir", o->run_dir, "Where the monitor's journal and report go")->capture_default_str();
+  cmd->add_option("--run-dir", o->run_dir, "Where the monitor's journal and report, and the plant's report, go")->capture_default_str();
   cmd->add_flag("--standby", o->standby,
                 "Also start a standby controller on the other vendor (strength 50, the primary's 100): hot standby");
   cmd->add_option("--secure", o->secure_dir,

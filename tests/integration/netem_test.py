@@ -104,16 +104,11 @@ def stop(processes):
             p.kill()
 
 
-def plant_counts(log_text):
-    """commands applied, late and samples without an answer, from the plant's last summary line of a turbine
-    (not the one over all its turbines, which has no "late applied")."""
-    line = [x for x in log_text.splitlines() if "samples without an answer" in x and "late applied" in x][-1]
-    fields = line.split("commands applied ")[1].replace(";", ",").split(",")
-
-    def number(name):
-        return int(next(f for f in fields if name in f).split()[-1])
-    return {"late": number("late"), "late_applied": number("late applied"),
-            "unanswered": number("samples without an answer")}
+def plant_counts(report_path):
+    """commands late, late applied and samples without an answer of turbine 1, from the plant's run report."""
+    turbine = json.load(open(report_path))["turbines"][0]
+    return {"late": turbine["late"], "late_applied": turbine["late_applied"],
+            "unanswered": turbine["samples_without_answer"]}
 
 
 def run_case(name, case, windpitch, work, net_delay, env, reference):
@@ -132,11 +127,11 @@ def run_case(name, case, windpitch, work, net_delay, env, reference):
     services = [start("monitor", ["monitor", "--journal", journal, "--report", report], stdout=log, stderr=log),
                 start("controller", ["controller", "--law", "mnacc"], stdout=log, stderr=log)]
     echo = start("monitor", ["echo", "PlantTruth", "--turbine", "1"], stdout=subprocess.PIPE, stderr=log, text=True)
-    plant_log = os.path.join(here, "plant.log")
+    plant_log, plant_report = os.path.join(here, "plant.log"), os.path.join(here, "plant-report.json")
     # Readiness across the network: the plant starts once the controller and
     # both PlantTruth readers (monitor, echo) are matched.
     plant = start("plant", ["plant", "--scenario", "scenarios/fault_free.yaml", "--duration", str(RUN_S),
-                            "--await-controllers", "--wait-for-truth-readers", "2"],
+                            "--await-controllers", "--wait-for-truth-readers", "2", "--report", plant_report],
                   stdout=open(plant_log, "w"), stderr=subprocess.STDOUT)
     stages, truths, impaired, cut = [], [], False, None
     healed = []  # the simulation time the partition ended (nothing arrives during it: a timer ends it)
@@ -182,7 +177,7 @@ def run_case(name, case, windpitch, work, net_delay, env, reference):
     row = {"case": name, "pm_max_percent": turbine["pm_percent"]["max"], "pm_mean_percent": turbine["pm_percent"]["mean"],
            "peak_rotor_rad_s": peak, "rotor_margin_rad_s": ROTOR_SPEED_LIMIT - peak,
            "safe_mode_samples": sum(1 for t in after if t["mode"] == "PLANT_SAFE_FEATHERING"),
-           **plant_counts(open(plant_log).read()), "alarms_raised": raised}
+           **plant_counts(plant_report), "alarms_raised": raised}
 
     if peak >= ROTOR_SPEED_LIMIT:
         failures.append(f"{name}: rotor {peak:.4f} rad/s reached its limit {ROTOR_SPEED_LIMIT} rad/s")

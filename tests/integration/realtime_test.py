@@ -19,7 +19,6 @@ usage: realtime_test.py WINDPITCH WORK_DIR SCENARIO
 
 import json
 import os
-import re
 import subprocess
 import sys
 
@@ -51,15 +50,17 @@ def main():
         f.write(out)
     if up.returncode != 0:
         failures.append(f"windpitch up ended with {up.returncode}")
-    plant = re.search(r"\[plant\] .*?(\d+) samples to t = ([\d.]+) s.*?commands applied (\d+), clamped (\d+), "
-                      r"rejected (\d+), late (\d+), late applied \d+; samples without an answer (\d+)", out)
-    overruns = re.search(r"\[plant\] .*windpitch plant: (\d+) deadline overrun", out)
-    if not plant or not overruns:
-        failures.append("the plant did not report its commands and overruns")
+    try:
+        with open(os.path.join(work, "plant-report.json")) as f:
+            report = json.load(f)
+        plant = report["turbines"][0]
+        overrun_count = report["deadline_overruns"]
+    except (OSError, ValueError, KeyError, IndexError) as e:
+        failures.append(f"the plant did not report its commands and overruns: {e}")
         return verdict(failures, f"logs in {work}")
-    samples, sim_time = int(plant.group(1)), float(plant.group(2))
-    applied, clamped, rejected, late, unanswered = (int(plant.group(i)) for i in range(3, 8))
-    overrun_count = int(overruns.group(1))
+    samples, sim_time = plant["samples"], plant["time_s"]
+    applied, clamped, rejected, late, unanswered = (plant[k] for k in (
+        "commands_applied", "commands_clamped", "commands_rejected", "late", "samples_without_answer"))
     print(f"{samples} samples to t = {sim_time} s: applied {applied}, clamped {clamped}, rejected {rejected}, "
           f"late {late}, unanswered {unanswered}, overruns {overrun_count}")
     if sim_time < 60:

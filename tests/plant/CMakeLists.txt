@@ -6,7 +6,7 @@ target_compile_definitions(plant_lockstep_test PRIVATE
   WINDPITCH_PATH="$<TARGET_FILE:windpitch>"
   SCRIPTED_CONTROLLER_PATH="$<TARGET_FILE:scripted_controller>"
   LOCKSTEP_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/lockstep_scenario.yaml")
-target_link_libraries(plant_lockstep_test PRIVATE windpitch_plant windpitch_bus windpitch_test_common GTest::gtest_main
+target_link_libraries(plant_lockstep_test PRIVATE windpitch_plant windpitch_bus windpitch_test_common nlohmann_json::nlohmann_json GTest::gtest_main
                                                   windpitch_warnings)
 add_dependencies(plant_lockstep_test windpitch scripted_controller)
 gtest_discover_tests(plant_lockstep_test TEST_FILTER "*LockstepOverDds.*" PROPERTIES LABELS "multiprocess" TIMEOUT 120)

@@ -5,6 +5,7 @@
 // up to its first sample not answered in time.
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -83,22 +84,21 @@ TEST_P(LockstepOverDds, EqualsTheLibraryDrivenDirectly) {
   }
 }
 
-// What the plant's summary line says of one turbine's answers: the commands
-// late, the samples without an answer and the first sample not answered in
-// time (none: kSamples). Empty when the line is missing.
+// What the plant's run report (--report) says of one turbine's answers: the
+// commands late, the samples without an answer and the first sample not
+// answered in time (none: kSamples). Empty when the report or the turbine is
+// missing.
 struct Timeliness {
   long late = 0, unanswered = 0, first_untimely = kSamples;
 };
-std::optional<Timeliness> timeliness(const std::string& log, std::uint32_t turbine_id) {
-  const std::string head = "turbine " + std::to_string(turbine_id) + ": ";
-  for (std::size_t at = log.find(head); at != std::string::npos; at = log.find(head, at + 1)) {
-    const std::string line = log.substr(at, log.find('\n', at) - at);
-    const auto late = line.find(", late "), unanswered = line.find("samples without an answer ");
-    const auto first = line.find("first sample not answered in time ");
-    if (late == std::string::npos || unanswered == std::string::npos || first == std::string::npos) continue;
-    Timeliness t{std::stol(line.substr(late + 7)), std::stol(line.substr(unanswered + 26)), kSamples};
-    const std::string first_text = line.substr(first + 34);
-    if (first_text.rfind("none", 0) != 0) t.first_untimely = std::stol(first_text);
+std::optional<Timeliness> timeliness(const std::string& report_path, std::uint32_t turbine_id) {
+  std::ifstream in(report_path);
+  const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
+  if (report.is_discarded() || !report.contains("turbines")) return std::nullopt;
+  for (const nlohmann::json& turbine : report["turbines"]) {
+    if (turbine["turbine_id"] != turbine_id) continue;
+    Timeliness t{turbine["late"].get<long>(), turbine["samples_without_answer"].get<long>(), kSamples};
+    if (!turbine["first_untimely_sample"].is_null()) t.first_untimely = turbine["first_untimely_sample"].get<long>();
     return t;
   }
   return std::nullopt;
@@ -120,11 +120,12 @@ TEST(RealTimeOverDds, EqualsTheLockstepRunUpToItsFirstLateAnswer) {
   const std::string out = ::testing::TempDir() + "/realtime_" + std::to_string(domain) + ".txt";
   test::ChildProcess controller({SCRIPTED_CONTROLLER_PATH, "fastdds", std::to_string(domain),
                                  std::to_string(kTurbines), std::to_string(kSamples), out});
-  // The plant's summary is on stderr: merged into what the test reads.
+  const std::string report = ::testing::TempDir() + "/realtime_plant_" + std::to_string(domain) + ".json";
+  // The plant's log is on stderr: merged into what the test reads, for the failure message.
   test::ChildProcess plant({"/bin/sh", "-c", std::string("exec \"$0\" \"$@\" 2>&1"), WINDPITCH_PATH, "plant",
                             "--await-controllers", "--scenario", LOCKSTEP_SCENARIO, "--turbines",
                             std::to_string(kTurbines), "--first-turbine-id", "7", "--seed", "40", "--dds",
-                            "cyclonedds", "--domain", std::to_string(domain)});
+                            "cyclonedds", "--domain", std::to_string(domain), "--report", report});
   ASSERT_EQ(plant.wait(60s), 0);
   // A measurement the controller never took (more than Measurement's 16 of
   // history behind while it was descheduled) leaves it waiting for its
@@ -134,8 +135,8 @@ TEST(RealTimeOverDds, EqualsTheLockstepRunUpToItsFirstLateAnswer) {
   auto real_time = lines_by_turbine(out);
   for (int i = 0; i < kTurbines; ++i) {
     const std::uint32_t id = 7 + static_cast<std::uint32_t>(i);
-    const std::optional<Timeliness> t = timeliness(log, id);
-    ASSERT_TRUE(t) << "no summary of turbine " << id << " in the plant's output:\n" << log;
+    const std::optional<Timeliness> t = timeliness(report, id);
+    ASSERT_TRUE(t) << "no turbine " << id << " in the plant's report " << report << "; its output:\n" << log;
     EXPECT_LE(t->late + t->unanswered, kUntimelyAllowed) << "turbine " << id << ":\n" << log;
     // The lockstep run over DDS is the library's run (EqualsTheLibraryDrivenDirectly).
     const auto lockstep = direct_run(s, id, 40 + static_cast<std::uint64_t>(i));

@@ -65,7 +65,7 @@ std::string self();
 struct ClosedLoop {
   std::string plant_vendor = "cyclonedds";
   std::string controller_vendor = "cyclonedds";
-  int domain = 210;
+  int domain = 71;  // bench domains lie on 71 to 100, clear of Linux's ephemeral ports
   double speed = 1;        // real time this many times faster; 0: lockstep
   double seconds = 20;     // real time: wall seconds
   long lockstep_samples = 10000;
@@ -77,7 +77,8 @@ struct ClosedLoop {
 };
 
 // Starts the run's processes; finish_closed_loop waits for them and reads
-// what they printed.
+// their run reports (the plant's and the monitor's JSON) and the law's
+// compute time from the controller's exit line.
 struct RunningLoop {
   ClosedLoop spec;
   Child controller, monitor, plant;
