@@ -10,6 +10,7 @@ add_library(windpitch_services_common STATIC
   common/progress.cpp
   common/realtime.cpp
   common/run_program.cpp
+  common/run_report.cpp
   common/service_status.cpp
   common/shutdown.cpp)
 target_include_directories(windpitch_services_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -155,6 +155,7 @@ RunningLoop start_closed_loop(const ClosedLoop& spec) {
                                       "--max-turbines", turbines, "--turbines", turbines, "--first-turbine-id",
                                       std::to_string(spec.first_turbine_id)};
   controller.insert(controller.end(), spec.controller_args.begin(), spec.controller_args.end());
+  controller.insert(controller.end(), {"--report", spec.log_prefix + "_controller.json"});
   r.controller = spawn(controller, spec.log_prefix + "_controller.log");
   std::vector<std::string> plant{exe, "plant", "--dds", spec.plant_vendor, "--domain", domain, "--name",
                                  "bench-plant-" + std::to_string(spec.first_turbine_id), "--turbines", turbines,
@@ -209,7 +210,7 @@ nlohmann::json finish_closed_loop(const RunningLoop& running) {
   const nlohmann::json& all = reported ? plant["all"] : none;
   const double samples = reported ? plant["samples"].get<double>() : 0.0;
   const double loop_s = reported ? plant["loop_s"].get<double>() : 0.0;
-  const auto compute = numbers(c.output, R"(compute time of \d+ steps \[us\]: p50 ([\d.]+), p99 ([\d.]+), max ([\d.]+))");
+  const nlohmann::json controller = read_report(spec.log_prefix + "_controller.json");
   nlohmann::json cpu = {{"plant", p.cpu_percent}, {"controller", c.cpu_percent}};
   nlohmann::json rss = {{"plant", p.max_rss_kib}, {"controller", c.max_rss_kib}};
   if (spec.monitor) {
@@ -228,8 +229,7 @@ nlohmann::json finish_closed_loop(const RunningLoop& running) {
           {"wakeup_us", report_percentiles(reported ? plant.value("wakeup_lateness_us", none) : none)},
           {"cpu_percent", cpu},
           {"max_rss_kib", rss},
-          {"compute_us", compute.size() < 3 ? nlohmann::json(nullptr)
-                                            : nlohmann::json{{"p50", compute[0]}, {"p99", compute[1]}, {"max", compute[2]}}},
+          {"compute_us", controller.is_object() ? report_percentiles(controller["compute_us"]) : nlohmann::json(nullptr)},
           {"monitored_turbines", spec.monitor ? monitored_turbines(spec.log_prefix + "_monitor.json") : -1}};
 }
 

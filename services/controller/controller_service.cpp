@@ -22,6 +22,7 @@
 #include "../common/allocation_watch.hpp"
 #include "../common/bus_options.hpp"
 #include "../common/realtime.hpp"
+#include "../common/run_report.hpp"
 #include "../common/per_turbine.hpp"
 #include "../common/seconds.hpp"
 #include "../common/service_status.hpp"
@@ -50,6 +51,7 @@ struct ControllerOptions {
   std::string law_config;
   std::string turbine = "turbine/benchmark_4p8mw.yaml";
   std::string name = "controller";
+  std::string report;  // the run report (JSON) written at the end; empty: none
   std::int32_t strength = 100;      // hot standby: the plant follows the strongest controller in command
   std::uint32_t max_turbines = 64;  // law instances made at most (each made once)
   // Turbines first_turbine_id .. + turbines - 1 get their law instance at
@@ -154,6 +156,10 @@ class ControllerService {
     const LatencyPercentiles c = compute_time_.percentiles();
     log::info("compute time of %llu steps [us]: p50 %.2f, p99 %.2f, max %.2f",
                  static_cast<unsigned long long>(c.count), c.p50_s * 1e6, c.p99_s * 1e6, c.max_s * 1e6);
+    if (!options_.report.empty()) {
+      write_run_report(options_.report, {{"service", options_.name}, {"law", options_.law}, {"answered", answered_},
+                                         {"turbines", instances_.size()}, {"compute_us", percentiles_us(c)}});
+    }
     return 0;
   }
 
@@ -285,6 +291,7 @@ void add_controller_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--first-turbine-id", o->first_turbine_id, "The first of --turbines")->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "Wall-clock seconds to run (0: until Ctrl-C)");
   cmd->add_option("--name", o->name, "Service name (unique on the domain)")->capture_default_str();
+  cmd->add_option("--report", o->report, "Write the run's figures (answers, the law's compute time) here as JSON at the end");
   cmd->add_option("--strength", o->strength,
                   "Hot standby: ownership strength; the plant applies the strongest controller that answers")
       ->check(CLI::NonNegativeNumber)

@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -23,6 +22,7 @@
 #include "../common/allocation_watch.hpp"
 #include "../common/bus_options.hpp"
 #include "../common/realtime.hpp"
+#include "../common/run_report.hpp"
 #include "windpitch/messages/fault_messages.hpp"
 #include "../common/per_turbine.hpp"
 #include "../common/periodic.hpp"
@@ -177,7 +177,7 @@ class PlantService {
     log::info("%llu samples in %.3f s of loop (%.0f samples/s)",
                  static_cast<unsigned long long>(k), loop_s, static_cast<double>(k) / std::max(loop_s, 1e-9));
     report(k, schedule.overruns());
-    if (!options_.report.empty()) write_run_report(k, schedule.overruns(), loop_s);
+    if (!options_.report.empty()) write_report(k, schedule.overruns(), loop_s);
     // Let reliable readers (a monitor, a recorder) receive the last samples.
     measurements_.wait_for_acknowledgments(std::chrono::seconds(2));
     truths_.wait_for_acknowledgments(std::chrono::seconds(2));
@@ -407,14 +407,10 @@ class PlantService {
     }
   }
 
-  static nlohmann::json percentiles_us(const LatencyPercentiles& r) {
-    return {{"count", r.count}, {"p50", r.p50_s * 1e6}, {"p90", r.p90_s * 1e6}, {"p99", r.p99_s * 1e6},
-            {"p99.9", r.p999_s * 1e6}, {"max", r.max_s * 1e6}};
-  }
 
   // What the log's last lines say, as one JSON object for the programs that
   // watch the plant (windpitch bench, the tests): nothing parses log lines.
-  void write_run_report(std::uint64_t samples, std::uint64_t overruns, double loop_s) const {
+  void write_report(std::uint64_t samples, std::uint64_t overruns, double loop_s) const {
     nlohmann::json turbines = nlohmann::json::array();
     std::uint64_t late = 0, unanswered = 0;
     for (const Served& s : served_) {
@@ -439,9 +435,7 @@ class PlantService {
       report["wakeup_lateness_us"] = percentiles_us(wakeup_lateness_.percentiles());
       report["deadline_overruns"] = overruns;
     }
-    std::ofstream out(options_.report);
-    out << report.dump(2) << "\n";
-    if (!out.flush()) log::error("cannot write the run report %s", options_.report.c_str());
+    services::write_run_report(options_.report, report);
   }
 
   PlantOptions options_;
