@@ -3,6 +3,7 @@
 # (plant/, monitor/, ...) and the bus; none includes a vendor header.
 add_library(windpitch_services_common STATIC
   common/bus_options.cpp
+  common/child.cpp
   common/log.cpp
   common/log_options.cpp
   common/periodic.cpp

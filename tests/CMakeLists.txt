@@ -2,10 +2,10 @@
 # libraries, tests of the bus through its public API, and multi-process tests,
 # each on its own DDS domain so that ctest may run them in parallel.
 
-add_library(windpitch_test_common STATIC common/child_process.cpp common/test_domains.cpp)
+add_library(windpitch_test_common STATIC common/test_domains.cpp)
 target_include_directories(windpitch_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(windpitch_test_common PRIVATE WINDPITCH_TEST_POOL="${CMAKE_CURRENT_SOURCE_DIR}/common/test_pool")
-target_link_libraries(windpitch_test_common PUBLIC windpitch_msg PRIVATE windpitch_warnings)
+target_link_libraries(windpitch_test_common PUBLIC windpitch_msg windpitch_services_common PRIVATE windpitch_warnings)
 
 # A stranger on the bus: writes any topic's sample given as JSON.
 add_executable(json_publisher common/json_publisher.cpp)

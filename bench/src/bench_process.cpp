@@ -1,11 +1,6 @@
 #include "windpitch/bench/bench_process.hpp"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
 #include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -18,8 +13,6 @@
 #include <thread>
 
 #include "windpitch/config_path.hpp"
-
-extern char** environ;
 
 namespace windpitch::bench {
 
@@ -41,26 +34,22 @@ long high_water_kib(pid_t pid) {
 }  // namespace
 
 Child spawn(const std::vector<std::string>& argv, const std::string& log) {
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&files, 1, 2);
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
   Child c;
   c.log = log;
   c.started = std::chrono::steady_clock::now();
-  if (posix_spawnp(&c.pid, args[0], &files, nullptr, args.data(), environ) != 0) c.pid = -1;
-  posix_spawn_file_actions_destroy(&files);
-  if (c.pid > 0) {
-    // Until the child has exited (a zombie's status has no VmHWM line).
-    std::thread([pid = c.pid, peak = c.peak_rss_kib] {
-      for (long kib = 0; (kib = high_water_kib(pid)) > 0; std::this_thread::sleep_for(std::chrono::milliseconds(100))) {
-        peak->store(std::max(peak->load(), kib));
-      }
-    }).detach();
+  try {
+    c.process = std::make_unique<services::ChildProcess>(
+        argv, services::ChildOptions{services::ChildOptions::Output::file_both, log, {}, true});
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "windpitch bench: %s\n", e.what());
+    return c;
   }
+  // Until the child has exited (a zombie's status has no VmHWM line).
+  std::thread([pid = c.process->pid(), peak = c.peak_rss_kib] {
+    for (long kib = 0; (kib = high_water_kib(pid)) > 0; std::this_thread::sleep_for(std::chrono::milliseconds(100))) {
+      peak->store(std::max(peak->load(), kib));
+    }
+  }).detach();
   return c;
 }
 
@@ -68,27 +57,17 @@ constexpr std::chrono::seconds kStopGrace{15};
 
 Ended finish(const Child& c, bool stop) {
   Ended e;
-  if (c.pid < 0) return e;
-  int status = 0;
-  rusage usage{};
-  pid_t ended = 0;
-  if (stop) {
-    // A child that does not end within kStopGrace of SIGTERM is killed (a
-    // Fast DDS writer's deletion has been seen to wait minutes on its
-    // heartbeat thread): the run's status says so, the bench goes on.
-    ::kill(c.pid, SIGTERM);
-    const auto deadline = std::chrono::steady_clock::now() + kStopGrace;
-    while ((ended = wait4(c.pid, &status, WNOHANG, &usage)) == 0 && std::chrono::steady_clock::now() < deadline) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    if (ended == 0) {
-      std::fprintf(stderr, "windpitch bench: %s did not end %lld s after SIGTERM: killed\n", c.log.c_str(),
-                   static_cast<long long>(kStopGrace.count()));
-      ::kill(c.pid, SIGKILL);
-    }
+  if (!c.process) return e;
+  services::ChildProcess& p = *c.process;
+  // A child that does not end within kStopGrace of SIGTERM is killed (a
+  // Fast DDS writer's deletion has been seen to wait minutes on its
+  // heartbeat thread): the run's status says so, the bench goes on.
+  if (stop && !p.terminate(kStopGrace)) {
+    std::fprintf(stderr, "windpitch bench: %s did not end %lld s after SIGTERM: killed\n", c.log.c_str(),
+                 static_cast<long long>(kStopGrace.count()));
   }
-  if (ended == 0) ended = wait4(c.pid, &status, 0, &usage);
-  if (ended == c.pid) e.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  e.status = p.wait();
+  const rusage& usage = p.usage();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - c.started).count();
   const double cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
                      static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;

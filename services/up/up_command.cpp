@@ -4,10 +4,8 @@
 // name, restarts nothing, and on Ctrl-C or SIGTERM (or after --duration)
 // stops them all and says how each ended.
 
-#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,12 +19,11 @@
 #include <vector>
 
 #include "../common/bus_options.hpp"
+#include "../common/child.hpp"
 #include "../common/shutdown.hpp"
 #include "../common/subcommands.hpp"
 #include "windpitch/config/yaml_reader.hpp"
 #include "windpitch/control/law_config.hpp"
-
-extern char** environ;
 
 namespace windpitch::services {
 namespace {
@@ -107,46 +104,16 @@ std::map<std::string, std::string> vendors_of(const std::string& spec) {
   return v;
 }
 
+// A service up started: its merged stdout and stderr piped to up, which
+// prints each line with the service's name.
 struct Child {
   std::string name;
-  pid_t pid = -1;
-  int out = -1;           // its stdout and stderr, merged
-  std::string partial;    // a line not yet ended
-  bool running = false;
-  int status = 0;
+  ChildProcess process;
+  bool reported = false;  // its end has been said
 };
 
-Child spawn_child(const std::string& name, const std::vector<std::string>& args) {
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe: " + std::string(std::strerror(errno)));
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  Child c;
-  c.name = name;
-  const int rc = posix_spawn(&c.pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(fds[1]);
-  if (rc != 0) {
-    ::close(fds[0]);
-    throw std::runtime_error("cannot start " + name + ": " + std::strerror(rc));
-  }
-  c.out = fds[0];
-  c.running = true;
-  return c;
-}
-
-void print_lines(Child& c, const char* data, std::size_t n) {
-  c.partial.append(data, n);
-  std::size_t nl;
-  while ((nl = c.partial.find('\n')) != std::string::npos) {
-    std::printf("[%s] %s\n", c.name.c_str(), c.partial.substr(0, nl).c_str());
-    c.partial.erase(0, nl + 1);
-  }
+void print_lines(Child& c) {
+  while (const auto line = c.process.buffered_line()) std::printf("[%s] %s\n", c.name.c_str(), line->c_str());
   std::fflush(stdout);
 }
 
@@ -154,38 +121,39 @@ void print_lines(Child& c, const char* data, std::size_t n) {
 void pump(std::vector<Child>& children, std::chrono::milliseconds timeout) {
   std::vector<pollfd> fds;
   for (const Child& c : children) {
-    if (c.out >= 0) fds.push_back({c.out, POLLIN, 0});
+    if (c.process.output_fd() >= 0) fds.push_back({c.process.output_fd(), POLLIN, 0});
   }
   if (!fds.empty() && ::poll(fds.data(), fds.size(), static_cast<int>(timeout.count())) > 0) {
     for (const pollfd& p : fds) {
       if ((p.revents & (POLLIN | POLLHUP)) == 0) continue;
       for (Child& c : children) {
-        if (c.out != p.fd) continue;
-        char buf[4096];
-        const ssize_t n = ::read(c.out, buf, sizeof buf);
-        if (n > 0) {
-          print_lines(c, buf, static_cast<std::size_t>(n));
-        } else {
-          ::close(c.out);
-          c.out = -1;
-        }
+        if (c.process.output_fd() != p.fd) continue;
+        c.process.read_available();
+        print_lines(c);
       }
     }
   } else if (fds.empty()) {
     ::usleep(static_cast<useconds_t>(timeout.count() * 1000));
   }
   for (Child& c : children) {
-    if (c.running && ::waitpid(c.pid, &c.status, WNOHANG) == c.pid) {
-      c.running = false;
-      if (!c.partial.empty()) print_lines(c, "\n", 1);
+    if (c.process.running() && c.process.poll_exit()) {
+      // What it printed last, a line without its newline included.
+      const std::string rest = c.process.drain_output();
+      for (std::size_t from = 0; from < rest.size();) {
+        const std::size_t nl = std::min(rest.find('\n', from), rest.size());
+        std::printf("[%s] %.*s\n", c.name.c_str(), static_cast<int>(nl - from), rest.data() + from);
+        from = nl + 1;
+      }
+      std::fflush(stdout);
     }
   }
 }
 
 std::string how_it_ended(const Child& c, bool stopped_by_us) {
-  if (c.running) return "still running";
-  if (WIFEXITED(c.status)) return "exited with status " + std::to_string(WEXITSTATUS(c.status));
-  const int sig = WTERMSIG(c.status);
+  if (c.process.running()) return "still running";
+  const int status = *c.process.raw_status();
+  if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
+  const int sig = WTERMSIG(status);
   std::string s = std::string("ended by signal ") + std::to_string(sig) + " (" + strsignal(sig) + ")";
   if (stopped_by_us && sig == SIGTERM) s += ", as asked";
   return s;
@@ -231,7 +199,7 @@ int run(const UpOptions& o) {
   for (const std::string& name : order) {
     std::printf("[up] starting %s on %s%s\n", name.c_str(), vendor.at(name).c_str(),
                 o.secure_dir.empty() ? "" : (", secure as " + kIdentity.at(name)).c_str());
-    children.push_back(spawn_child(name, commands.at(name)));
+    children.push_back({name, ChildProcess(commands.at(name), {ChildOptions::Output::pipe_both, "", {}, false})});
     pump(children, std::chrono::milliseconds(300));
   }
   std::printf("[up] console: http://127.0.0.1:%d/  (Ctrl-C stops everything)\n", o.port);
@@ -242,35 +210,34 @@ int run(const UpOptions& o) {
          (o.duration_s <= 0 || Clock::now() - started < std::chrono::duration<double>(o.duration_s))) {
     pump(children, std::chrono::milliseconds(100));
     for (Child& c : children) {
-      if (!c.running && c.pid > 0) {
+      if (!c.process.running() && !c.reported) {
         std::printf("[up] %s %s; not restarted\n", c.name.c_str(), how_it_ended(c, false).c_str());
-        c.pid = 0;  // reported
+        c.reported = true;
       }
     }
-    if (std::none_of(children.begin(), children.end(), [](const Child& c) { return c.running; })) break;
+    if (std::none_of(children.begin(), children.end(), [](const Child& c) { return c.process.running(); })) break;
   }
 
   std::printf("[up] stopping\n");
-  for (const Child& c : children) {
-    if (c.running) ::kill(c.pid, SIGTERM);
-  }
+  for (const Child& c : children) c.process.signal(SIGTERM);
   const auto deadline = Clock::now() + std::chrono::seconds(5);
-  while (Clock::now() < deadline &&
-         std::any_of(children.begin(), children.end(), [](const Child& c) { return c.running || c.out >= 0; })) {
+  while (Clock::now() < deadline && std::any_of(children.begin(), children.end(), [](const Child& c) {
+           return c.process.running() || c.process.output_fd() >= 0;
+         })) {
     pump(children, std::chrono::milliseconds(100));
   }
   bool clean = true;
   for (Child& c : children) {
-    if (c.running) {
-      ::kill(c.pid, SIGKILL);
-      ::waitpid(c.pid, &c.status, 0);
-      c.running = false;
+    if (c.process.running()) {
+      c.process.signal(SIGKILL);
+      c.process.wait();
       std::printf("[up] %s did not stop within 5 s: killed\n", c.name.c_str());
       clean = false;
       continue;
     }
-    const bool ok = (WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0) ||
-                    (WIFSIGNALED(c.status) && WTERMSIG(c.status) == SIGTERM);
+    const int status = *c.process.raw_status();
+    const bool ok = (WIFEXITED(status) && WEXITSTATUS(status) == 0) ||
+                    (WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
     clean = clean && ok;
     std::printf("[up] %s %s\n", c.name.c_str(), how_it_ended(c, true).c_str());
   }

@@ -3,8 +3,6 @@
 // their CPU and peak memory measured at exit, the numbers read back from
 // their exit lines, and the machine's facts for the report.
 
-#include <sys/types.h>
-
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -14,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/child.hpp"
+
 namespace windpitch::bench {
 
 // A child with stdout and stderr in a file. Its peak resident memory is
@@ -21,7 +21,7 @@ namespace windpitch::bench {
 // wait4 cannot give it, since a spawned child's ru_maxrss starts from the
 // spawning process's (Linux keeps the larger across execve).
 struct Child {
-  pid_t pid = -1;
+  std::unique_ptr<services::ChildProcess> process;  // null: it could not be started
   std::string log;
   std::chrono::steady_clock::time_point started;
   std::shared_ptr<std::atomic<long>> peak_rss_kib = std::make_shared<std::atomic<long>>(0);
