@@ -19,6 +19,4 @@ endfunction()
 
 windpitch_fuzz(fuzz_yaml_configs LIBRARIES windpitch_plant windpitch_control windpitch_monitor)
 windpitch_fuzz(fuzz_sample_validation LIBRARIES windpitch_plant windpitch_control)
-windpitch_fuzz(fuzz_console_requests
-               SOURCES ${services_dir}/console/console_requests.cpp
-               LIBRARIES windpitch_messages nlohmann_json::nlohmann_json)
+windpitch_fuzz(fuzz_console_requests LIBRARIES windpitch_console_parts)
