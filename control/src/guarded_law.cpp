@@ -34,12 +34,7 @@ GuardedLaw::GuardedLaw(PitchLaw& law, const turbine::PhysicalRanges& ranges, dou
 
 bool GuardedLaw::input_valid(const ControllerInput& in) {
   SampleCheck check;
-  check.within("time_s", in.time_s, ranges_.time_s)
-      .within("rotor_speed_rad_s", in.rotor_speed_rad_s, ranges_.rotor_speed_rad_s)
-      .within("generator_speed_rad_s", in.generator_speed_rad_s, ranges_.generator_speed_rad_s)
-      .each_within("pitch_rad", in.pitch_rad.data(), 3, ranges_.pitch_rad)
-      .within("generator_torque_nm", in.generator_torque_nm, ranges_.generator_torque_nm)
-      .within("electrical_power_w", in.electrical_power_w, ranges_.electrical_power_w)
+  check_measured_signals(check, "time_s", in.time_s, in, ranges_)
       .require(!started_ || in.time_s > last_time_s_, "time_s did not move forward");
   if (in.has_applied_reference) {
     check.each_within("pitch_reference_applied_rad", in.pitch_reference_applied_rad.data(), 3,

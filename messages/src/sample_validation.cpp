@@ -20,12 +20,7 @@ bool enum_within(Enum value, Enum last) {
 
 SampleCheck check_sample(const msg::Measurement& m, const turbine::PhysicalRanges& r) {
   SampleCheck c;
-  c.within("sim_time_s", m.sim_time_s, r.time_s)
-      .within("rotor_speed_rad_s", m.rotor_speed_rad_s, r.rotor_speed_rad_s)
-      .within("generator_speed_rad_s", m.generator_speed_rad_s, r.generator_speed_rad_s)
-      .each_within("pitch_rad", m.pitch_rad.data(), 3, r.pitch_rad)
-      .within("generator_torque_nm", m.generator_torque_nm, r.generator_torque_nm)
-      .within("electrical_power_w", m.electrical_power_w, r.electrical_power_w)
+  check_measured_signals(c, "sim_time_s", m.sim_time_s, m, r)
       .within("wind_speed_m_s", m.wind_speed_m_s, r.wind_speed_m_s)
       .each_within("pitch_reference_applied_rad", m.pitch_reference_applied_rad.data(), 3, r.pitch_reference_rad);
   return c;

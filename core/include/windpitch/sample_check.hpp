@@ -37,6 +37,21 @@ class SampleCheck {
   turbine::ValueRange range_{};
 };
 
+// The signals every measurement of a turbine carries, checked alike wherever
+// they arrive: a Measurement from the bus (messages/) and a law's input
+// (control's GuardedLaw). Both name these fields alike; `time_field` names
+// the time as the caller's type does.
+template <class Measured>
+SampleCheck& check_measured_signals(SampleCheck& c, const char* time_field, double time_s, const Measured& m,
+                                    const turbine::PhysicalRanges& r) {
+  return c.within(time_field, time_s, r.time_s)
+      .within("rotor_speed_rad_s", m.rotor_speed_rad_s, r.rotor_speed_rad_s)
+      .within("generator_speed_rad_s", m.generator_speed_rad_s, r.generator_speed_rad_s)
+      .each_within("pitch_rad", m.pitch_rad.data(), 3, r.pitch_rad)
+      .within("generator_torque_nm", m.generator_torque_nm, r.generator_torque_nm)
+      .within("electrical_power_w", m.electrical_power_w, r.electrical_power_w);
+}
+
 // Which sequence numbers of one instance move forward. The first sample is
 // accepted whatever its number; after it, a number above the last is
 // accepted (a reader that fell behind a keep-last history skips samples),
