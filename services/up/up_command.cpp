@@ -159,25 +159,19 @@ std::string how_it_ended(const Child& c, bool stopped_by_us) {
   return s;
 }
 
-int run(const UpOptions& o) {
-  std::map<std::string, std::string> vendor = vendors_of(o.dds);
-  // Secure, the standby shares the primary's vendor: mixed vendors cannot be secured.
-  vendor["standby"] = o.secure_dir.empty() ? other_vendor(vendor.at("controller")) : vendor.at("controller");
-  if (!o.secure_dir.empty()) check_secure(o, vendor);
-  char self[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n <= 0) throw std::runtime_error("cannot find this executable (/proc/self/exe)");
-  const std::string exe(self, static_cast<std::size_t>(n));
+// Each service's command line: on its vendor and the run's domain, with its
+// identity when secure.
+std::map<std::string, std::vector<std::string>> service_commands(const UpOptions& o,
+                                                                 const std::map<std::string, std::string>& vendor,
+                                                                 const std::string& exe) {
   const std::string domain = std::to_string(o.domain);
-  std::filesystem::create_directories(o.run_dir);
-
   auto common = [&](const std::string& service, std::vector<std::string> args) {
     args.insert(args.begin(), {exe, service == "standby" ? "controller" : service});
     args.insert(args.end(), {"--dds", vendor.at(service), "--domain", domain});
     if (!o.secure_dir.empty()) args.insert(args.end(), {"--secure", o.secure_dir + "/" + kIdentity.at(service)});
     return args;
   };
-  const std::map<std::string, std::vector<std::string>> commands{
+  return {
       // A new run of the whole system: the journal keeps the last run's
       // alarms, but they are not this run's to take up.
       {"monitor", common("monitor", {"--journal", o.run_dir + "/monitor-alarms.jsonl", "--report",
@@ -191,6 +185,50 @@ int run(const UpOptions& o) {
                                  std::to_string(o.speed), "--await-controllers", "--wait-for-controllers",
                                  o.standby ? "2" : "1", "--report", o.run_dir + "/plant-report.json"})},
   };
+}
+
+// SIGTERM to every service, 5 s to end, then SIGKILL; true if each ended
+// cleanly (status 0, or the SIGTERM it was sent).
+bool stop_all(std::vector<Child>& children) {
+  std::printf("[up] stopping\n");
+  for (const Child& c : children) c.process.signal(SIGTERM);
+  const auto deadline = Clock::now() + std::chrono::seconds(5);
+  while (Clock::now() < deadline && std::any_of(children.begin(), children.end(), [](const Child& c) {
+           return c.process.running() || c.process.output_fd() >= 0;
+         })) {
+    pump(children, std::chrono::milliseconds(100));
+  }
+  bool clean = true;
+  for (Child& c : children) {
+    if (c.process.running()) {
+      c.process.signal(SIGKILL);
+      c.process.wait();
+      std::printf("[up] %s did not stop within 5 s: killed\n", c.name.c_str());
+      clean = false;
+      continue;
+    }
+    const int status = *c.process.raw_status();
+    const bool ok = (WIFEXITED(status) && WEXITSTATUS(status) == 0) ||
+                    (WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
+    clean = clean && ok;
+    std::printf("[up] %s %s\n", c.name.c_str(), how_it_ended(c, true).c_str());
+  }
+  std::fflush(stdout);
+  return clean;
+}
+
+int run(const UpOptions& o) {
+  std::map<std::string, std::string> vendor = vendors_of(o.dds);
+  // Secure, the standby shares the primary's vendor: mixed vendors cannot be secured.
+  vendor["standby"] = o.secure_dir.empty() ? other_vendor(vendor.at("controller")) : vendor.at("controller");
+  if (!o.secure_dir.empty()) check_secure(o, vendor);
+  char self[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) throw std::runtime_error("cannot find this executable (/proc/self/exe)");
+  const std::string exe(self, static_cast<std::size_t>(n));
+  std::filesystem::create_directories(o.run_dir);
+
+  const auto commands = service_commands(o, vendor, exe);
   std::vector<std::string> order{"monitor", "console", "controller", "plant"};
   if (o.standby) order.insert(order.begin() + 3, "standby");
   std::vector<Child> children;
@@ -218,31 +256,7 @@ int run(const UpOptions& o) {
     if (std::none_of(children.begin(), children.end(), [](const Child& c) { return c.process.running(); })) break;
   }
 
-  std::printf("[up] stopping\n");
-  for (const Child& c : children) c.process.signal(SIGTERM);
-  const auto deadline = Clock::now() + std::chrono::seconds(5);
-  while (Clock::now() < deadline && std::any_of(children.begin(), children.end(), [](const Child& c) {
-           return c.process.running() || c.process.output_fd() >= 0;
-         })) {
-    pump(children, std::chrono::milliseconds(100));
-  }
-  bool clean = true;
-  for (Child& c : children) {
-    if (c.process.running()) {
-      c.process.signal(SIGKILL);
-      c.process.wait();
-      std::printf("[up] %s did not stop within 5 s: killed\n", c.name.c_str());
-      clean = false;
-      continue;
-    }
-    const int status = *c.process.raw_status();
-    const bool ok = (WIFEXITED(status) && WEXITSTATUS(status) == 0) ||
-                    (WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
-    clean = clean && ok;
-    std::printf("[up] %s %s\n", c.name.c_str(), how_it_ended(c, true).c_str());
-  }
-  std::fflush(stdout);
-  return clean ? 0 : 1;
+  return stop_all(children) ? 0 : 1;
 }
 
 }  // namespace
