@@ -200,6 +200,66 @@ std::string out_dir_at_start(const std::string& pattern) {
   return dir;
 }
 
+// Every turbine's recording, made at its first truth; states that come
+// before it wait for it.
+class Recordings {
+ public:
+  Recordings(const RecordOptions& o, const plant::TurbineSetup& turbine) : options_(o), turbine_(turbine) {}
+
+  void add_state(const msg::ControllerState& state) {
+    if (auto t = turbines_.find(state.turbine_id); t != turbines_.end()) {
+      t->second->add_state(state);
+    } else if (early_states_[state.turbine_id].size() < kRing) {
+      early_states_[state.turbine_id].push_back(state);
+    }
+  }
+  void add_truth(const msg::PlantTruth& truth, Clock::time_point now) {
+    TurbineRecording& t = turbine_of(truth.turbine_id);
+    t.add_truth(truth, now);
+    if (auto early = early_states_.find(truth.turbine_id); early != early_states_.end()) {
+      for (const auto& s : early->second) t.add_state(s);
+      early_states_.erase(early);
+    }
+  }
+  // A state that came last, for a turbine already recorded.
+  void add_last_state(const msg::ControllerState& state) {
+    if (auto t = turbines_.find(state.turbine_id); t != turbines_.end()) t->second->add_state(state);
+  }
+  void write_ready(Clock::time_point now, bool at_end) {
+    for (auto& [id, t] : turbines_) t->write_ready(now, std::chrono::duration<double>(options_.state_wait_s), at_end);
+  }
+  // Writes what is left and each turbine's summary; the samples written.
+  std::uint64_t finish(bus::Participant& participant) {
+    std::uint64_t samples = 0;
+    for (auto& [id, t] : turbines_) {
+      t->write_ready(Clock::now(), std::chrono::duration<double>(options_.state_wait_s), true);
+      samples += t->finish(options_, participant);
+    }
+    return samples;
+  }
+  std::size_t size() const { return turbines_.size(); }
+  int plot() const {
+    int status = 0;
+    for (const auto& [id, t] : turbines_) status |= plot_run(options_.out_dir + "/turbine_" + std::to_string(id), "");
+    return status;
+  }
+
+ private:
+  TurbineRecording& turbine_of(std::uint32_t id) {
+    auto& t = turbines_[id];
+    if (!t) {
+      t = std::make_unique<TurbineRecording>(id, options_.out_dir + "/turbine_" + std::to_string(id), options_, turbine_);
+      log::info("recording turbine %u", id);
+    }
+    return *t;
+  }
+
+  const RecordOptions& options_;
+  const plant::TurbineSetup& turbine_;
+  std::map<std::uint32_t, std::unique_ptr<TurbineRecording>> turbines_;
+  std::map<std::uint32_t, std::vector<msg::ControllerState>> early_states_;  // before the turbine's first truth
+};
+
 int run(RecordOptions o) {
   o.out_dir = out_dir_at_start(o.out_dir);
   const plant::TurbineSetup turbine = plant::load_turbine(config_file(o.turbine_file));
@@ -211,74 +271,41 @@ int run(RecordOptions o) {
   log::info("recording PlantTruth and ControllerState of %s domain %d into %s", bus::to_string(participant->vendor()),
             participant->domain_id(), o.out_dir.c_str());
 
-  std::map<std::uint32_t, std::unique_ptr<TurbineRecording>> turbines;
-  std::map<std::uint32_t, std::vector<msg::ControllerState>> early_states;  // before the turbine's first truth
-  const auto turbine_of = [&](std::uint32_t id) -> TurbineRecording& {
-    auto& t = turbines[id];
-    if (!t) {
-      t = std::make_unique<TurbineRecording>(id, o.out_dir + "/turbine_" + std::to_string(id), o, turbine);
-      log::info("recording turbine %u", id);
-    }
-    return *t;
-  };
-  const auto state_wait = std::chrono::duration<double>(o.state_wait_s);
+  Recordings recordings(o, turbine);
   const Clock::time_point started = Clock::now();
   std::uint64_t refused = 0;
   bool plant_seen = false;
   msg::PlantTruth truth{};
   msg::ControllerState state{};
   char reason[160];
+  const auto checked = [&](const auto& sample, const char* topic) {
+    const SampleCheck c = check_sample(sample, ranges);
+    if (!c.ok() && refused++ < 5) log::warn("%s refused: %s", topic, c.describe(reason, sizeof reason));
+    return c.ok();
+  };
   while (!stop_requested()) {
     const Clock::time_point now = Clock::now();
     if (o.duration_s > 0 && now - started > std::chrono::duration<double>(o.duration_s)) break;
     truths.wait(std::chrono::milliseconds(50));
     while (states.take(state)) {
-      const SampleCheck c = check_sample(state, ranges);
-      if (!c.ok()) {
-        if (refused++ < 5) log::warn("ControllerState refused: %s", c.describe(reason, sizeof reason));
-        continue;
-      }
-      if (auto t = turbines.find(state.turbine_id); t != turbines.end()) {
-        t->second->add_state(state);
-      } else if (early_states[state.turbine_id].size() < kRing) {
-        early_states[state.turbine_id].push_back(state);
-      }
+      if (checked(state, "ControllerState")) recordings.add_state(state);
     }
     while (truths.take(truth)) {
-      const SampleCheck c = check_sample(truth, ranges);
-      if (!c.ok()) {
-        if (refused++ < 5) log::warn("PlantTruth refused: %s", c.describe(reason, sizeof reason));
-        continue;
-      }
-      TurbineRecording& t = turbine_of(truth.turbine_id);
-      t.add_truth(truth, now);
-      if (auto early = early_states.find(truth.turbine_id); early != early_states.end()) {
-        for (const auto& s : early->second) t.add_state(s);
-        early_states.erase(early);
-      }
+      if (checked(truth, "PlantTruth")) recordings.add_truth(truth, now);
     }
-    for (auto& [id, t] : turbines) t->write_ready(now, state_wait, false);
+    recordings.write_ready(now, false);
     const bus::ReaderStatus plant = truths.status();
     if (plant.alive_writers > 0) plant_seen = true;
     if (plant_seen && plant.matched_writers == 0) break;  // the plant has gone: its samples are all in
   }
   // What came last: the states of the last samples, then everything written.
   while (states.take(state)) {
-    const auto t = turbines.find(state.turbine_id);
-    if (check_sample(state, ranges).ok() && t != turbines.end()) t->second->add_state(state);
+    if (check_sample(state, ranges).ok()) recordings.add_last_state(state);
   }
-  std::uint64_t samples = 0;
-  for (auto& [id, t] : turbines) {
-    t->write_ready(Clock::now(), state_wait, true);
-    samples += t->finish(o, *participant);
-  }
+  const std::uint64_t samples = recordings.finish(*participant);
   log::info("recorded %llu samples of %zu turbine(s) into %s%s", static_cast<unsigned long long>(samples),
-            turbines.size(), o.out_dir.c_str(), refused > 0 ? " (samples refused: see above)" : "");
-  int status = 0;
-  if (o.plot) {
-    for (auto& [id, t] : turbines) status |= plot_run(o.out_dir + "/turbine_" + std::to_string(id), "");
-  }
-  return status != 0 ? 1 : 0;
+            recordings.size(), o.out_dir.c_str(), refused > 0 ? " (samples refused: see above)" : "");
+  return o.plot && recordings.plot() != 0 ? 1 : 0;
 }
 
 }  // namespace
