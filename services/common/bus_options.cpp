@@ -17,12 +17,12 @@ void warn_if_ports_ephemeral(int domain_id) {
   std::ifstream range("/proc/sys/net/ipv4/ip_local_port_range");
   int first = 0, last = 0;
   if (!(range >> first >> last)) return;  // not Linux: nothing known
-  const int lowest = 7400 + 250 * domain_id, highest = lowest + 249;  // RTPS port mapping
-  if (highest < first || lowest > last) return;
+  const bus::DomainPorts ports = bus::domain_ports(domain_id);
+  if (!ports.overlaps(first, last)) return;
   log::warn("DDS domain %d uses UDP ports %d-%d, in this machine's ephemeral port range %d-%d: another process's "
             "socket may take one and join a participant of another domain to this one; domains 0 to 100 and 215 to "
             "232 are clear of Linux's default range (docs/dds-configuration.md)",
-            domain_id, lowest, highest, first, last);
+            domain_id, ports.lowest, ports.highest, first, last);
 }
 
 }  // namespace

@@ -19,6 +19,8 @@
 #include <utility>
 #include <vector>
 
+#include "windpitch/bus/vendor.hpp"
+
 namespace windpitch::test {
 namespace {
 
@@ -108,8 +110,7 @@ std::vector<int> pool_domains() {
   const auto [first, last] = ephemeral_ports();
   std::vector<int> domains;
   for (int domain : pool("domains")) {
-    const int lowest = 7400 + 250 * domain, highest = lowest + 249;
-    if (highest < first || lowest > last) domains.push_back(domain);
+    if (!bus::domain_ports(domain).overlaps(first, last)) domains.push_back(domain);
   }
   if (domains.empty()) {
     throw std::runtime_error(std::string(WINDPITCH_TEST_POOL) + ": every domain has ports in the ephemeral range " +
@@ -119,9 +120,8 @@ std::vector<int> pool_domains() {
 }
 
 int socket_on_domain(int domain) {
-  const int first = 7400 + 250 * domain;
   for (int port : bound_udp_ports()) {
-    if (port >= first && port < first + 250) return port;
+    if (bus::domain_ports(domain).contains(port)) return port;
   }
   return 0;
 }

@@ -18,6 +18,17 @@ inline constexpr Vendor kDefaultVendor = Vendor::fastdds;
 // below 65536 up to it on both vendors.
 inline constexpr int kMaxDomainId = 232;
 
+// The UDP ports of a domain under the RTPS port mapping (PB 7400, DG 250):
+// every participant's discovery and user ports lie in [lowest, highest].
+struct DomainPorts {
+  int lowest, highest;
+  bool overlaps(int first, int last) const { return !(highest < first || lowest > last); }
+  bool contains(int port) const { return port >= lowest && port <= highest; }
+};
+constexpr DomainPorts domain_ports(int domain_id) {
+  return {7400 + 250 * domain_id, 7400 + 250 * domain_id + 249};
+}
+
 constexpr const char* to_string(Vendor vendor) {
   return vendor == Vendor::fastdds ? "fastdds" : "cyclonedds";
 }
