@@ -50,7 +50,8 @@ def main():
             # Two PlantTruth readers, the monitor and the console: waiting for
             # one, the console's match could start the run before the monitor's.
             "plant": ["plant", "--lockstep", "--wait-for-controller", "30", "--wait-for-truth-readers", "2",
-                      "--scenario", "scenarios/single_fault.yaml", "--duration", str(SAMPLES / 100)],
+                      "--scenario", "scenarios/single_fault.yaml", "--duration", str(SAMPLES / 100),
+                      "--report", os.path.join(work, "plant-report.json")],
         }
         procs = {}
         for name in ("console", "monitor", "controller", "plant"):
@@ -88,9 +89,12 @@ def main():
         for p in procs.values():
             if p.poll() is None:
                 p.kill()
-        plant_log = open(os.path.join(work, "plant.log")).read()
-        if f"{SAMPLES} samples" not in plant_log or "commands applied" not in plant_log:
-            failures.append("the plant's log does not show the lockstep run: " + plant_log[-500:])
+        try:
+            plant_run = json.load(open(os.path.join(work, "plant-report.json")))
+            if plant_run["samples"] != SAMPLES or plant_run["turbines"][0]["commands_applied"] == 0:
+                failures.append(f"the plant's report does not show the lockstep run: {plant_run}")
+        except (OSError, ValueError, KeyError, IndexError) as e:
+            failures.append(f"no plant report of the lockstep run: {e}")
         try:
             report = json.load(open(os.path.join(work, "report.json")))
             turbine = report["turbines"][0]

@@ -1,7 +1,8 @@
 #pragma once
 // What the benchmarks share: children run with their output in a log and
 // their CPU and peak memory measured at exit, the numbers read back from
-// their exit lines, and the machine's facts for the report.
+// their run reports (the raw ping-pong's and ddsperf's from their result
+// lines), and the machine's facts for the report.
 
 #include <atomic>
 #include <chrono>
@@ -42,7 +43,8 @@ Ended finish(const Child& c, bool stop = false);
 // The numbers of `pattern`'s groups in `text`; empty when it is not there.
 std::vector<double> numbers(const std::string& text, const std::string& pattern);
 
-// The groups of the percentile lines every service prints at exit.
+// The groups of the percentile lines the raw ping-pong and `windpitch bench
+// wakeup` print.
 extern const std::string kPercentiles;
 
 // {p50, p90, p99, p999, max} of five numbers; null when there are not five.
@@ -77,8 +79,7 @@ struct ClosedLoop {
 };
 
 // Starts the run's processes; finish_closed_loop waits for them and reads
-// their run reports (the plant's and the monitor's JSON) and the law's
-// compute time from the controller's exit line.
+// their run reports (the plant's, the controller's and the monitor's JSON).
 struct RunningLoop {
   ClosedLoop spec;
   Child controller, monitor, plant;
