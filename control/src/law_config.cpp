@@ -105,11 +105,6 @@ void check_law(const YamlMap& top, const std::string& expected) {
   if (law != expected) top.fail("law", "this file is for '" + law + "', not '" + expected + "'");
 }
 
-}  // namespace
-
-std::string default_law_file(const std::string& law) { return "controller/" + law + ".yaml"; }
-
-namespace {
 
 // Every key of MNACC's file, each checked alone (its type and range);
 // read_mnacc's keys against each other in check_mnacc.
@@ -221,6 +216,8 @@ void check_mnacc(const YamlMap& top, const MnaccParameters& p) {
 }
 
 }  // namespace
+
+std::string default_law_file(const std::string& law) { return "controller/" + law + ".yaml"; }
 
 MnaccParameters load_mnacc(const std::string& path, const turbine::TurbineConstants& turbine, const std::string& law,
                            SpeedFilterSettings* speed_filter) {

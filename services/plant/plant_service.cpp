@@ -16,6 +16,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "../common/log.hpp"
@@ -385,11 +386,7 @@ class PlantService {
                    r.p999_s * 1e6, r.max_s * 1e6);
     }
     const LatencyPercentiles all = all_round_trips_.percentiles();
-    std::uint64_t late = 0, unanswered = 0;
-    for (const Served& s : served_) {
-      late += s.counters.late;
-      unanswered += s.runtime->missed_samples();
-    }
+    const auto [late, unanswered] = late_and_unanswered();
     log::info(
                  "all %zu turbine(s): round trip of %llu commands applied [us]: p50 %.1f, p90 %.1f, "
                  "p99 %.1f, p99.9 %.1f, max %.1f; late %llu, samples without an answer %llu",
@@ -408,15 +405,22 @@ class PlantService {
   }
 
 
+  // Over every turbine served: the commands late, the samples without an answer.
+  std::pair<std::uint64_t, std::uint64_t> late_and_unanswered() const {
+    std::uint64_t late = 0, unanswered = 0;
+    for (const Served& s : served_) {
+      late += s.counters.late;
+      unanswered += s.runtime->missed_samples();
+    }
+    return {late, unanswered};
+  }
+
   // What the log's last lines say, as one JSON object for the programs that
   // watch the plant (windpitch bench, the tests): nothing parses log lines.
   void write_report(std::uint64_t samples, std::uint64_t overruns, double loop_s) const {
     nlohmann::json turbines = nlohmann::json::array();
-    std::uint64_t late = 0, unanswered = 0;
     for (const Served& s : served_) {
       const auto& g = s.runtime->guard();
-      late += s.counters.late;
-      unanswered += s.runtime->missed_samples();
       turbines.push_back(
           {{"turbine_id", s.id}, {"samples", samples}, {"time_s", s.runtime->time_s()},
            {"mode", plant::to_string(s.runtime->mode())}, {"commands_applied", g.applied()},
@@ -427,6 +431,7 @@ class PlantService {
                                                                       : nlohmann::json()},
            {"round_trip_us", percentiles_us(s.round_trip.percentiles())}});
     }
+    const auto [late, unanswered] = late_and_unanswered();
     nlohmann::json report{{"service", options_.name}, {"lockstep", options_.lockstep}, {"samples", samples},
                           {"loop_s", loop_s}, {"turbines", turbines},
                           {"all", {{"round_trip_us", percentiles_us(all_round_trips_.percentiles())},
